@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(crater VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(CRATER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CRATER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(crater_warnings INTERFACE)
+target_compile_options(crater_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+
+# One library per layer; core depends on nothing of ours. Sources are listed by folder so that
+# a file added to a layer joins it without editing this file.
+function(crater_layer name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${dir}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE crater_warnings)
+endfunction()
+
+crater_layer(crater_core core Eigen3::Eigen)
+crater_layer(crater_scene scene crater_core yaml-cpp)
+crater_layer(crater_bed bed crater_core)
+crater_layer(crater_io io crater_core nlohmann_json::nlohmann_json)
+crater_layer(crater_analysis analysis crater_core)
+target_compile_definitions(crater_io PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+
+if(CRATER_WITH_RENDER)
+  include(cmake/render.cmake OPTIONAL RESULT_VARIABLE crater_render_cmake)
+endif()
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(crater ${app_sources})
+target_link_libraries(crater PRIVATE crater_scene crater_bed crater_io crater_analysis crater_core
+                      Threads::Threads crater_warnings)
+target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+if(TARGET crater_render)
+  target_link_libraries(crater PRIVATE crater_render)
+  target_compile_definitions(crater PRIVATE CRATER_HAVE_RENDER=1)
+endif()
+set_target_properties(crater PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(CRATER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CRATER_BUILD_BENCH)
+  add_subdirectory(bench OPTIONAL)
+endif()

@@ -1,0 +1,157 @@
+// Scene definitions: plain structs with their defaults, filled by the YAML reader
+// (scene_reader.hpp) and written back, every default filled in, as a run's scene.yaml.
+// Every field is SI; the key path in a scene file is given beside each field.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace crater {
+
+/// contact: the law of every pair (grain-grain, projectile-grain, body-body).
+struct ContactDef {
+  double kn = 2.5e6;              ///< contact.kn: normal stiffness k_n [N/m]
+  double kt_ratio = 2.0 / 7.0;    ///< contact.kt_ratio: k_t / k_n [-]
+  double restitution = 0.5;       ///< contact.restitution: e in (0, 1] [-]
+  double friction = 0.5;          ///< contact.friction: Coulomb mu >= 0 [-]
+  /// contact.friction_cap: "elastic" caps |F_t| by mu*k_n*delta (seed eq. 3),
+  /// "total" by mu times the whole (damped, clipped) normal force, as LAMMPS does.
+  std::string friction_cap = "elastic";
+  /// contact.onset_correction: scale the dashpot on a contact's first step by the part of
+  /// the step spent in contact, so restitution does not depend on where onset falls.
+  bool onset_correction = true;
+};
+
+/// domain: the box [0, width] x [0, height]; absent means free space (no walls allowed).
+struct DomainDef {
+  bool present = false;
+  double width = 0.24;   ///< domain.width [m]
+  double height = 0.5;   ///< domain.height [m]
+};
+
+/// walls: flat walls of the box.
+struct WallsDef {
+  bool left = true;      ///< walls.left
+  bool right = true;     ///< walls.right
+  bool bottom = true;    ///< walls.bottom
+  bool top = false;      ///< walls.top
+  std::optional<double> friction;     ///< walls.friction [-], default contact.friction
+  std::optional<double> restitution;  ///< walls.restitution [-], default contact.restitution
+  std::optional<double> kn;           ///< walls.kn [N/m], default contact.kn
+};
+
+/// bed.size: the grain size distribution (diameters).
+struct SizeDistributionDef {
+  /// bed.size.kind: "mono", "uniform", "discrete" or "normal" (truncated normal)
+  std::string kind = "mono";
+  double diameter = 1.5e-3;          ///< bed.size.diameter [m] (mono)
+  double min = 1.0e-3;               ///< bed.size.min [m] (uniform, normal truncation)
+  double max = 2.0e-3;               ///< bed.size.max [m] (uniform, normal truncation)
+  double mean = 1.5e-3;              ///< bed.size.mean [m] (normal)
+  double sigma = 0.2e-3;             ///< bed.size.sigma [m] (normal)
+  std::vector<double> diameters;     ///< bed.size.diameters [m] (discrete)
+  std::vector<double> fractions;     ///< bed.size.fractions [-] number fractions (discrete)
+};
+
+/// bed: grains deposited under gravity and settled; absent means no bed.
+struct BedDef {
+  bool present = false;
+  SizeDistributionDef size;
+  double density = 2500.0;           ///< bed.density [kg/m^3]
+  std::int64_t count = 16000;        ///< bed.count: number of grains
+  std::uint64_t seed = 1;            ///< bed.seed: makes the bed reproducible
+  /// bed.preparation: "ballistic" = sequential deposition, each grain rolling down to a
+  /// stable two-point rest (Visscher-Bolsterli), then DEM settling under gravity.
+  std::string preparation = "ballistic";
+  /// bed.settle_energy: settling ends when the mean kinetic energy per grain falls below
+  /// settle_energy * m g d (m, d of a mean grain) [-]
+  double settle_energy = 1.0e-6;
+  double settle_max_time = 0.05;     ///< bed.settle_max_time: upper bound on settling [s]
+  bool cache = true;                 ///< bed.cache: reuse a prepared bed with the same parameters
+};
+
+/// projectile: one disk shot into the bed (or placed freely with bodies-only scenes).
+struct ProjectileDef {
+  double diameter = 12.0e-3;                ///< projectile.diameter [m]
+  double density = 7800.0;                  ///< projectile.density [kg/m^3]
+  std::array<double, 2> velocity{0.0, -35.0};  ///< projectile.velocity [m/s]
+  double omega = 0.0;                       ///< projectile.omega [rad/s], counter-clockwise
+  /// projectile.rotation: "free", "locked" (never rotates) or "driven" (omega held)
+  std::string rotation = "free";
+  std::optional<double> x;                  ///< projectile.x [m]: default the middle of the box
+  std::optional<double> y;                  ///< projectile.y [m]: default just above the surface
+  /// projectile.gap: height of its lowest point above the free surface when y is not set [m]
+  double gap = 0.5e-3;
+  double stop_speed = 0.05;   ///< projectile.stop_speed: at rest below this speed [m/s]
+  double stop_hold = 2.0e-3;  ///< projectile.stop_hold: for this long [s]
+  bool end_at_stop = true;    ///< projectile.end_at_stop: end the run at the stop time
+};
+
+/// bodies[i]: an explicit disk, so a test can set up any collision by hand.
+struct BodyDef {
+  double x = 0.0, y = 0.0;     ///< bodies[i].x, .y [m]
+  double radius = 1.0e-3;      ///< bodies[i].radius [m]
+  double density = 2500.0;     ///< bodies[i].density [kg/m^3]
+  double vx = 0.0, vy = 0.0;   ///< bodies[i].vx, .vy [m/s]
+  double omega = 0.0;          ///< bodies[i].omega [rad/s]
+  bool fixed = false;          ///< bodies[i].fixed: moves at its given velocity, feels nothing
+  std::string rotation = "free";  ///< bodies[i].rotation: free | locked | driven
+};
+
+/// time: the run's length, step and integrator.
+struct TimeDef {
+  double end = 0.02;                   ///< time.end [s]
+  std::optional<double> dt;            ///< time.dt [s]; absent ("auto") = dt_fraction * t_c
+  double dt_fraction = 0.02;           ///< time.dt_fraction [-]
+  std::string integrator = "velocity_verlet";  ///< time.integrator: or "symplectic_euler"
+  /// time.max_overlap: a run stops (exit 3) when an overlap exceeds this fraction of the
+  /// smaller radius of the pair [-]
+  double max_overlap = 0.5;
+};
+
+/// output.frames: PNG snapshots (drawn by the renderer).
+struct FramesDef {
+  bool present = false;
+  double interval = 2.0e-3;            ///< output.frames.interval [s]
+  int width = 1920;                    ///< output.frames.width [px]
+  int height = 1080;                   ///< output.frames.height [px]
+  std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
+};
+
+/// output.movie: an H.264 MP4 encoded while the run goes.
+struct MovieDef {
+  bool present = false;
+  double fps = 30.0;                   ///< output.movie.fps [1/s]
+  int width = 1920;                    ///< output.movie.width [px]
+  int height = 1080;                   ///< output.movie.height [px]
+  /// output.movie.interval: simulated time between movie frames [s]; default frames.interval
+  std::optional<double> interval;
+  std::string colour = "force";        ///< output.movie.colour
+};
+
+struct OutputDef {
+  double interval = 1.0e-4;            ///< output.interval: trajectory, energy, states [s]
+  bool states = true;                  ///< output.states: write states/ for render and view
+  FramesDef frames;
+  MovieDef movie;
+};
+
+struct SceneDef {
+  std::string name = "scene";          ///< name: also the default run folder runs/<name>
+  double thickness = 1.5e-3;           ///< thickness: 2D disk thickness [m]
+  std::array<double, 2> gravity{0.0, -9.81};  ///< gravity [m/s^2]
+  ContactDef contact;
+  DomainDef domain;
+  WallsDef walls;
+  BedDef bed;
+  std::vector<ProjectileDef> projectiles;  ///< projectile: a map, or a list of maps
+  std::vector<BodyDef> bodies;
+  TimeDef time;
+  OutputDef output;
+  std::string source_path;             ///< the file it was read from (not a key)
+};
+
+}  // namespace crater

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest program per test family (tests/<family>/*.cpp); ctest sees every TEST.
+function(crater_test_family family)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${family}_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${family}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${family}_tests PRIVATE ${ARGN} GTest::gtest_main crater_warnings)
+  target_compile_definitions(${family}_tests PRIVATE
+    CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
+  add_dependencies(${family}_tests crater)
+  gtest_discover_tests(${family}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(all_layers crater_scene crater_bed crater_io crater_analysis crater_core)
+crater_test_family(unit ${all_layers})
+crater_test_family(validation ${all_layers})
+crater_test_family(regression ${all_layers})
+if(TARGET crater_render)
+  crater_test_family(golden crater_render ${all_layers})
+endif()
