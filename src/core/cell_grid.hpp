@@ -1,0 +1,38 @@
+// A uniform grid of square cells over the small bodies, filled by counting sort. Cells are
+// at least one cut-off wide, so every pair within the cut-off lies in the same or an
+// adjacent cell. Bodies outside the grid are clamped into its edge cells, which keeps that
+// property while a grain flies far away.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace crater {
+
+class CellGrid {
+ public:
+  /// Bins the bodies listed in `members` (indices into x, y). The grid covers their
+  /// bounding box with cells of side >= cell_size [m], at most max_cells of them.
+  void build(const std::vector<double>& x, const std::vector<double>& y,
+             const std::vector<std::uint32_t>& members, double cell_size, std::size_t max_cells);
+
+  int columns() const { return nx_; }
+  int rows() const { return ny_; }
+  int columnOf(double x) const;
+  int rowOf(double y) const;
+  /// Bodies in cell (cx, cy), in increasing index order.
+  const std::uint32_t* begin(int cx, int cy) const { return &items_[start_[cellIndex(cx, cy)]]; }
+  const std::uint32_t* end(int cx, int cy) const { return &items_[start_[cellIndex(cx, cy) + 1]]; }
+
+ private:
+  std::size_t cellIndex(int cx, int cy) const {
+    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx);
+  }
+  double x0_ = 0.0, y0_ = 0.0, inv_h_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> start_;   ///< size cells + 1
+  std::vector<std::uint32_t> items_;
+  std::vector<std::uint32_t> cell_of_;  ///< scratch
+};
+
+}  // namespace crater

@@ -1,0 +1,165 @@
+#include "core/force_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crater {
+namespace {
+
+// PairList::touching states: apart, touching with a repulsive force, touching but clipped.
+constexpr std::uint8_t kApart = 0, kLoaded = 1, kClipped = 2;
+
+// Frictionless scenes take the kFriction = false instance: no tangential work at all.
+template <bool kFriction>
+void pairLoop(Particles& p, PairList& pairs, const ContactLaw& law, double dt, ForceStats& stats) {
+  const std::size_t n = pairs.size();
+  const std::uint32_t* pi = pairs.i.data();
+  const std::uint32_t* pj = pairs.j.data();
+  double* xi = pairs.xi.data();
+  std::uint8_t* touching = pairs.touching.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t a = pi[k], b = pj[k];
+    const double dx = p.x[b] - p.x[a];
+    const double dy = p.y[b] - p.y[a];
+    const double reach = p.radius[a] + p.radius[b];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach) {
+      if (touching[k] == kLoaded && law.onset_correction) {
+        // First step apart after a contact that ended with the spring loaded (e = 1).
+        const double d = std::sqrt(d2);
+        const double nx = dx / d, ny = dy / d;
+        const double parting = -((p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny);
+        const double since = sinceEdge(d - reach, parting, dt, true);
+        if (since >= 0.0) {
+          const double f = edgeSpringForce(law.kn, since, parting, dt);
+          p.fx[a] -= f * nx;
+          p.fy[a] -= f * ny;
+          p.fx[b] += f * nx;
+          p.fy[b] += f * ny;
+        }
+      }
+      if constexpr (kFriction) xi[k] = 0.0;  // contact over: its history ends
+      touching[k] = kApart;
+      continue;
+    }
+    const double d = std::max(std::sqrt(d2), 1e-300);
+    const double nx = dx / d, ny = dy / d;  // from a towards b
+    const double delta = reach - d;
+    const double vn = (p.vx_pred[a] - p.vx_pred[b]) * nx + (p.vy_pred[a] - p.vy_pred[b]) * ny;
+    ContactForce f;
+    const double onset_speed =
+        touching[k] == kApart ? (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny : 0.0;
+    normalForce(law, pairs.gamma[k], delta, vn, dt, onset_speed, f);
+    touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
+    double fxa = -f.normal * nx, fya = -f.normal * ny;
+    if constexpr (kFriction) {
+      // Slip of a's contact point relative to b's, along t = z x n, over the step.
+      const double dvx = p.vx[a] - p.vx[b];
+      const double dvy = p.vy[a] - p.vy[b];
+      const double vt = -dvx * ny + dvy * nx + p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
+      tangentialForce(law, delta, vt, dt, xi[k], f);
+      fxa += -f.tangential * ny;
+      fya += f.tangential * nx;
+      p.torque[a] += p.radius[a] * f.tangential;
+      p.torque[b] += p.radius[b] * f.tangential;
+      stats.slip_dissipation += f.slip_dissipation;
+    }
+    p.fx[a] += fxa;
+    p.fy[a] += fya;
+    p.fx[b] -= fxa;
+    p.fy[b] -= fya;
+    p.contact_force[a] += f.normal;
+    p.contact_force[b] += f.normal;
+    stats.normal_dissipation += f.normal_dissipation;
+    ++stats.contacts;
+    stats.note(delta / std::min(p.radius[a], p.radius[b]), a, b);
+  }
+}
+
+template <bool kFriction>
+void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
+              ForceStats& stats) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t a = pairs.i[k];
+    const int w = static_cast<int>(pairs.j[k]);
+    const double delta = p.radius[a] - walls.distance(w, p.x[a], p.y[a]);
+    const auto [nx, ny] = Walls::normal(w);  // from the body towards the wall
+    const double vn = p.vx_pred[a] * nx + p.vy_pred[a] * ny;
+    if (delta <= 0.0) {
+      const double parting = -(p.vx[a] * nx + p.vy[a] * ny);
+      const double since = sinceEdge(-delta, parting, dt, law.onset_correction);
+      if (pairs.touching[k] == kLoaded && since >= 0.0) {
+        const double f = edgeSpringForce(law.kn, since, parting, dt);
+        p.fx[a] -= f * nx;
+        p.fy[a] -= f * ny;
+      }
+      if constexpr (kFriction) pairs.xi[k] = 0.0;
+      pairs.touching[k] = kApart;
+      continue;
+    }
+    ContactForce f;
+    const double onset_speed = pairs.touching[k] == kApart ? p.vx[a] * nx + p.vy[a] * ny : 0.0;
+    normalForce(law, pairs.gamma[k], delta, vn, dt, onset_speed, f);
+    pairs.touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
+    double fxa = -f.normal * nx, fya = -f.normal * ny;
+    if constexpr (kFriction) {
+      const double vt = -p.vx[a] * ny + p.vy[a] * nx + p.omega[a] * p.radius[a];
+      tangentialForce(law, delta, vt, dt, pairs.xi[k], f);
+      fxa += -f.tangential * ny;
+      fya += f.tangential * nx;
+      p.torque[a] += p.radius[a] * f.tangential;
+      stats.slip_dissipation += f.slip_dissipation;
+    }
+    p.fx[a] += fxa;
+    p.fy[a] += fya;
+    p.contact_force[a] += f.normal;
+    stats.normal_dissipation += f.normal_dissipation;
+    ++stats.contacts;
+    stats.note(delta / p.radius[a], a, -1 - w);
+  }
+}
+
+}  // namespace
+
+void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
+                   ForceStats& stats) {
+  if (law.mu > 0.0) {
+    pairLoop<true>(p, pairs, law, dt, stats);
+  } else {
+    pairLoop<false>(p, pairs, law, dt, stats);
+  }
+}
+
+void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                   double dt, ForceStats& stats) {
+  if (law.mu > 0.0) {
+    wallLoop<true>(p, pairs, walls, law, dt, stats);
+  } else {
+    wallLoop<false>(p, pairs, walls, law, dt, stats);
+  }
+}
+
+double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law) {
+  double energy = 0.0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t a = pairs.i[k], b = pairs.j[k];
+    const double dx = p.x[b] - p.x[a];
+    const double dy = p.y[b] - p.y[a];
+    const double delta = p.radius[a] + p.radius[b] - std::sqrt(dx * dx + dy * dy);
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.xi[k]);
+  }
+  return energy;
+}
+
+double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls& walls,
+                         const ContactLaw& law) {
+  double energy = 0.0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t a = pairs.i[k];
+    const double delta = p.radius[a] - walls.distance(static_cast<int>(pairs.j[k]), p.x[a], p.y[a]);
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.xi[k]);
+  }
+  return energy;
+}
+
+}  // namespace crater

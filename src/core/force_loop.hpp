@@ -1,0 +1,46 @@
+// The loops that turn candidate pairs into forces and torques: body-body pairs (eq. 1-3 of
+// the seed) and body-wall pairs (the same law against a body of infinite mass).
+#pragma once
+
+#include <cstdint>
+
+#include "core/contact_law.hpp"
+#include "core/pair_list.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace crater {
+
+/// What one force evaluation learned besides the forces.
+struct ForceStats {
+  double normal_dissipation = 0.0;    ///< dashpot work this step [J]
+  double slip_dissipation = 0.0;      ///< slider work this step [J]
+  double max_overlap_ratio = 0.0;     ///< max delta / min(r_i, r_j) [-]
+  std::uint32_t worst_i = 0;          ///< the pair that has it (index; j >= size(): wall)
+  std::int64_t worst_j = -1;
+  std::int64_t contacts = 0;          ///< touching pairs
+
+  void note(double ratio, std::uint32_t i, std::int64_t j) {
+    if (ratio > max_overlap_ratio) {
+      max_overlap_ratio = ratio;
+      worst_i = i;
+      worst_j = j;
+    }
+  }
+};
+
+/// Adds the forces of every touching pair of `pairs` to p.fx, p.fy, p.torque and
+/// p.contact_force; erases the history of pairs that are apart.
+void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
+                   ForceStats& stats);
+
+/// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
+void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                   double dt, ForceStats& stats);
+
+/// Elastic energy stored in the touching pairs of a list [J].
+double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law);
+double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls& walls,
+                         const ContactLaw& law);
+
+}  // namespace crater

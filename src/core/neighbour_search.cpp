@@ -1,0 +1,224 @@
+#include "core/neighbour_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace crater {
+namespace {
+
+// Grid budget: a few cells per small body, so memory stays O(N).
+std::size_t cellBudget(std::size_t bodies) { return std::max<std::size_t>(1024, 4 * bodies); }
+
+void requireFinite(const Particles& p, const std::vector<std::uint32_t>& members) {
+  for (std::uint32_t k : members) {
+    if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k])) {
+      throw NumericalFailure("body " + std::to_string(p.id[k]) +
+                             " has a non-finite position (NaN or inf): the run blew up");
+    }
+  }
+}
+
+}  // namespace
+
+void NeighbourSearch::start(const Particles& p, const Walls& walls, const ContactLaw& body_law,
+                            const ContactLaw& wall_law, const NeighbourSettings& settings) {
+  walls_ = walls;
+  body_law_ = body_law;
+  wall_law_ = wall_law;
+  const std::size_t n = p.size();
+  small_.clear();
+  large_.clear();
+  is_large_.assign(n, 0);
+  if (n > 0) {
+    std::vector<double> radii(p.radius);
+    std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
+    const double median = radii[n / 2];
+    for (std::uint32_t k = 0; k < n; ++k) {
+      if (p.radius[k] > settings.large_factor * median) large_.push_back(k);
+    }
+    if (large_.size() > settings.max_large) large_.clear();
+    for (std::uint32_t k : large_) is_large_[k] = 1;
+  }
+  double max_small_radius = 0.0;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    if (!is_large_[k]) {
+      small_.push_back(k);
+      max_small_radius = std::max(max_small_radius, p.radius[k]);
+    }
+  }
+  skin_ = settings.skin > 0 ? settings.skin : 0.2 * max_small_radius;
+  large_skin_ = settings.large_skin > 0 ? settings.large_skin : 1.0 * max_small_radius;
+  cell_size_ = 2.0 * max_small_radius + skin_;
+  rebuildAll(p);
+}
+
+void NeighbourSearch::rebuildAll(const Particles& p) {
+  buildSmall(p);
+  buildLarge(p, /*grid_is_current=*/true);
+}
+
+double NeighbourSearch::pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b) const {
+  // m* = 1 / (1/m_a + 1/m_b); a fixed body has 1/m = 0 and acts as infinitely heavy.
+  const double inv = p.inv_mass[a] + p.inv_mass[b];
+  return inv > 0.0 ? body_law_.dashpot(1.0 / inv) : 0.0;
+}
+
+double NeighbourSearch::maxDisplacement(const Particles& p,
+                                        const std::vector<std::uint32_t>& members,
+                                        const std::vector<double>& rx,
+                                        const std::vector<double>& ry) const {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const std::uint32_t b = members[k];
+    const double dx = p.x[b] - rx[k];
+    const double dy = p.y[b] - ry[k];
+    const double d2 = dx * dx + dy * dy;
+    // A NaN must force a rebuild (which reports it), so compare with !(<=).
+    if (!(d2 <= worst)) worst = std::isnan(d2) ? INFINITY : d2;
+  }
+  return std::sqrt(worst);
+}
+
+void NeighbourSearch::update(const Particles& p) {
+  const double small_drift = maxDisplacement(p, small_, small_ref_x_, small_ref_y_);
+  if (!(2.0 * small_drift < skin_)) {
+    rebuildAll(p);
+    return;
+  }
+  if (large_.empty()) return;
+  const double large_drift = maxDisplacement(p, large_, large_ref_x_, large_ref_y_);
+  if (!(large_drift + small_drift + small_drift_at_large_build_ < large_skin_)) {
+    buildLarge(p, /*grid_is_current=*/false);
+    small_drift_at_large_build_ = small_drift;
+  }
+}
+
+void NeighbourSearch::buildSmall(const Particles& p) {
+  requireFinite(p, small_);
+  ++stats_.small_builds;
+  grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  scratch_.clear();
+  std::vector<std::uint32_t> found;
+  for (std::uint32_t a : small_) {
+    const int cx = grid_.columnOf(p.x[a]);
+    const int cy = grid_.rowOf(p.y[a]);
+    found.clear();
+    for (int gy = std::max(0, cy - 1); gy <= std::min(grid_.rows() - 1, cy + 1); ++gy) {
+      for (int gx = std::max(0, cx - 1); gx <= std::min(grid_.columns() - 1, cx + 1); ++gx) {
+        for (const std::uint32_t* it = grid_.begin(gx, gy); it != grid_.end(gx, gy); ++it) {
+          const std::uint32_t b = *it;
+          if (b <= a) continue;
+          const double dx = p.x[b] - p.x[a];
+          const double dy = p.y[b] - p.y[a];
+          const double reach = p.radius[a] + p.radius[b] + skin_;
+          if (dx * dx + dy * dy < reach * reach) found.push_back(b);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b));
+  }
+  scratch_.takeHistoryFrom(small_pairs_);
+  std::swap(scratch_, small_pairs_);
+
+  buildWalls(p, small_, skin_, scratch_);
+  scratch_.takeHistoryFrom(small_walls_);
+  std::swap(scratch_, small_walls_);
+
+  small_ref_x_.resize(small_.size());
+  small_ref_y_.resize(small_.size());
+  for (std::size_t k = 0; k < small_.size(); ++k) {
+    small_ref_x_[k] = p.x[small_[k]];
+    small_ref_y_[k] = p.y[small_[k]];
+  }
+  small_drift_at_large_build_ = 0.0;
+}
+
+void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
+  if (large_.empty()) {
+    large_pairs_.clear();
+    large_walls_.clear();
+    return;
+  }
+  requireFinite(p, large_);
+  ++stats_.large_builds;
+  // The grid must bin the small bodies where they are now.
+  if (!grid_is_current) grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  std::vector<std::uint64_t> keys;
+  const double max_small_radius = 0.5 * (cell_size_ - skin_);
+  for (std::uint32_t a : large_) {
+    const double reach = p.radius[a] + max_small_radius + large_skin_;
+    const int x0 = grid_.columnOf(p.x[a] - reach), x1 = grid_.columnOf(p.x[a] + reach);
+    const int y0 = grid_.rowOf(p.y[a] - reach), y1 = grid_.rowOf(p.y[a] + reach);
+    for (int gy = y0; gy <= y1; ++gy) {
+      for (int gx = x0; gx <= x1; ++gx) {
+        for (const std::uint32_t* it = grid_.begin(gx, gy); it != grid_.end(gx, gy); ++it) {
+          const std::uint32_t b = *it;
+          const double dx = p.x[b] - p.x[a];
+          const double dy = p.y[b] - p.y[a];
+          const double cut = p.radius[a] + p.radius[b] + large_skin_;
+          if (dx * dx + dy * dy < cut * cut) keys.push_back(PairList::key(std::min(a, b), std::max(a, b)));
+        }
+      }
+    }
+    for (std::uint32_t b : large_) {
+      if (b <= a) continue;
+      const double dx = p.x[b] - p.x[a];
+      const double dy = p.y[b] - p.y[a];
+      const double cut = p.radius[a] + p.radius[b] + 2.0 * large_skin_;
+      if (dx * dx + dy * dy < cut * cut) keys.push_back(PairList::key(a, b));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  scratch_.clear();
+  for (std::uint64_t k : keys) {
+    const auto a = static_cast<std::uint32_t>(k >> 32);
+    const auto b = static_cast<std::uint32_t>(k & 0xffffffffu);
+    scratch_.push(a, b, pairDashpot(p, a, b));
+  }
+  scratch_.takeHistoryFrom(large_pairs_);
+  std::swap(scratch_, large_pairs_);
+
+  buildWalls(p, large_, large_skin_, scratch_);
+  scratch_.takeHistoryFrom(large_walls_);
+  std::swap(scratch_, large_walls_);
+
+  large_ref_x_.resize(large_.size());
+  large_ref_y_.resize(large_.size());
+  for (std::size_t k = 0; k < large_.size(); ++k) {
+    large_ref_x_[k] = p.x[large_[k]];
+    large_ref_y_[k] = p.y[large_[k]];
+  }
+}
+
+void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint32_t>& members,
+                                 double skin, PairList& out) const {
+  out.clear();
+  if (!walls_.any()) return;
+  for (std::uint32_t b : members) {
+    for (int w = 0; w < 4; ++w) {
+      if (!walls_.present[w]) continue;
+      if (walls_.distance(w, p.x[b], p.y[b]) < p.radius[b] + skin) {
+        const double gamma = p.inv_mass[b] > 0.0 ? wall_law_.dashpot(1.0 / p.inv_mass[b]) : 0.0;
+        out.push(b, static_cast<std::uint32_t>(w), gamma);
+      }
+    }
+  }
+}
+
+std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double skin) {
+  std::vector<std::uint64_t> keys;
+  for (std::uint32_t a = 0; a < p.size(); ++a) {
+    for (std::uint32_t b = a + 1; b < p.size(); ++b) {
+      const double dx = p.x[b] - p.x[a];
+      const double dy = p.y[b] - p.y[a];
+      const double cut = p.radius[a] + p.radius[b] + skin;
+      if (dx * dx + dy * dy < cut * cut) keys.push_back(PairList::key(a, b));
+    }
+  }
+  return keys;
+}
+
+}  // namespace crater

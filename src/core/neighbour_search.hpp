@@ -1,0 +1,85 @@
+// Verlet lists with a skin over a cell grid: O(N) pair search, rebuilt only when bodies
+// have moved far enough to make a missed contact possible.
+//
+// Bodies much larger than the median (a projectile 5-30x a grain) would force huge cells,
+// so they are kept out of the grid: each queries the cells its own reach covers, with a
+// wider skin of its own, and is rebuilt on its own schedule.
+//   small list valid while 2 D_small < skin
+//   large list valid while D_large + D_small(now) + D_small(at its build) < large skin
+// where D is the largest displacement since the last build (triangle inequality through the
+// small bodies' reference positions).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/cell_grid.hpp"
+#include "core/contact_law.hpp"
+#include "core/pair_list.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace crater {
+
+struct NeighbourSettings {
+  double skin = 0.0;          ///< [m]; 0 = 0.1 of the largest small diameter
+  double large_skin = 0.0;    ///< [m]; 0 = 0.5 of the largest small diameter
+  double large_factor = 3.0;  ///< a body is large above this multiple of the median radius
+  std::size_t max_large = 256;  ///< beyond this many large bodies, all go into the grid
+};
+
+struct NeighbourStats {
+  std::int64_t small_builds = 0;
+  std::int64_t large_builds = 0;
+};
+
+class NeighbourSearch {
+ public:
+  /// Classifies bodies as small or large and builds every list.
+  void start(const Particles& p, const Walls& walls, const ContactLaw& body_law,
+             const ContactLaw& wall_law, const NeighbourSettings& settings);
+  /// Rebuilds the lists that motion since their build has made stale; keeps history.
+  void update(const Particles& p);
+
+  PairList& bodyPairs() { return small_pairs_; }
+  PairList& largePairs() { return large_pairs_; }
+  PairList& smallWallPairs() { return small_walls_; }
+  PairList& largeWallPairs() { return large_walls_; }
+  const PairList& bodyPairs() const { return small_pairs_; }
+  const PairList& largePairs() const { return large_pairs_; }
+  const PairList& smallWallPairs() const { return small_walls_; }
+  const PairList& largeWallPairs() const { return large_walls_; }
+  const NeighbourStats& stats() const { return stats_; }
+  double skin() const { return skin_; }
+  double largeSkin() const { return large_skin_; }
+  const std::vector<std::uint32_t>& largeBodies() const { return large_; }
+
+  /// Rebuilds every list now (after bodies were added, moved by hand or reordered).
+  void rebuildAll(const Particles& p);
+
+ private:
+  void buildSmall(const Particles& p);
+  void buildLarge(const Particles& p, bool grid_is_current);
+  void buildWalls(const Particles& p, const std::vector<std::uint32_t>& members, double skin,
+                  PairList& out) const;
+  double pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b) const;
+  double maxDisplacement(const Particles& p, const std::vector<std::uint32_t>& members,
+                         const std::vector<double>& rx, const std::vector<double>& ry) const;
+
+  Walls walls_;
+  ContactLaw body_law_, wall_law_;
+  double skin_ = 0.0, large_skin_ = 0.0, cell_size_ = 0.0;
+  std::vector<std::uint32_t> small_, large_;
+  std::vector<char> is_large_;
+  CellGrid grid_;
+  PairList small_pairs_, large_pairs_, small_walls_, large_walls_, scratch_;
+  std::vector<double> small_ref_x_, small_ref_y_, large_ref_x_, large_ref_y_;
+  double small_drift_at_large_build_ = 0.0;
+  NeighbourStats stats_;
+};
+
+/// Every pair within distance r_i + r_j + skin, by brute force O(N^2), sorted by (i, j):
+/// the reference the tests compare the fast lists with.
+std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double skin);
+
+}  // namespace crater

@@ -1,0 +1,53 @@
+// A list of candidate contacts (pairs within the cut-off plus skin) with their contact
+// history, sorted by (i, j). Kept beside the neighbour search so that a rebuild can carry
+// every touching pair's tangential displacement over to the new list in one merge.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace crater {
+
+struct PairList {
+  std::vector<std::uint32_t> i;   ///< first body, i < j for body pairs
+  std::vector<std::uint32_t> j;   ///< second body, or the wall index for wall lists
+  std::vector<double> gamma;      ///< dashpot of the pair [kg/s]
+  std::vector<double> xi;         ///< tangential displacement [m]; 0 when not touching
+  /// state at the last evaluation: 0 apart, 1 touching and pushing, 2 touching but clipped
+  std::vector<std::uint8_t> touching;
+
+  std::size_t size() const { return i.size(); }
+  void clear() {
+    i.clear();
+    j.clear();
+    gamma.clear();
+    xi.clear();
+    touching.clear();
+  }
+  void push(std::uint32_t a, std::uint32_t b, double dashpot) {
+    i.push_back(a);
+    j.push_back(b);
+    gamma.push_back(dashpot);
+    xi.push_back(0.0);
+    touching.push_back(0);
+  }
+  static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t{a} << 32) | b;
+  }
+
+  /// Copies xi and touching of every pair present in `old` (both lists sorted by key). A pair missing
+  /// from the new list was beyond the cut-off, so it had no history to keep.
+  void takeHistoryFrom(const PairList& old) {
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < size(); ++k) {
+      const std::uint64_t want = key(i[k], j[k]);
+      while (m < old.size() && key(old.i[m], old.j[m]) < want) ++m;
+      if (m < old.size() && key(old.i[m], old.j[m]) == want) {
+        xi[k] = old.xi[m];
+        touching[k] = old.touching[m];
+      }
+    }
+  }
+};
+
+}  // namespace crater

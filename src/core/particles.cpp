@@ -1,0 +1,67 @@
+#include "core/particles.hpp"
+
+#include <numbers>
+
+namespace crater {
+
+std::uint32_t Particles::add(const BodySpec& spec, double thickness) {
+  const auto index = static_cast<std::uint32_t>(size());
+  const double m = spec.density * std::numbers::pi * spec.radius * spec.radius * thickness;
+  const double inertia = 0.5 * m * spec.radius * spec.radius;
+  id.push_back(index);
+  kind.push_back(spec.kind);
+  rotation.push_back(spec.rotation);
+  x.push_back(spec.x);
+  y.push_back(spec.y);
+  vx.push_back(spec.vx);
+  vy.push_back(spec.vy);
+  vx_pred.push_back(spec.vx);
+  vy_pred.push_back(spec.vy);
+  omega.push_back(spec.rotation == RotationMode::kLocked ? 0.0 : spec.omega);
+  angle.push_back(0.0);
+  fx.push_back(0.0);
+  fy.push_back(0.0);
+  torque.push_back(0.0);
+  radius.push_back(spec.radius);
+  mass.push_back(m);
+  inv_mass.push_back(spec.fixed ? 0.0 : 1.0 / m);
+  const bool spins = !spec.fixed && spec.rotation == RotationMode::kFree;
+  inv_inertia.push_back(spins ? 1.0 / inertia : 0.0);
+  gravity_scale.push_back(spec.fixed ? 0.0 : 1.0);
+  contact_force.push_back(0.0);
+  return index;
+}
+
+namespace {
+template <class T>
+void permuteArray(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  permuteArray(id, order);
+  permuteArray(kind, order);
+  permuteArray(rotation, order);
+  permuteArray(x, order);
+  permuteArray(y, order);
+  permuteArray(vx, order);
+  permuteArray(vy, order);
+  permuteArray(vx_pred, order);
+  permuteArray(vy_pred, order);
+  permuteArray(omega, order);
+  permuteArray(angle, order);
+  permuteArray(fx, order);
+  permuteArray(fy, order);
+  permuteArray(torque, order);
+  permuteArray(radius, order);
+  permuteArray(mass, order);
+  permuteArray(inv_mass, order);
+  permuteArray(inv_inertia, order);
+  permuteArray(gravity_scale, order);
+  permuteArray(contact_force, order);
+}
+
+}  // namespace crater

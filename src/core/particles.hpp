@@ -1,0 +1,61 @@
+// Body storage as a structure of arrays: the force loops stream through x, y, vx, ... and
+// touch only what they use. Index order may be changed by spatial sorting; `id` stays with
+// the body.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/snapshot.hpp"
+
+namespace crater {
+
+enum class RotationMode : std::uint8_t {
+  kFree = 0,    ///< integrates its torque
+  kLocked = 1,  ///< never rotates
+  kDriven = 2,  ///< keeps its initial omega whatever the torque
+};
+
+/// Everything needed to add one body.
+struct BodySpec {
+  double x = 0.0, y = 0.0;      ///< centre [m]
+  double vx = 0.0, vy = 0.0;    ///< [m/s]
+  double omega = 0.0;           ///< [rad/s]
+  double radius = 1e-3;         ///< [m]
+  double density = 2500.0;      ///< [kg/m^3]
+  BodyKind kind = BodyKind::kGrain;
+  RotationMode rotation = RotationMode::kFree;
+  bool fixed = false;           ///< moves at constant velocity, feels no force or gravity
+};
+
+struct Particles {
+  std::vector<std::uint32_t> id;
+  std::vector<BodyKind> kind;
+  std::vector<RotationMode> rotation;
+  std::vector<double> x, y;             ///< centre [m]
+  std::vector<double> vx, vy;           ///< velocity [m/s] (half-step in velocity Verlet)
+  /// Velocity predicted at the force evaluation time, v(t) + dt a(t) in velocity Verlet:
+  /// the dashpot must see the velocity at the same instant as the positions, or it lags
+  /// by half a step and the restitution error becomes first order in dt [m/s].
+  std::vector<double> vx_pred, vy_pred;
+  std::vector<double> omega;            ///< angular velocity [rad/s]
+  std::vector<double> angle;            ///< rotation since start [rad]
+  std::vector<double> fx, fy;           ///< contact force [N]
+  std::vector<double> torque;           ///< contact torque [N m]
+  std::vector<double> radius;           ///< [m]
+  std::vector<double> mass;             ///< m = rho pi r^2 t [kg]
+  std::vector<double> inv_mass;         ///< 1/m, 0 for fixed bodies [1/kg]
+  std::vector<double> inv_inertia;      ///< 1/I, I = m r^2 / 2; 0 unless rotation is free [1/(kg m^2)]
+  std::vector<double> gravity_scale;    ///< 1 for mobile bodies, 0 for fixed ones [-]
+  std::vector<double> contact_force;    ///< sum of |F_n| over contacts, for rendering [N]
+
+  std::size_t size() const { return x.size(); }
+
+  /// Appends a body; thickness [m] gives the mass of the disk.
+  std::uint32_t add(const BodySpec& spec, double thickness);
+
+  /// Reorders every array so that new index k holds old index order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+}  // namespace crater

@@ -1,0 +1,311 @@
+#include "core/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace crater {
+
+World::World(const WorldConfig& config) : config_(config) {}
+
+std::uint32_t World::add(const BodySpec& spec) {
+  if (started_) throw std::logic_error("World::add after start()");
+  const std::uint32_t id = particles_.add(spec, config_.thickness);
+  index_of_id_.push_back(id);
+  return id;
+}
+
+StepChoice World::timeStep() const {
+  const Particles& p = particles_;
+  // The lightest mobile bodies make the fastest contacts.
+  double m1 = std::numeric_limits<double>::infinity(), m2 = m1;
+  bool any_fixed = false;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.inv_mass[k] == 0.0) {
+      any_fixed = true;
+      continue;
+    }
+    const double m = p.mass[k];
+    if (m < m1) {
+      m2 = m1;
+      m1 = m;
+    } else if (m < m2) {
+      m2 = m;
+    }
+  }
+  StepChoice choice;
+  choice.contact_time = std::numeric_limits<double>::infinity();
+  choice.limit = std::numeric_limits<double>::infinity();
+  auto consider = [&](const ContactLaw& law, double effective_mass, const char* what) {
+    const PairTimescale t = pairTimescale(law, effective_mass);
+    choice.contact_time = std::min(choice.contact_time, t.contact_time);
+    if (t.critical_dt < choice.limit) {
+      choice.limit = t.critical_dt;
+      choice.limiting_pair = what;
+    }
+  };
+  if (std::isfinite(m2)) consider(config_.body_law, m1 * m2 / (m1 + m2), "lightest body pair");
+  if (std::isfinite(m1) && any_fixed) consider(config_.body_law, m1, "lightest body on a fixed body");
+  if (std::isfinite(m1) && config_.walls.any()) consider(config_.wall_law, m1, "lightest body on a wall");
+  if (!std::isfinite(choice.contact_time)) {
+    // Nothing can collide: any step integrates free flight exactly.
+    choice.contact_time = 0.0;
+    choice.limit = std::numeric_limits<double>::infinity();
+    choice.dt = config_.dt > 0.0 ? config_.dt : 1e-4;
+    return choice;
+  }
+  choice.dt = config_.dt > 0.0 ? config_.dt : config_.dt_fraction * choice.contact_time;
+  return choice;
+}
+
+void World::start() {
+  if (started_) throw std::logic_error("World::start called twice");
+  const StepChoice choice = timeStep();
+  if (config_.dt > 0.0 && config_.dt > choice.limit) {
+    std::ostringstream msg;
+    msg << "time.dt = " << config_.dt << " s is above the stability limit " << choice.limit
+        << " s (set by the " << choice.limiting_pair << "; contact time t_c = "
+        << choice.contact_time << " s): use dt <= " << choice.limit
+        << " s, or dt: auto (dt_fraction * t_c)";
+    throw InputError(msg.str());
+  }
+  dt_ = choice.dt;
+  const Particles& p = particles_;
+  for (std::uint32_t k = 0; k < p.size(); ++k) {
+    if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
+  }
+  neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
+                    config_.neighbours);
+  started_ = true;
+  computeForces();
+  reference_energy_ = energy().mechanical();
+}
+
+void World::computeForces() {
+  Particles& p = particles_;
+  std::fill(p.fx.begin(), p.fx.end(), 0.0);
+  std::fill(p.fy.begin(), p.fy.end(), 0.0);
+  std::fill(p.torque.begin(), p.torque.end(), 0.0);
+  std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
+  ForceStats stats;
+  addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats);
+  addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
+  addWallForces(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law, dt_, stats);
+  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats);
+  last_stats_ = stats;
+  max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
+  checkOverlap();
+}
+
+void World::checkOverlap() const {
+  const ForceStats& s = last_stats_;
+  if (!(s.max_overlap_ratio > config_.max_overlap)) return;
+  const Particles& p = particles_;
+  std::ostringstream msg;
+  msg << "at t = " << time_ << " s (step " << steps_ << ") the overlap between body "
+      << p.id[s.worst_i];
+  static const char* kWallNames[] = {"left", "right", "bottom", "top"};
+  if (s.worst_j < 0) {
+    msg << " and the " << kWallNames[-1 - s.worst_j] << " wall";
+  } else {
+    msg << " and body " << p.id[static_cast<std::size_t>(s.worst_j)];
+  }
+  // An overlap that grows as v/omega0 shrinks as dt-independent stiffness grows: say both.
+  const double excess = s.max_overlap_ratio / config_.max_overlap;
+  msg << " is " << s.max_overlap_ratio << " of the smaller radius (limit " << config_.max_overlap
+      << ", time.max_overlap). The contact is too soft for the speeds reached or the step "
+      << "too long: try contact.kn >= " << config_.body_law.kn * excess * excess
+      << " N/m, or dt <= " << dt_ / excess << " s";
+  throw NumericalFailure(msg.str());
+}
+
+void World::kick(double h, double predict) {
+  Particles& p = particles_;
+  const double gx = config_.gravity.x(), gy = config_.gravity.y();
+  const std::size_t n = p.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k];
+    const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k];
+    p.vx_pred[k] = p.vx[k] + predict * ax;
+    p.vy_pred[k] = p.vy[k] + predict * ay;
+    p.vx[k] += h * ax;
+    p.vy[k] += h * ay;
+    p.omega[k] += h * p.torque[k] * p.inv_inertia[k];
+  }
+}
+
+void World::drift(double h) {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    p.x[k] += h * p.vx[k];
+    p.y[k] += h * p.vy[k];
+    p.angle[k] += h * p.omega[k];
+  }
+}
+
+void World::step() {
+  if (!started_) throw std::logic_error("World::step before start()");
+  if (config_.integrator == Integrator::kVelocityVerlet) {
+    // Kick-drift-kick. The forces at x(t+dt) use the half-step velocity for the slip
+    // increment (it is the displacement over the step) and the predicted full-step
+    // velocity v(t) + dt a(t) in the dashpot.
+    kick(0.5 * dt_, dt_);
+    drift(dt_);
+    neighbours_.update(particles_);
+    time_ += dt_;
+    ++steps_;
+    computeForces();
+    kick(0.5 * dt_, 0.5 * dt_);
+  } else {
+    // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt. Forces at
+    // the start of the step were evaluated at the end of the previous one.
+    kick(dt_, dt_);
+    drift(dt_);
+    neighbours_.update(particles_);
+    time_ += dt_;
+    ++steps_;
+    computeForces();
+  }
+  dissipated_normal_ += last_stats_.normal_dissipation;
+  dissipated_friction_ += last_stats_.slip_dissipation;
+  // A fixed or driven body is held by a constraint that does the opposite of the contact
+  // work on it: W = -(F.v + tau omega) dt.
+  const Particles& p = particles_;
+  for (std::uint32_t k : constrained_) {
+    const double f_work = p.inv_mass[k] == 0.0 ? p.fx[k] * p.vx[k] + p.fy[k] * p.vy[k] : 0.0;
+    external_work_ -= (f_work + p.torque[k] * p.omega[k]) * dt_;
+  }
+}
+
+EnergyReport World::energy() const {
+  const Particles& p = particles_;
+  EnergyReport e;
+  const double gx = config_.gravity.x(), gy = config_.gravity.y();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    e.kinetic += 0.5 * p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+    const double inertia = 0.5 * p.mass[k] * p.radius[k] * p.radius[k];
+    e.rotational += 0.5 * inertia * p.omega[k] * p.omega[k];
+    e.gravitational -= p.gravity_scale[k] * p.mass[k] * (gx * p.x[k] + gy * p.y[k]);
+  }
+  if (started_) {
+    e.elastic = pairElasticEnergy(p, neighbours_.bodyPairs(), config_.body_law) +
+                pairElasticEnergy(p, neighbours_.largePairs(), config_.body_law) +
+                wallElasticEnergy(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law) +
+                wallElasticEnergy(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law);
+  }
+  e.dissipated_normal = dissipated_normal_;
+  e.dissipated_friction = dissipated_friction_;
+  e.external_work = external_work_;
+  e.residual = e.mechanical() - reference_energy_ + dissipated_normal_ + dissipated_friction_ -
+               external_work_;
+  return e;
+}
+
+void World::freeze() {
+  Particles& p = particles_;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.inv_mass[k] == 0.0) continue;
+    p.vx[k] = p.vy[k] = p.vx_pred[k] = p.vy_pred[k] = 0.0;
+    if (p.rotation[k] == RotationMode::kFree) p.omega[k] = 0.0;
+  }
+}
+
+void World::place(std::uint32_t id, double x, double y) {
+  const std::uint32_t k = indexOf(id);
+  particles_.x[k] = x;
+  particles_.y[k] = y;
+  if (started_) {
+    neighbours_.rebuildAll(particles_);
+    computeForces();
+  }
+}
+
+void World::resetEnergyAccounts() {
+  dissipated_normal_ = dissipated_friction_ = external_work_ = 0.0;
+  reference_energy_ = energy().mechanical();
+}
+
+Snapshot World::snapshot(bool with_contacts) const {
+  const Particles& p = particles_;
+  Snapshot s;
+  s.time = time_;
+  const Walls& w = config_.walls;
+  s.box_width = w.width;
+  s.box_height = w.height;
+  s.wall_left = w.present[kWallLeft];
+  s.wall_right = w.present[kWallRight];
+  s.wall_bottom = w.present[kWallBottom];
+  s.wall_top = w.present[kWallTop];
+  s.thickness = config_.thickness;
+  s.kn = config_.body_law.kn;
+  const std::size_t n = p.size();
+  s.id = p.id;
+  s.kind = p.kind;
+  s.x = p.x;
+  s.y = p.y;
+  auto to_float = [](const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); };
+  s.vx = to_float(p.vx);
+  s.vy = to_float(p.vy);
+  s.omega = to_float(p.omega);
+  s.angle = to_float(p.angle);
+  s.radius = to_float(p.radius);
+  s.contact_force = to_float(p.contact_force);
+  if (!with_contacts || !started_) return s;
+  auto add_pairs = [&](const PairList& list, const ContactLaw& law, bool walls) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::uint32_t a = list.i[k], b = list.j[k];
+      double delta, vn;
+      if (walls) {
+        delta = p.radius[a] - w.distance(static_cast<int>(b), p.x[a], p.y[a]);
+        const auto [nx, ny] = Walls::normal(static_cast<int>(b));
+        vn = p.vx[a] * nx + p.vy[a] * ny;
+      } else {
+        const double dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+        const double d = std::sqrt(dx * dx + dy * dy);
+        delta = p.radius[a] + p.radius[b] - d;
+        vn = d > 0 ? ((p.vx[a] - p.vx[b]) * dx + (p.vy[a] - p.vy[b]) * dy) / d : 0.0;
+      }
+      if (delta <= 0.0) continue;
+      ContactForce f;
+      normalForce(law, list.gamma[k], delta, vn, dt_, 0.0, f);
+      SnapshotContact c;
+      c.i = static_cast<std::int32_t>(a);
+      c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);
+      c.normal_force = static_cast<float>(f.normal);
+      c.tangential_force = static_cast<float>(-law.kt * list.xi[k]);
+      s.contacts.push_back(c);
+    }
+  };
+  add_pairs(neighbours_.bodyPairs(), config_.body_law, false);
+  add_pairs(neighbours_.largePairs(), config_.body_law, false);
+  add_pairs(neighbours_.smallWallPairs(), config_.wall_law, true);
+  add_pairs(neighbours_.largeWallPairs(), config_.wall_law, true);
+  (void)n;
+  return s;
+}
+
+std::uint64_t World::stateHash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) {
+      h ^= c[k];
+      h *= 1099511628211ull;
+    }
+  };
+  const Particles& p = particles_;
+  mix(&steps_, sizeof steps_);
+  for (std::uint32_t id = 0; id < index_of_id_.size(); ++id) {
+    const std::uint32_t k = index_of_id_[id];
+    const double v[6] = {p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.angle[k]};
+    mix(v, sizeof v);
+  }
+  return h;
+}
+
+}  // namespace crater

@@ -1,0 +1,111 @@
+// The world: bodies, walls, contact laws, neighbour lists and the step loop. Everything
+// else (bed preparation, outputs, renderer, viewer) drives it through this interface and
+// reads it through snapshot() and energy(), never by reaching inside.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/contact_law.hpp"
+#include "core/force_loop.hpp"
+#include "core/neighbour_search.hpp"
+#include "core/particles.hpp"
+#include "core/snapshot.hpp"
+#include "core/time_step.hpp"
+#include "core/vec2.hpp"
+#include "core/walls.hpp"
+
+namespace crater {
+
+enum class Integrator { kVelocityVerlet, kSymplecticEuler };
+
+struct WorldConfig {
+  double thickness = 1.5e-3;          ///< disk thickness [m]
+  Vec2 gravity{0.0, -9.81};           ///< [m/s^2]
+  ContactLaw body_law;                ///< every body-body pair
+  ContactLaw wall_law;                ///< every body-wall pair
+  Walls walls;
+  Integrator integrator = Integrator::kVelocityVerlet;
+  double dt = 0.0;                    ///< [s]; 0 = dt_fraction * smallest contact time
+  double dt_fraction = 0.02;          ///< [-]
+  double max_overlap = 0.5;           ///< stop when delta exceeds this fraction of min(r_i, r_j)
+  NeighbourSettings neighbours;
+};
+
+/// Energy terms [J]. residual = (kinetic + rotational + elastic + gravitational)
+///   - (the same at the start) + dissipated_normal + dissipated_friction - external_work,
+/// zero up to the integration error.
+struct EnergyReport {
+  double kinetic = 0.0;
+  double rotational = 0.0;
+  double elastic = 0.0;
+  double gravitational = 0.0;          ///< -sum m g.r over mobile bodies
+  double dissipated_normal = 0.0;      ///< dashpot work since the start
+  double dissipated_friction = 0.0;    ///< slider work since the start
+  double external_work = 0.0;          ///< done on the bodies by fixed or driven ones
+  double residual = 0.0;
+  double mechanical() const { return kinetic + rotational + elastic + gravitational; }
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config);
+
+  /// Adds a body before start(); returns its id.
+  std::uint32_t add(const BodySpec& spec);
+  /// The step the configuration asks for, its stability limit and the smallest contact time.
+  StepChoice timeStep() const;
+  /// Fixes dt (InputError if an explicit dt exceeds the limit), builds the neighbour lists
+  /// and evaluates the first forces. Call once, after adding bodies.
+  void start();
+  /// Advances one step of dt. Throws NumericalFailure on a blow-up.
+  void step();
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double dt() const { return dt_; }
+  const WorldConfig& config() const { return config_; }
+  const Particles& particles() const { return particles_; }
+  /// Index of the body with this id (ids never change; indices may).
+  std::uint32_t indexOf(std::uint32_t id) const { return index_of_id_[id]; }
+  const NeighbourSearch& neighbours() const { return neighbours_; }
+  const ForceStats& lastForces() const { return last_stats_; }
+  double maxOverlapRatio() const { return max_overlap_seen_; }
+
+  EnergyReport energy() const;
+  Snapshot snapshot(bool with_contacts = true) const;
+  /// FNV-1a over every body's position, velocity, omega and angle bits, in id order, and
+  /// the step count: equal hashes mean bit-identical states.
+  std::uint64_t stateHash() const;
+
+  /// Resets the velocities and spins of mobile bodies to zero (bed settling).
+  void freeze();
+  /// Moves a body by hand (projectile placement); lists are rebuilt.
+  void place(std::uint32_t id, double x, double y);
+  /// Zeroes the accumulated dissipation and external work and takes the present energy as
+  /// the reference of the balance (after bed preparation).
+  void resetEnergyAccounts();
+
+ private:
+  void computeForces();
+  void checkOverlap() const;
+  /// v += h a; the dashpot's velocity becomes v + predict a (before the kick).
+  void kick(double h, double predict);
+  void drift(double h);
+
+  WorldConfig config_;
+  Particles particles_;
+  NeighbourSearch neighbours_;
+  std::vector<std::uint32_t> index_of_id_;
+  std::vector<std::uint32_t> constrained_;  ///< fixed or driven bodies (external work)
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  bool started_ = false;
+  ForceStats last_stats_;
+  double max_overlap_seen_ = 0.0;
+  double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
+  double reference_energy_ = 0.0;
+};
+
+}  // namespace crater

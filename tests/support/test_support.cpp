@@ -1,0 +1,77 @@
+#include "support/test_support.hpp"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/restitution_model.hpp"
+
+namespace crater::test {
+
+ContactLaw makeLaw(double restitution, double friction, FrictionCap cap, double kn,
+                   double kt_ratio) {
+  ContactLaw law;
+  law.kn = kn;
+  law.kt = kt_ratio * kn;
+  law.mu = friction;
+  law.zeta = dampingRatioForRestitution(restitution);
+  law.cap = cap;
+  return law;
+}
+
+WorldConfig makeConfig(const ContactLaw& law, double dt_fraction, bool gravity) {
+  WorldConfig config;
+  config.body_law = law;
+  config.wall_law = law;
+  config.dt_fraction = dt_fraction;
+  config.gravity = gravity ? Vec2(0.0, -9.81) : Vec2(0.0, 0.0);
+  return config;
+}
+
+Walls boxWalls(double width, double height, bool left, bool right, bool bottom, bool top) {
+  Walls w;
+  w.width = width;
+  w.height = height;
+  w.present = {left, right, bottom, top};
+  return w;
+}
+
+ProgramResult runCrater(const std::string& args, const std::filesystem::path& cwd) {
+  const std::string command =
+      "cd '" + cwd.string() + "' && '" + std::string(CRATER_BINARY) + "' " + args + " 2>&1";
+  ProgramResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + command);
+  std::array<char, 4096> buffer{};
+  std::size_t got = 0;
+  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), got);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::filesystem::path freshDirectory(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-test-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace crater::test

@@ -1,0 +1,50 @@
+// Shared set-ups for the tests: small worlds built by hand, and running the crater binary.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/world.hpp"
+
+namespace crater::test {
+
+/// A contact law with the given restitution and friction (k_n = 2.5e6 N/m,
+/// k_t = 2/7 k_n unless given), dashpot from the clipped model.
+ContactLaw makeLaw(double restitution, double friction, FrictionCap cap = FrictionCap::kElastic,
+                   double kn = 2.5e6, double kt_ratio = 2.0 / 7.0);
+
+/// A world with no gravity and no walls unless given, using `law` for bodies and walls.
+WorldConfig makeConfig(const ContactLaw& law, double dt_fraction = 0.02, bool gravity = false);
+
+/// Walls of a box [0, width] x [0, height].
+Walls boxWalls(double width, double height, bool left, bool right, bool bottom, bool top);
+
+/// Runs steps until `done(world)` or max_steps; returns the steps taken.
+template <class Done>
+std::int64_t runUntil(World& world, std::int64_t max_steps, Done done) {
+  std::int64_t k = 0;
+  while (k < max_steps && !done(world)) {
+    world.step();
+    ++k;
+  }
+  return k;
+}
+
+/// Result of running the crater program.
+struct ProgramResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs `crater ARGS` (from CRATER_BINARY) in the working directory `cwd`.
+ProgramResult runCrater(const std::string& args, const std::filesystem::path& cwd = ".");
+
+/// A fresh, empty directory under the system's temporary directory.
+std::filesystem::path freshDirectory(const std::string& name);
+
+/// Writes text to a file, creating parents.
+void writeFile(const std::filesystem::path& path, const std::string& text);
+std::string readFile(const std::filesystem::path& path);
+
+}  // namespace crater::test
