@@ -1,6 +1,7 @@
 // Scene definitions: plain structs with their defaults, filled by the YAML reader
 // (scene_reader.hpp) and written back, every default filled in, as a run's scene.yaml.
 // Every field is SI; the key path in a scene file is given beside each field.
+// Each struct compares field by field (==), so a round trip through the writer is testable.
 #pragma once
 
 #include <array>
@@ -23,6 +24,8 @@ struct ContactDef {
   /// contact.onset_correction: scale the dashpot on a contact's first step by the part of
   /// the step spent in contact, so restitution does not depend on where onset falls.
   bool onset_correction = true;
+
+  bool operator==(const ContactDef&) const = default;
 };
 
 /// domain: the box [0, width] x [0, height]; absent means free space (no walls allowed).
@@ -30,6 +33,8 @@ struct DomainDef {
   bool present = false;
   double width = 0.24;   ///< domain.width [m]
   double height = 0.5;   ///< domain.height [m]
+
+  bool operator==(const DomainDef&) const = default;
 };
 
 /// walls: flat walls of the box.
@@ -41,6 +46,8 @@ struct WallsDef {
   std::optional<double> friction;     ///< walls.friction [-], default contact.friction
   std::optional<double> restitution;  ///< walls.restitution [-], default contact.restitution
   std::optional<double> kn;           ///< walls.kn [N/m], default contact.kn
+
+  bool operator==(const WallsDef&) const = default;
 };
 
 /// bed.size: the grain size distribution (diameters).
@@ -54,6 +61,8 @@ struct SizeDistributionDef {
   double sigma = 0.2e-3;             ///< bed.size.sigma [m] (normal)
   std::vector<double> diameters;     ///< bed.size.diameters [m] (discrete)
   std::vector<double> fractions;     ///< bed.size.fractions [-] number fractions (discrete)
+
+  bool operator==(const SizeDistributionDef&) const = default;
 };
 
 /// bed: grains deposited under gravity and settled; absent means no bed.
@@ -71,6 +80,8 @@ struct BedDef {
   double settle_energy = 1.0e-6;
   double settle_max_time = 0.05;     ///< bed.settle_max_time: upper bound on settling [s]
   bool cache = true;                 ///< bed.cache: reuse a prepared bed with the same parameters
+
+  bool operator==(const BedDef&) const = default;
 };
 
 /// projectile: one disk shot into the bed (or placed freely with bodies-only scenes).
@@ -88,6 +99,8 @@ struct ProjectileDef {
   double stop_speed = 0.05;   ///< projectile.stop_speed: at rest below this speed [m/s]
   double stop_hold = 2.0e-3;  ///< projectile.stop_hold: for this long [s]
   bool end_at_stop = true;    ///< projectile.end_at_stop: end the run at the stop time
+
+  bool operator==(const ProjectileDef&) const = default;
 };
 
 /// bodies[i]: an explicit disk, so a test can set up any collision by hand.
@@ -99,6 +112,8 @@ struct BodyDef {
   double omega = 0.0;          ///< bodies[i].omega [rad/s]
   bool fixed = false;          ///< bodies[i].fixed: moves at its given velocity, feels nothing
   std::string rotation = "free";  ///< bodies[i].rotation: free | locked | driven
+
+  bool operator==(const BodyDef&) const = default;
 };
 
 /// time: the run's length, step and integrator.
@@ -110,6 +125,8 @@ struct TimeDef {
   /// time.max_overlap: a run stops (exit 3) when an overlap exceeds this fraction of the
   /// smaller radius of the pair [-]
   double max_overlap = 0.5;
+
+  bool operator==(const TimeDef&) const = default;
 };
 
 /// output.frames: PNG snapshots (drawn by the renderer).
@@ -119,6 +136,8 @@ struct FramesDef {
   int width = 1920;                    ///< output.frames.width [px]
   int height = 1080;                   ///< output.frames.height [px]
   std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
+
+  bool operator==(const FramesDef&) const = default;
 };
 
 /// output.movie: an H.264 MP4 encoded while the run goes.
@@ -130,6 +149,8 @@ struct MovieDef {
   /// output.movie.interval: simulated time between movie frames [s]; default frames.interval
   std::optional<double> interval;
   std::string colour = "force";        ///< output.movie.colour
+
+  bool operator==(const MovieDef&) const = default;
 };
 
 struct OutputDef {
@@ -137,6 +158,8 @@ struct OutputDef {
   bool states = true;                  ///< output.states: write states/ for render and view
   FramesDef frames;
   MovieDef movie;
+
+  bool operator==(const OutputDef&) const = default;
 };
 
 struct SceneDef {
@@ -152,6 +175,8 @@ struct SceneDef {
   TimeDef time;
   OutputDef output;
   std::string source_path;             ///< the file it was read from (not a key)
+
+  bool operator==(const SceneDef&) const = default;
 };
 
 }  // namespace crater

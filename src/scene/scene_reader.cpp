@@ -1,0 +1,397 @@
+// Scene text -> SceneDef: load (syntax errors, binary files), apply --set, read every section
+// with its own checks, then the cross-field checks. Each section's keys are listed once here.
+#include "scene/scene_reader.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "scene/did_you_mean.hpp"
+#include "scene/number_text.hpp"
+#include "scene/scene_checks.hpp"
+#include "scene/scene_overrides.hpp"
+#include "scene/yaml_node_reader.hpp"
+
+namespace crater {
+
+namespace {
+
+using Keys = std::vector<std::string_view>;
+
+const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "domain", "walls",
+                    "bed",  "projectile", "bodies",  "time",    "output"};
+const Keys kContactKeys{"kn",       "kt_ratio",     "restitution",
+                        "friction", "friction_cap", "onset_correction"};
+const Keys kDomainKeys{"width", "height"};
+const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
+const Keys kBedKeys{"size",        "density",       "count",           "seed",
+                    "preparation", "settle_energy", "settle_max_time", "cache"};
+const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
+const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "rotation",   "x",
+                           "y",        "gap",     "stop_speed", "stop_hold", "end_at_stop"};
+const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
+const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
+const Keys kOutputKeys{"interval", "states", "frames", "movie"};
+const Keys kFramesKeys{"interval", "width", "height", "colour"};
+const Keys kMovieKeys{"fps", "width", "height", "interval", "colour"};
+
+const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
+const Keys kRotations{"free", "locked", "driven"};
+const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
+const Keys kFrictionCaps{"elastic", "total"};
+const Keys kColours{"force", "speed", "size", "photoelastic"};
+const Keys kPreparations{"ballistic"};
+
+constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
+constexpr std::int64_t kMaxImageSize = 8192;    // px, per side
+constexpr double kFractionSumTolerance = 1.0e-6;
+
+/// The run folder is runs/<name>, so the name must be a plain folder name.
+void readName(const MapReader& map, std::string& out) {
+  const auto ref = map.get("name");
+  if (!ref) return;
+  const std::string name = readText(*ref);
+  bool plain = !name.empty() && name.size() <= 128 && name.front() != '.' && name.front() != '-';
+  for (const char c : name) {
+    plain =
+        plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
+  }
+  if (!plain) {
+    ref->fail(
+        "must be a folder name of letters, digits, '-', '_' and '.' (not starting with "
+        "'.' or '-', at most 128 characters), got " +
+        ref->given());
+  }
+  out = name;
+}
+
+ContactDef readContact(const NodeRef& ref) {
+  ContactDef c;
+  const MapReader map(ref, kContactKeys);
+  map.number("kn", c.kn, Bound::positive());
+  map.number("kt_ratio", c.kt_ratio, Bound::positive());
+  map.number("restitution", c.restitution, Bound::unitOpenClosed());
+  map.number("friction", c.friction, Bound::nonNegative());
+  map.choice("friction_cap", c.friction_cap, kFrictionCaps);
+  map.flag("onset_correction", c.onset_correction);
+  return c;
+}
+
+DomainDef readDomain(const NodeRef& ref) {
+  DomainDef d;
+  const MapReader map(ref, kDomainKeys);
+  d.present = true;
+  map.number("width", d.width, Bound::positive());
+  map.number("height", d.height, Bound::positive());
+  return d;
+}
+
+WallsDef readWalls(const NodeRef& ref) {
+  WallsDef w;
+  const MapReader map(ref, kWallsKeys);
+  map.flag("left", w.left);
+  map.flag("right", w.right);
+  map.flag("bottom", w.bottom);
+  map.flag("top", w.top);
+  map.optionalNumber("friction", w.friction, Bound::nonNegative());
+  map.optionalNumber("restitution", w.restitution, Bound::unitOpenClosed());
+  map.optionalNumber("kn", w.kn, Bound::positive());
+  return w;
+}
+
+/// The relations between a distribution's parameters, for the kinds that use them.
+void checkSize(const SizeDistributionDef& s, const MapReader& map) {
+  const NodeRef& self = map.self();
+  if (s.kind == "uniform" || s.kind == "normal") {
+    if (!(s.min < s.max)) {
+      const NodeRef at = map.get("max").value_or(map.get("min").value_or(self));
+      at.failHere(self.key() + ".min must be < " + self.key() + ".max for kind " + s.kind +
+                  ", got min " + formatNumber(s.min) + " >= max " + formatNumber(s.max));
+    }
+  }
+  if (s.kind == "normal" && (s.mean < s.min || s.mean > s.max)) {
+    map.get("mean").value_or(self).failHere(self.key() + ".mean must be in [min, max] = [" +
+                                            formatNumber(s.min) + ", " + formatNumber(s.max) +
+                                            "], got " + formatNumber(s.mean));
+  }
+  if (s.kind != "discrete") return;
+  const NodeRef diameters = map.get("diameters").value_or(self);
+  if (s.diameters.empty()) {
+    diameters.failHere(self.key() +
+                       ".diameters: kind discrete needs a non-empty list of "
+                       "diameters [m] and one number fraction per diameter");
+  }
+  const NodeRef fractions = map.get("fractions").value_or(self);
+  if (s.fractions.size() != s.diameters.size()) {
+    fractions.failHere(self.key() + ".fractions: must have one entry per diameter (" +
+                       std::to_string(s.diameters.size()) + "), got " +
+                       std::to_string(s.fractions.size()));
+  }
+  double sum = 0.0;
+  for (const double f : s.fractions) sum += f;
+  if (std::abs(sum - 1.0) > kFractionSumTolerance) {
+    fractions.fail("must sum to 1 (within 1e-6), got a sum of " + formatNumber(sum));
+  }
+}
+
+SizeDistributionDef readSize(const NodeRef& ref) {
+  SizeDistributionDef s;
+  const MapReader map(ref, kSizeKeys);
+  map.choice("kind", s.kind, kSizeKinds);
+  map.number("diameter", s.diameter, Bound::positive());
+  map.number("min", s.min, Bound::positive());
+  map.number("max", s.max, Bound::positive());
+  map.number("mean", s.mean, Bound::positive());
+  map.number("sigma", s.sigma, Bound::positive());
+  if (const auto d = map.get("diameters")) s.diameters = readNumberList(*d, Bound::positive());
+  if (const auto f = map.get("fractions")) s.fractions = readNumberList(*f, Bound::unitClosed());
+  checkSize(s, map);
+  return s;
+}
+
+BedDef readBed(const NodeRef& ref) {
+  BedDef b;
+  const MapReader map(ref, kBedKeys);
+  b.present = true;
+  if (const auto size = map.get("size")) b.size = readSize(*size);
+  map.number("density", b.density, Bound::positive());
+  map.integer("count", b.count, 1, kMaxGrains);
+  if (const auto seed = map.get("seed")) b.seed = readUnsigned(*seed);
+  map.choice("preparation", b.preparation, kPreparations);
+  map.number("settle_energy", b.settle_energy, Bound::positive());
+  map.number("settle_max_time", b.settle_max_time, Bound::positive());
+  map.flag("cache", b.cache);
+  return b;
+}
+
+ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
+  ProjectileDef p;
+  const MapReader map(ref, kProjectileKeys);
+  map.number("diameter", p.diameter, Bound::positive());
+  map.number("density", p.density, Bound::positive());
+  map.vector2("velocity", p.velocity);
+  map.number("omega", p.omega);
+  map.choice("rotation", p.rotation, kRotations);
+  map.optionalNumber("x", p.x);
+  map.optionalNumber("y", p.y);
+  map.number("gap", p.gap, Bound::nonNegative());
+  map.number("stop_speed", p.stop_speed, Bound::nonNegative());
+  map.number("stop_hold", p.stop_hold, Bound::nonNegative());
+  map.flag("end_at_stop", p.end_at_stop);
+  nodes.push_back({ref, map.get("x"), map.get("y")});
+  return p;
+}
+
+/// `projectile` is one map or a list of maps.
+std::vector<ProjectileDef> readProjectiles(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
+  if (!ref.node().IsSequence()) return {readProjectile(ref, nodes)};
+  std::vector<ProjectileDef> projectiles;
+  for (const NodeRef& entry : readList(ref, "projectile maps")) {
+    projectiles.push_back(readProjectile(entry, nodes));
+  }
+  return projectiles;
+}
+
+BodyDef readBody(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
+  BodyDef b;
+  const MapReader map(ref, kBodyKeys);
+  for (const char* required : {"x", "y"}) {
+    if (!map.has(required)) {
+      ref.fail(std::string("missing key '") + required + "': a body needs its centre x and y [m]");
+    }
+  }
+  map.number("x", b.x);
+  map.number("y", b.y);
+  map.number("radius", b.radius, Bound::positive());
+  map.number("density", b.density, Bound::positive());
+  map.number("vx", b.vx);
+  map.number("vy", b.vy);
+  map.number("omega", b.omega);
+  map.flag("fixed", b.fixed);
+  map.choice("rotation", b.rotation, kRotations);
+  nodes.push_back({ref, map.get("x"), map.get("y")});
+  return b;
+}
+
+TimeDef readTime(const NodeRef& ref) {
+  TimeDef t;
+  const MapReader map(ref, kTimeKeys);
+  map.number("end", t.end, Bound::positive());
+  if (const auto dt = map.get("dt")) {
+    const YAML::Node& node = dt->node();
+    const bool is_auto = node.IsScalar() && node.Scalar() == "auto";
+    const bool is_number =
+        node.IsScalar() && node.Tag() != "!" && parseNumber(node.Scalar()).has_value();
+    if (!is_auto && !is_number) dt->fail("must be auto or a number > 0 [s], got " + dt->given());
+    if (is_number) t.dt = readNumber(*dt, Bound::positive());
+  }
+  map.number("dt_fraction", t.dt_fraction, Bound::unitOpenClosed());
+  map.choice("integrator", t.integrator, kIntegrators);
+  map.number("max_overlap", t.max_overlap, Bound::unitOpenClosed());
+  return t;
+}
+
+/// Encoders and PNG writers take even sizes; 8192 bounds the memory of one frame.
+void readImageSize(const MapReader& map, std::string_view key, int& out) {
+  const auto ref = map.get(key);
+  if (!ref) return;
+  const YAML::Node& node = ref->node();
+  const auto value =
+      node.IsScalar() && node.Tag() != "!" ? parseInteger(node.Scalar()) : std::nullopt;
+  if (!value || *value <= 0 || *value > kMaxImageSize || *value % 2 != 0) {
+    ref->fail("must be a positive even integer up to 8192 [px], got " +
+              (node.IsScalar() ? node.Scalar() : ref->given()));
+  }
+  out = static_cast<int>(*value);
+}
+
+FramesDef readFrames(const NodeRef& ref) {
+  FramesDef f;
+  const MapReader map(ref, kFramesKeys);
+  f.present = true;
+  map.number("interval", f.interval, Bound::positive());
+  readImageSize(map, "width", f.width);
+  readImageSize(map, "height", f.height);
+  map.choice("colour", f.colour, kColours);
+  return f;
+}
+
+MovieDef readMovie(const NodeRef& ref) {
+  MovieDef m;
+  const MapReader map(ref, kMovieKeys);
+  m.present = true;
+  map.number("fps", m.fps, Bound::positive());
+  readImageSize(map, "width", m.width);
+  readImageSize(map, "height", m.height);
+  map.optionalNumber("interval", m.interval, Bound::positive());
+  map.choice("colour", m.colour, kColours);
+  return m;
+}
+
+OutputDef readOutput(const NodeRef& ref) {
+  OutputDef o;
+  const MapReader map(ref, kOutputKeys);
+  map.number("interval", o.interval, Bound::positive());
+  map.flag("states", o.states);
+  if (const auto frames = map.get("frames")) o.frames = readFrames(*frames);
+  if (const auto movie = map.get("movie")) o.movie = readMovie(*movie);
+  return o;
+}
+
+SceneDef readSceneTree(const NodeRef& root) {
+  SceneDef scene;
+  SceneNodes nodes;
+  const MapReader map(root, kTopKeys);
+  readName(map, scene.name);
+  map.number("thickness", scene.thickness, Bound::positive());
+  map.vector2("gravity", scene.gravity);
+  if (const auto ref = map.get("contact")) scene.contact = readContact(*ref);
+  if (const auto ref = map.get("domain")) scene.domain = readDomain(*ref);
+  if (const auto ref = map.get("walls")) scene.walls = readWalls(*ref);
+  nodes.walls = map.get("walls");
+  if (const auto ref = map.get("bed")) scene.bed = readBed(*ref);
+  nodes.bed = map.get("bed");
+  if (const auto ref = map.get("projectile")) {
+    scene.projectiles = readProjectiles(*ref, nodes.projectiles);
+  }
+  if (const auto ref = map.get("bodies")) {
+    for (const NodeRef& entry : readList(*ref, "body maps {x: .., y: .., radius: ..}")) {
+      scene.bodies.push_back(readBody(entry, nodes.bodies));
+    }
+  }
+  if (const auto ref = map.get("time")) scene.time = readTime(*ref);
+  if (const auto ref = map.get("output")) scene.output = readOutput(*ref);
+  checkScene(scene, nodes);
+  return scene;
+}
+
+std::string hexByte(unsigned char byte) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+}
+
+/// Binary files make yaml-cpp say odd things; say what is wrong instead.
+void checkText(const std::string& text, const std::string& name) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t follow = byte < 0x80           ? 0
+                         : (byte >> 5) == 0x6  ? 1
+                         : (byte >> 4) == 0xE  ? 2
+                         : (byte >> 3) == 0x1E ? 3
+                                               : 99;
+    bool valid = byte != 0 && follow != 99 && i + follow < text.size();
+    for (std::size_t k = 1; valid && k <= follow; ++k) {
+      valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    }
+    if (!valid) {
+      throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                       ": not a YAML text file (byte " + hexByte(byte) +
+                       " is not UTF-8 text); a scene is a UTF-8 YAML map of keys such as " +
+                       joinNames(kTopKeys));
+    }
+    i += follow;
+    if (byte == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+}
+
+}  // namespace
+
+SceneDef parseScene(const std::string& yaml_text, const std::string& name_for_errors,
+                    const std::vector<std::string>& overrides) {
+  checkText(yaml_text, name_for_errors);
+  SceneSource source{name_for_errors, {}};
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source.at(e.mark) + ": YAML syntax error: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw InputError(source.at(documents[1].Mark()) + ": a scene is one YAML document, got " +
+                     std::to_string(documents.size()) + " (remove the second '---')");
+  }
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  if (!root.IsDefined() || root.IsNull()) {
+    throw InputError(name_for_errors + ":1:1: the scene is empty; expected a map of keys (" +
+                     joinNames(kTopKeys) + ")");
+  }
+  const NodeRef root_ref(root, source);
+  if (!root.IsMap()) {
+    root_ref.failHere("the scene must be a map of keys (" + joinNames(kTopKeys) + "), got " +
+                      root_ref.given());
+  }
+  applyOverrides(root, overrides, source);
+  try {
+    SceneDef scene = readSceneTree(NodeRef(root, source));
+    scene.source_path = name_for_errors;
+    return scene;
+  } catch (const YAML::Exception& e) {
+    // A conversion this reader did not guard; yaml-cpp names no key, the mark still helps.
+    const std::string at = source.at(e.mark);
+    throw InputError((at.empty() ? name_for_errors : at) + ": cannot read the scene: " + e.msg);
+  }
+}
+
+SceneDef readScene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path + ": no such scene file" +
+                     (std::filesystem::exists(path, error) ? " (it is not a regular file)" : ""));
+  }
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (!file && !file.eof()) throw InputError(path + ": cannot read the scene file");
+  return parseScene(text.str(), path, overrides);
+}
+
+}  // namespace crater

@@ -1,0 +1,206 @@
+// SceneDef -> YAML text: the scene as run (a run's scene.yaml), every default filled in, in
+// the key order of docs/scene-keys.md. Numbers are written in their shortest exact form, so
+// parseScene reads back the same doubles.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <string_view>
+
+#include "scene/number_text.hpp"
+#include "scene/scene_reader.hpp"
+
+namespace crater {
+
+namespace {
+
+void putNumber(YAML::Emitter& out, std::string_view key, double value) {
+  out << YAML::Key << std::string(key) << YAML::Value << formatNumber(value);
+}
+
+void putOptional(YAML::Emitter& out, std::string_view key, const std::optional<double>& value) {
+  if (value) putNumber(out, key, *value);
+}
+
+void putText(YAML::Emitter& out, std::string_view key, const std::string& value) {
+  out << YAML::Key << std::string(key) << YAML::Value << value;
+}
+
+void putFlag(YAML::Emitter& out, std::string_view key, bool value) {
+  out << YAML::Key << std::string(key) << YAML::Value << value;
+}
+
+void putVector(YAML::Emitter& out, std::string_view key, const std::array<double, 2>& v) {
+  out << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << formatNumber(v[0]) << formatNumber(v[1]) << YAML::EndSeq;
+}
+
+void putList(YAML::Emitter& out, std::string_view key, const std::vector<double>& values) {
+  out << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const double v : values) out << formatNumber(v);
+  out << YAML::EndSeq;
+}
+
+void beginSection(YAML::Emitter& out, std::string_view key) {
+  out << YAML::Key << std::string(key) << YAML::Value << YAML::BeginMap;
+}
+
+void writeContact(YAML::Emitter& out, const ContactDef& c) {
+  beginSection(out, "contact");
+  putNumber(out, "kn", c.kn);
+  putNumber(out, "kt_ratio", c.kt_ratio);
+  putNumber(out, "restitution", c.restitution);
+  putNumber(out, "friction", c.friction);
+  putText(out, "friction_cap", c.friction_cap);
+  putFlag(out, "onset_correction", c.onset_correction);
+  out << YAML::EndMap;
+}
+
+void writeDomainAndWalls(YAML::Emitter& out, const DomainDef& d, const WallsDef& w) {
+  // Walls are the sides of the box: without a domain there are none to write (and the
+  // reader would reject them).
+  if (!d.present) return;
+  out << YAML::Key << "domain" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  putNumber(out, "width", d.width);
+  putNumber(out, "height", d.height);
+  out << YAML::EndMap;
+  beginSection(out, "walls");
+  putFlag(out, "left", w.left);
+  putFlag(out, "right", w.right);
+  putFlag(out, "bottom", w.bottom);
+  putFlag(out, "top", w.top);
+  putOptional(out, "friction", w.friction);
+  putOptional(out, "restitution", w.restitution);
+  putOptional(out, "kn", w.kn);
+  out << YAML::EndMap;
+}
+
+void writeBed(YAML::Emitter& out, const BedDef& b) {
+  if (!b.present) return;
+  beginSection(out, "bed");
+  beginSection(out, "size");
+  putText(out, "kind", b.size.kind);
+  putNumber(out, "diameter", b.size.diameter);
+  putNumber(out, "min", b.size.min);
+  putNumber(out, "max", b.size.max);
+  putNumber(out, "mean", b.size.mean);
+  putNumber(out, "sigma", b.size.sigma);
+  putList(out, "diameters", b.size.diameters);
+  putList(out, "fractions", b.size.fractions);
+  out << YAML::EndMap;
+  putNumber(out, "density", b.density);
+  out << YAML::Key << "count" << YAML::Value << std::to_string(b.count);
+  out << YAML::Key << "seed" << YAML::Value << std::to_string(b.seed);
+  putText(out, "preparation", b.preparation);
+  putNumber(out, "settle_energy", b.settle_energy);
+  putNumber(out, "settle_max_time", b.settle_max_time);
+  putFlag(out, "cache", b.cache);
+  out << YAML::EndMap;
+}
+
+void writeProjectile(YAML::Emitter& out, const ProjectileDef& p) {
+  out << YAML::BeginMap;
+  putNumber(out, "diameter", p.diameter);
+  putNumber(out, "density", p.density);
+  putVector(out, "velocity", p.velocity);
+  putNumber(out, "omega", p.omega);
+  putText(out, "rotation", p.rotation);
+  putOptional(out, "x", p.x);
+  putOptional(out, "y", p.y);
+  putNumber(out, "gap", p.gap);
+  putNumber(out, "stop_speed", p.stop_speed);
+  putNumber(out, "stop_hold", p.stop_hold);
+  putFlag(out, "end_at_stop", p.end_at_stop);
+  out << YAML::EndMap;
+}
+
+void writeProjectiles(YAML::Emitter& out, const std::vector<ProjectileDef>& projectiles) {
+  if (projectiles.empty()) return;
+  out << YAML::Key << "projectile" << YAML::Value;
+  if (projectiles.size() == 1) {
+    writeProjectile(out, projectiles.front());
+    return;
+  }
+  out << YAML::BeginSeq;
+  for (const ProjectileDef& p : projectiles) writeProjectile(out, p);
+  out << YAML::EndSeq;
+}
+
+void writeBodies(YAML::Emitter& out, const std::vector<BodyDef>& bodies) {
+  if (bodies.empty()) return;
+  out << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
+  for (const BodyDef& b : bodies) {
+    // One line per body, as people write them by hand.
+    out << YAML::Flow << YAML::BeginMap;
+    putNumber(out, "x", b.x);
+    putNumber(out, "y", b.y);
+    putNumber(out, "radius", b.radius);
+    putNumber(out, "density", b.density);
+    putNumber(out, "vx", b.vx);
+    putNumber(out, "vy", b.vy);
+    putNumber(out, "omega", b.omega);
+    putFlag(out, "fixed", b.fixed);
+    putText(out, "rotation", b.rotation);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void writeTime(YAML::Emitter& out, const TimeDef& t) {
+  beginSection(out, "time");
+  putNumber(out, "end", t.end);
+  if (t.dt) {
+    putNumber(out, "dt", *t.dt);
+  } else {
+    putText(out, "dt", "auto");
+  }
+  putNumber(out, "dt_fraction", t.dt_fraction);
+  putText(out, "integrator", t.integrator);
+  putNumber(out, "max_overlap", t.max_overlap);
+  out << YAML::EndMap;
+}
+
+void writeOutput(YAML::Emitter& out, const OutputDef& o) {
+  beginSection(out, "output");
+  putNumber(out, "interval", o.interval);
+  putFlag(out, "states", o.states);
+  if (o.frames.present) {
+    beginSection(out, "frames");
+    putNumber(out, "interval", o.frames.interval);
+    out << YAML::Key << "width" << YAML::Value << o.frames.width;
+    out << YAML::Key << "height" << YAML::Value << o.frames.height;
+    putText(out, "colour", o.frames.colour);
+    out << YAML::EndMap;
+  }
+  if (o.movie.present) {
+    beginSection(out, "movie");
+    putNumber(out, "fps", o.movie.fps);
+    out << YAML::Key << "width" << YAML::Value << o.movie.width;
+    out << YAML::Key << "height" << YAML::Value << o.movie.height;
+    putOptional(out, "interval", o.movie.interval);
+    putText(out, "colour", o.movie.colour);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string writeScene(const SceneDef& scene) {
+  YAML::Emitter out;
+  out << YAML::Comment("The scene as run: every default filled in, every --set applied. SI units.");
+  out << YAML::BeginMap;
+  putText(out, "name", scene.name);
+  putNumber(out, "thickness", scene.thickness);
+  putVector(out, "gravity", scene.gravity);
+  writeContact(out, scene.contact);
+  writeDomainAndWalls(out, scene.domain, scene.walls);
+  writeBed(out, scene.bed);
+  writeProjectiles(out, scene.projectiles);
+  writeBodies(out, scene.bodies);
+  writeTime(out, scene.time);
+  writeOutput(out, scene.output);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace crater
