@@ -82,7 +82,7 @@ void World::start() {
                     config_.neighbours);
   started_ = true;
   computeForces();
-  reference_energy_ = energy().mechanical();
+  resetEnergyAccounts();
 }
 
 void World::computeForces() {
@@ -98,6 +98,13 @@ void World::computeForces() {
   addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
+  // A fixed or driven body is held by a constraint that does the opposite of the contact
+  // work on it: W = -(F.v + tau omega) dt.
+  last_external_work_ = 0.0;
+  for (std::uint32_t k : constrained_) {
+    const double f_work = p.inv_mass[k] == 0.0 ? p.fx[k] * p.vx[k] + p.fy[k] * p.vy[k] : 0.0;
+    last_external_work_ -= (f_work + p.torque[k] * p.omega[k]) * dt_;
+  }
   checkOverlap();
 }
 
@@ -173,13 +180,7 @@ void World::step() {
   }
   dissipated_normal_ += last_stats_.normal_dissipation;
   dissipated_friction_ += last_stats_.slip_dissipation;
-  // A fixed or driven body is held by a constraint that does the opposite of the contact
-  // work on it: W = -(F.v + tau omega) dt.
-  const Particles& p = particles_;
-  for (std::uint32_t k : constrained_) {
-    const double f_work = p.inv_mass[k] == 0.0 ? p.fx[k] * p.vx[k] + p.fy[k] * p.vy[k] : 0.0;
-    external_work_ -= (f_work + p.torque[k] * p.omega[k]) * dt_;
-  }
+  external_work_ += last_external_work_;
 }
 
 EnergyReport World::energy() const {
@@ -198,11 +199,15 @@ EnergyReport World::energy() const {
                 wallElasticEnergy(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law) +
                 wallElasticEnergy(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law);
   }
-  e.dissipated_normal = dissipated_normal_;
-  e.dissipated_friction = dissipated_friction_;
-  e.external_work = external_work_;
-  e.residual = e.mechanical() - reference_energy_ + dissipated_normal_ + dissipated_friction_ -
-               external_work_;
+  // The losses found at the latest force evaluation belong to the step ahead of it (all of
+  // it in symplectic Euler, the second half-kick's half in velocity Verlet): booking them
+  // now would put the balance off by O(dt) in the middle of a contact.
+  const double ahead = config_.integrator == Integrator::kVelocityVerlet ? 0.5 : 1.0;
+  e.dissipated_normal = dissipated_normal_ - ahead * last_stats_.normal_dissipation;
+  e.dissipated_friction = dissipated_friction_ - ahead * last_stats_.slip_dissipation;
+  e.external_work = external_work_ - ahead * last_external_work_;
+  e.residual = e.mechanical() - reference_energy_ + e.dissipated_normal + e.dissipated_friction -
+               e.external_work;
   return e;
 }
 
@@ -222,11 +227,16 @@ void World::place(std::uint32_t id, double x, double y) {
   if (started_) {
     neighbours_.rebuildAll(particles_);
     computeForces();
+    resetEnergyAccounts();
   }
 }
 
 void World::resetEnergyAccounts() {
-  dissipated_normal_ = dissipated_friction_ = external_work_ = 0.0;
+  // What the latest force evaluation found is booked for the step ahead (see energy()).
+  const double ahead = config_.integrator == Integrator::kVelocityVerlet ? 0.5 : 1.0;
+  dissipated_normal_ = ahead * last_stats_.normal_dissipation;
+  dissipated_friction_ = ahead * last_stats_.slip_dissipation;
+  external_work_ = ahead * last_external_work_;
   reference_energy_ = energy().mechanical();
 }
 

@@ -105,6 +105,7 @@ class World {
   ForceStats last_stats_;
   double max_overlap_seen_ = 0.0;
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
+  double last_external_work_ = 0.0;  ///< of the latest step [J]
   double reference_energy_ = 0.0;
 };
 

@@ -1,0 +1,15 @@
+// The free-surface height of a bed near a point, robust to a lone grain on top and to
+// the wavy surface of a poured bed: the median of column tops.
+#pragma once
+
+#include <vector>
+
+namespace crater {
+
+/// Splits [x0 - half_width, x0 + half_width] into columns one mean grain diameter wide,
+/// takes in each column the highest grain top (y + r) of the grains centred in it, and
+/// returns the median of those tops [m]. Returns NaN when no grain lies in the window.
+double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>& y,
+                         const std::vector<double>& r, double x0, double half_width);
+
+}  // namespace crater

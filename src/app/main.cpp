@@ -1,0 +1,59 @@
+// crater: the command-line program. Dispatches to one subcommand and maps the errors to
+// the exit codes of INTERFACES.md: 2 bad input, 3 numerical failure, 130 interrupted.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+
+#ifndef CRATER_VERSION
+#define CRATER_VERSION "0.0.0"
+#endif
+
+namespace {
+
+constexpr const char* kUsage = R"(crater: 2D soft-disk DEM of projectiles hitting granular beds
+
+usage:
+  crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]
+      simulate a scene into a run folder (default runs/<scene name>)
+  crater check SCENE.yaml [--set KEY=VALUE]...
+      validate a scene and print its derived quantities (masses, contact time, step)
+  crater --help | --version
+
+  --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
+  projectile.velocity=[0,-35]); VALUE is read as YAML. Every subcommand has --help.
+
+exit codes: 0 done, 2 bad input, 3 numerical failure, 130 interrupted
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  if (command == "--version") {
+    std::printf("crater %s\n", CRATER_VERSION);
+    return 0;
+  }
+  try {
+    if (command == "run") return crater::runCommand(argc, argv);
+    if (command == "check") return crater::checkCommand(argc, argv);
+    std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return 2;
+  } catch (const crater::InputError& e) {
+    std::fprintf(stderr, "crater: error: %s\n", e.what());
+    return 2;
+  } catch (const crater::NumericalFailure& e) {
+    std::fprintf(stderr, "crater: numerical failure: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crater: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,58 @@
+#include "run/world_setup.hpp"
+
+#include "core/restitution_model.hpp"
+
+namespace crater {
+
+RotationMode rotationModeFor(const std::string& name) {
+  if (name == "locked") return RotationMode::kLocked;
+  if (name == "driven") return RotationMode::kDriven;
+  return RotationMode::kFree;
+}
+
+WorldConfig worldConfigFor(const SceneDef& scene) {
+  WorldConfig c;
+  c.thickness = scene.thickness;
+  c.gravity = Vec2(scene.gravity[0], scene.gravity[1]);
+  const ContactDef& contact = scene.contact;
+  c.body_law.kn = contact.kn;
+  c.body_law.kt = contact.kt_ratio * contact.kn;
+  c.body_law.mu = contact.friction;
+  c.body_law.zeta = dampingRatioForRestitution(contact.restitution);
+  c.body_law.cap = contact.friction_cap == "total" ? FrictionCap::kTotal : FrictionCap::kElastic;
+  c.body_law.onset_correction = contact.onset_correction;
+  c.wall_law = c.body_law;
+  const WallsDef& walls = scene.walls;
+  c.wall_law.kn = walls.kn.value_or(contact.kn);
+  c.wall_law.kt = contact.kt_ratio * c.wall_law.kn;
+  c.wall_law.mu = walls.friction.value_or(contact.friction);
+  c.wall_law.zeta = dampingRatioForRestitution(walls.restitution.value_or(contact.restitution));
+  if (scene.domain.present) {
+    c.walls.width = scene.domain.width;
+    c.walls.height = scene.domain.height;
+    c.walls.present = {walls.left, walls.right, walls.bottom, walls.top};
+  }
+  c.integrator = scene.time.integrator == "symplectic_euler" ? Integrator::kSymplecticEuler
+                                                             : Integrator::kVelocityVerlet;
+  c.dt = scene.time.dt.value_or(0.0);
+  c.dt_fraction = scene.time.dt_fraction;
+  c.max_overlap = scene.time.max_overlap;
+  return c;
+}
+
+BodySpec bodySpecFor(const BodyDef& b) {
+  BodySpec s;
+  s.x = b.x;
+  s.y = b.y;
+  s.vx = b.vx;
+  s.vy = b.vy;
+  s.omega = b.omega;
+  s.radius = b.radius;
+  s.density = b.density;
+  s.kind = BodyKind::kBody;
+  s.rotation = rotationModeFor(b.rotation);
+  s.fixed = b.fixed;
+  return s;
+}
+
+}  // namespace crater

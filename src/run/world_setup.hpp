@@ -1,0 +1,18 @@
+// From a scene to a world: contact laws (the dashpot from the clipped model, so that the
+// measured restitution is the one asked for), walls, integrator and step.
+#pragma once
+
+#include "core/world.hpp"
+#include "scene/scene_def.hpp"
+
+namespace crater {
+
+/// The world configuration a scene describes (no bodies yet).
+WorldConfig worldConfigFor(const SceneDef& scene);
+
+/// A body of the scene's `bodies:` list as the world takes it.
+BodySpec bodySpecFor(const BodyDef& body);
+
+RotationMode rotationModeFor(const std::string& name);
+
+}  // namespace crater
