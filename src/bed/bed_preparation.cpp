@@ -18,6 +18,8 @@ namespace crater {
 namespace {
 
 constexpr int kCheckEvery = 100;  // steps between kinetic-energy checks
+constexpr double kMaxSoftening = 1000.0;
+constexpr double kRampPerCrossing = 0.1;  // relative growth of k_n per sound crossing
 
 std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*field) {
   std::vector<double> out;
@@ -50,7 +52,7 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
   k.precision(17);
   const SizeDistributionDef& s = bed.size;
-  k << "crater-bed-v1 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
+  k << "crater-bed-v2 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
     << s.mean << ' ' << s.sigma;
   for (double d : s.diameters) k << " d" << d;
   for (double f : s.fractions) k << " f" << f;
@@ -94,42 +96,82 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   for (double& r : radii) r *= 0.5;
   const std::vector<PlacedDisk> disks = depositBallistic(radii, width, rng);
 
-  World world(config);
-  for (const PlacedDisk& d : disks) {
-    world.add({.x = d.x, .y = d.y, .radius = d.r, .density = def.density, .kind = BodyKind::kGrain});
-  }
-  world.start();
   PreparedBed bed;
   bed.density = def.density;
   bed.cache_file = file.string();
+  const double d = meanDiameter(def.size);
+  const double m = def.density * std::numbers::pi * 0.25 * d * d * config.thickness;
   const double g = config.gravity.norm();
-  if (g > 0.0 && !disks.empty()) {
-    // Settle until KE per grain < settle_energy * m g d, but not before the weight of the
-    // pile has had time to load it: five crossings of the bed depth at the contact sound
-    // speed c ~ d sqrt(k_n / m).
-    const double d = meanDiameter(def.size);
-    const double m = def.density * std::numbers::pi * 0.25 * d * d * config.thickness;
-    const double sound = d * std::sqrt(config.body_law.kn / m);
-    const double t_min = 5.0 * pileTop(disks) / sound;
-    const double scale = m * g * d;
-    const auto n = static_cast<double>(disks.size());
+  const double top = pileTop(disks);
+
+  // Stage 1, soft: a ballistic pile of frictional disks that roll freely is not yet
+  // mechanically stable; it compacts, in a time of order sqrt(H / g) (a tenth of a second
+  // for a 0.14 m bed). The packing it reaches does not depend on k_n while overlaps stay
+  // tiny, so it compacts with k_n / alpha (dt sqrt(alpha) longer), alpha chosen so the
+  // deepest overlap stays below 2e-3 d, and for at least half of sqrt(H / g).
+  const double rows = top / d;
+  const double kn_soft = std::max(config.body_law.kn / kMaxSoftening, rows * m * g / (2e-3 * d));
+  const double alpha = g > 0 ? std::clamp(config.body_law.kn / kn_soft, 1.0, kMaxSoftening) : 1.0;
+  WorldConfig soft = config;
+  for (ContactLaw* law : {&soft.body_law, &soft.wall_law}) {
+    law->kn /= alpha;
+    law->kt /= alpha;
+  }
+  if (soft.dt > 0) soft.dt *= std::sqrt(alpha);
+  // Drag lets the pile's rattling die out (the tangential springs are undamped); it must
+  // not slow the compaction: a free grain's terminal speed g / c is 0.3 m/s.
+  soft.background_damping = g / 0.3;
+  const double compaction_time = g > 0 ? 0.5 * std::sqrt(top / g) : 0.0;
+  // Stage 2: stiffen to the scene's own law slowly, by 10 % per crossing of the pile by
+  // sound, so that the overlaps relax quasi-statically: a jump in k_n stores that much
+  // more elastic energy at once, and even doublings set the pile rattling and slipping
+  // again. Then settle.
+  World world(soft);
+  for (const PlacedDisk& disk : disks) {
+    world.add({.x = disk.x, .y = disk.y, .radius = disk.r, .density = def.density,
+               .kind = BodyKind::kGrain});
+  }
+  world.start();
+  const double scale = m * g * d;
+  const auto n = static_cast<double>(disks.size());
+  auto ratio = [&] {
+    const EnergyReport e = world.energy();
+    return (e.kinetic + e.rotational) / n / scale;
+  };
+  auto crossing = [&] { return top / (d * std::sqrt(world.config().body_law.kn / m)); };
+  auto run_until = [&](double min_time, double threshold, double max_time) {
+    const double start = world.time();
     for (;;) {
       for (int k = 0; k < kCheckEvery; ++k) world.step();
-      const EnergyReport e = world.energy();
-      bed.kinetic_ratio = (e.kinetic + e.rotational) / n / scale;
-      if (progress) progress(world.time(), bed.kinetic_ratio);
-      if (world.time() >= t_min && bed.kinetic_ratio < def.settle_energy) break;
-      if (world.time() >= def.settle_max_time) break;
+      const double r = ratio();
+      if (progress) progress(world.time(), r);
+      if (world.time() - start >= min_time && r < threshold) return r;
+      if (world.time() - start >= max_time) return r;
     }
+  };
+  if (g > 0 && !disks.empty()) {
+    run_until(std::max(compaction_time, 5 * crossing()), def.settle_energy, def.settle_max_time);
+    bed.softening = alpha;
+    // Compacted, the pile only has to relax elastically: damp harder (terminal speed
+    // 1 cm/s, rattling gone in a few ms).
+    world.setBackgroundDamping(1000.0);
+    while (world.config().body_law.kn < config.body_law.kn * (1 - 1e-12)) {
+      const double grow = std::exp(kRampPerCrossing * kCheckEvery * world.dt() / crossing());
+      world.scaleStiffness(std::min(grow, config.body_law.kn / world.config().body_law.kn));
+      for (int k = 0; k < kCheckEvery; ++k) world.step();
+      if (progress) progress(world.time(), ratio());
+    }
+    bed.kinetic_ratio = run_until(5 * crossing(), def.settle_energy, def.settle_max_time);
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();
+  std::vector<BedGrain> grains;
   const Particles& p = world.particles();
-  bed.grains.reserve(p.size());
   for (std::uint32_t id = 0; id < p.size(); ++id) {
     const std::uint32_t k = world.indexOf(id);
-    bed.grains.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
+    grains.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
   }
+  bed.grains = std::move(grains);
   measure(bed, width);
   bed.preparation_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -29,6 +29,7 @@ struct PreparedBed {
   double settle_time = 0.0;        ///< simulated settling time [s]
   std::int64_t settle_steps = 0;
   double kinetic_ratio = 0.0;      ///< final mean KE per grain / (m g d) [-]
+  double softening = 1.0;          ///< k_n / k_n of the soft compaction stage [-]
   double preparation_wall_s = 0.0; ///< wall time of deposition + settling [s]
   bool from_cache = false;
   std::string cache_file;          ///< where it is (or would be) cached

@@ -9,6 +9,9 @@
 #include "core/errors.hpp"
 
 namespace crater {
+namespace {
+constexpr double kMaxStepTravel = 0.5;  // of the smallest radius, per step
+}  // namespace
 
 World::World(const WorldConfig& config) : config_(config) {}
 
@@ -75,6 +78,7 @@ void World::start() {
   }
   dt_ = choice.dt;
   const Particles& p = particles_;
+  min_radius_ = p.size() > 0 ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
   for (std::uint32_t k = 0; k < p.size(); ++k) {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
@@ -134,25 +138,53 @@ void World::kick(double h, double predict) {
   Particles& p = particles_;
   const double gx = config_.gravity.x(), gy = config_.gravity.y();
   const std::size_t n = p.size();
+  const double c = config_.background_damping;  // 0 outside bed preparation
   for (std::size_t k = 0; k < n; ++k) {
-    const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k];
-    const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k];
+    const double drag = c * p.gravity_scale[k];
+    const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
+    const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
     p.vx_pred[k] = p.vx[k] + predict * ax;
     p.vy_pred[k] = p.vy[k] + predict * ay;
     p.vx[k] += h * ax;
     p.vy[k] += h * ay;
-    p.omega[k] += h * p.torque[k] * p.inv_inertia[k];
+    p.omega[k] += h * (p.torque[k] * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
   }
 }
 
 void World::drift(double h) {
   Particles& p = particles_;
   const std::size_t n = p.size();
+  double fastest = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     p.x[k] += h * p.vx[k];
     p.y[k] += h * p.vy[k];
     p.angle[k] += h * p.omega[k];
+    fastest = std::max(fastest, p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
   }
+  // A body that moves more than half the smallest radius in one step can pass through
+  // another between two force evaluations: stop rather than tunnel silently.
+  if (!(std::sqrt(fastest) * h <= kMaxStepTravel * min_radius_)) checkTravel(h);
+}
+
+void World::checkTravel(double h) const {
+  const Particles& p = particles_;
+  std::size_t worst = 0;
+  double speed = -1.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double v = std::hypot(p.vx[k], p.vy[k]);
+    if (!(v <= speed)) {
+      speed = v;
+      worst = k;
+      if (std::isnan(v)) break;
+    }
+  }
+  std::ostringstream msg;
+  msg << "at t = " << time_ << " s (step " << steps_ << ") body " << p.id[worst] << " moves "
+      << speed * h << " m in one step (speed " << speed << " m/s), more than " << kMaxStepTravel
+      << " of the smallest radius " << min_radius_
+      << " m: contacts could be missed (tunnelling). Use dt <= "
+      << kMaxStepTravel * min_radius_ / speed << " s, or stiffer contacts (contact.kn)";
+  throw NumericalFailure(msg.str());
 }
 
 void World::step() {
@@ -226,6 +258,23 @@ void World::place(std::uint32_t id, double x, double y) {
   particles_.y[k] = y;
   if (started_) {
     neighbours_.rebuildAll(particles_);
+    computeForces();
+    resetEnergyAccounts();
+  }
+}
+
+void World::scaleStiffness(double factor) {
+  for (ContactLaw* law : {&config_.body_law, &config_.wall_law}) {
+    law->kn *= factor;
+    law->kt *= factor;
+  }
+  if (config_.dt > 0) {
+    config_.dt /= std::sqrt(factor);
+  }
+  dt_ /= std::sqrt(factor);
+  if (started_) {
+    neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
+                      config_.neighbours);
     computeForces();
     resetEnergyAccounts();
   }

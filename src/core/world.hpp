@@ -30,6 +30,9 @@ struct WorldConfig {
   double dt_fraction = 0.02;          ///< [-]
   double max_overlap = 0.5;           ///< stop when delta exceeds this fraction of min(r_i, r_j)
   NeighbourSettings neighbours;
+  /// Drag on every mobile body, a -= c v and alpha -= c omega [1/s]. For bed preparation
+  /// only (undamped tangential springs would ring for ever); not in the energy balance.
+  double background_damping = 0.0;
 };
 
 /// Energy terms [J]. residual = (kinetic + rotational + elastic + gravitational)
@@ -82,6 +85,10 @@ class World {
   void freeze();
   /// Moves a body by hand (projectile placement); lists are rebuilt.
   void place(std::uint32_t id, double x, double y);
+  /// Multiplies k_n and k_t of every law by `factor` (dashpots follow as sqrt(factor), an
+  /// automatic dt as 1/sqrt(factor)). For bed preparation's stiffening ramp.
+  void scaleStiffness(double factor);
+  void setBackgroundDamping(double per_second) { config_.background_damping = per_second; }
   /// Zeroes the accumulated dissipation and external work and takes the present energy as
   /// the reference of the balance (after bed preparation).
   void resetEnergyAccounts();
@@ -92,6 +99,7 @@ class World {
   /// v += h a; the dashpot's velocity becomes v + predict a (before the kick).
   void kick(double h, double predict);
   void drift(double h);
+  [[noreturn]] void checkTravel(double h) const;
 
   WorldConfig config_;
   Particles particles_;
@@ -99,6 +107,7 @@ class World {
   std::vector<std::uint32_t> index_of_id_;
   std::vector<std::uint32_t> constrained_;  ///< fixed or driven bodies (external work)
   double dt_ = 0.0;
+  double min_radius_ = 0.0;  ///< [m]
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   bool started_ = false;

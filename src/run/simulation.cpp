@@ -35,6 +35,7 @@ Json bedJson(const PreparedBed& bed, std::size_t count) {
               {"settle_time", bed.settle_time},
               {"settle_steps", bed.settle_steps},
               {"kinetic_ratio", bed.kinetic_ratio},
+              {"softening", bed.softening},
               {"preparation_wall_s", bed.preparation_wall_s},
               {"from_cache", bed.from_cache},
               {"cache_file", bed.cache_file}};

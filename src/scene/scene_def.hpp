@@ -78,7 +78,7 @@ struct BedDef {
   /// bed.settle_energy: settling ends when the mean kinetic energy per grain falls below
   /// settle_energy * m g d (m, d of a mean grain) [-]
   double settle_energy = 1.0e-6;
-  double settle_max_time = 0.05;     ///< bed.settle_max_time: upper bound on settling [s]
+  double settle_max_time = 0.3;      ///< bed.settle_max_time: upper bound on each settling stage [s]
   bool cache = true;                 ///< bed.cache: reuse a prepared bed with the same parameters
 
   bool operator==(const BedDef&) const = default;
