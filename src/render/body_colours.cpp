@@ -1,0 +1,81 @@
+#include "render/body_colours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace crater {
+
+ColourMode parseColourMode(const std::string& name) {
+  if (name == "force") return ColourMode::kForce;
+  if (name == "speed") return ColourMode::kSpeed;
+  if (name == "size") return ColourMode::kSize;
+  if (name == "photoelastic") return ColourMode::kPhotoelastic;
+  throw InputError("unknown colour mode '" + name +
+                   "': choose force, speed, size or photoelastic");
+}
+
+std::string colourModeLabel(ColourMode mode) {
+  switch (mode) {
+    case ColourMode::kForce: return "contact force, sum |Fn| [N]";
+    case ColourMode::kSpeed: return "speed [m/s]";
+    case ColourMode::kSize: return "diameter [mm]";
+    case ColourMode::kPhotoelastic: return "photoelastic I/I0 [-]";
+  }
+  return {};
+}
+
+double bodyValue(ColourMode mode, const Snapshot& s, std::size_t i) {
+  switch (mode) {
+    case ColourMode::kForce: return s.contact_force[i];
+    case ColourMode::kSpeed: return std::hypot(double{s.vx[i]}, double{s.vy[i]});
+    case ColourMode::kSize: return 2.0e3 * s.radius[i];  // diameter [mm]
+    case ColourMode::kPhotoelastic: return 0.0;
+  }
+  return 0.0;
+}
+
+std::pair<double, double> automaticRange(ColourMode mode, const Snapshot& s) {
+  if (mode == ColourMode::kPhotoelastic) return {0.0, 1.0};
+  double low = HUGE_VAL, high = -HUGE_VAL;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == BodyKind::kProjectile) continue;
+    const double v = bodyValue(mode, s, i);
+    if (!std::isfinite(v)) continue;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  if (!(high >= low)) return {0.0, 1.0};  // no grains
+  if (mode != ColourMode::kSize) low = 0.0;
+  if (!(high > low)) {
+    // All equal: centre them in a range, so one value still reads sensibly on the bar.
+    const double spread = std::max(std::abs(high) * 0.1, 1e-12);
+    return mode == ColourMode::kSize ? std::pair{low - spread, high + spread}
+                                     : std::pair{0.0, std::max(high * 2.0, 1e-12)};
+  }
+  return {low, high};
+}
+
+std::pair<double, double> colourRange(ColourMode mode, const RenderSettings& settings,
+                                      const Snapshot& snapshot) {
+  if (mode == ColourMode::kPhotoelastic) return {0.0, 1.0};
+  if (settings.range) {
+    if (!(settings.range->second > settings.range->first)) {
+      throw InputError("colour range must have its upper end above its lower end");
+    }
+    return *settings.range;
+  }
+  return automaticRange(mode, snapshot);
+}
+
+std::vector<Rgb8> bodyColours(ColourMode mode, const Colormap& colormap,
+                              std::pair<double, double> range, const Snapshot& s) {
+  std::vector<Rgb8> colours(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    colours[i] = colormap.map(bodyValue(mode, s, i), range.first, range.second);
+  }
+  return colours;
+}
+
+}  // namespace crater

@@ -1,0 +1,38 @@
+// The colour modes: from a snapshot to one value per body, its range and its colour-bar
+// label, and from there to a colour per body through the colour map.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/snapshot.hpp"
+#include "render/colormap.hpp"
+#include "render/render_settings.hpp"
+
+namespace crater {
+
+enum class ColourMode { kForce, kSpeed, kSize, kPhotoelastic };
+
+/// "force", "speed", "size" or "photoelastic"; throws InputError naming the choices.
+ColourMode parseColourMode(const std::string& name);
+
+/// The colour bar's title, unit included: "contact force: sum of |Fn| [N]".
+std::string colourModeLabel(ColourMode mode);
+
+/// The value that colours body i, in the mode's display unit: N, m/s, mm (diameter).
+/// Photoelastic has no single value per disk (it varies inside the disk) and gives 0.
+double bodyValue(ColourMode mode, const Snapshot& snapshot, std::size_t i);
+
+/// The automatic range over the grains and other non-projectile bodies: [0, max] for force
+/// and speed, [min, max] for size (widened when all are equal), [0, 1] for photoelastic.
+std::pair<double, double> automaticRange(ColourMode mode, const Snapshot& snapshot);
+
+/// The range in use: settings.range when given, else automatic.
+std::pair<double, double> colourRange(ColourMode mode, const RenderSettings& settings,
+                                      const Snapshot& snapshot);
+
+/// One colour per body (the projectile's entry is unused: it has its own pass).
+std::vector<Rgb8> bodyColours(ColourMode mode, const Colormap& colormap,
+                              std::pair<double, double> range, const Snapshot& snapshot);
+
+}  // namespace crater

@@ -1,0 +1,162 @@
+#include "render/media_sink.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include "core/errors.hpp"
+#include "render/image.hpp"
+#include "render/movie_writer.hpp"
+#include "render/png_io.hpp"
+#include "render/renderer.hpp"
+
+namespace crater {
+namespace {
+
+// Output k is due at k * interval. Computed by multiplication, not accumulation, so frame 500
+// of a 2 ms interval is at 1.000 s and not 0.99999.
+class Schedule {
+ public:
+  explicit Schedule(double interval) : interval_(interval) {}
+  double next() const { return static_cast<double>(index_) * interval_; }
+  /// How many outputs are due at time t (at least 1 when called at or after next()), and
+  /// moves past them. A tiny slack lets a snapshot at 0.002 - 1e-15 count as 0.002.
+  int take(double t) {
+    int due = 0;
+    while (next() <= t + 1e-9 * interval_) {
+      ++index_;
+      ++due;
+    }
+    return due;
+  }
+
+ private:
+  double interval_;
+  std::int64_t index_ = 0;
+};
+
+class MediaSink final : public SnapshotSink {
+ public:
+  MediaSink(const OutputDef& output, const std::filesystem::path& run_dir,
+            const RenderSettings& style)
+      : run_dir_(run_dir) {
+    if (output.frames.present) {
+      frames_schedule_.emplace(checkedInterval(output.frames.interval, "output.frames.interval"));
+      frame_settings_ = style;
+      frame_settings_.width = output.frames.width;
+      frame_settings_.height = output.frames.height;
+      frame_settings_.colour = output.frames.colour;
+      Renderer validate(frame_settings_);  // settings errors now, not at the first frame
+    }
+    if (output.movie.present) {
+      const double interval = output.movie.interval.value_or(output.frames.interval);
+      movie_schedule_.emplace(checkedInterval(interval, "output.movie.interval"));
+      movie_settings_ = style;
+      movie_settings_.width = output.movie.width;
+      movie_settings_.height = output.movie.height;
+      movie_settings_.colour = output.movie.colour;
+      Renderer validate(movie_settings_);
+      movie_.width = output.movie.width;
+      movie_.height = output.movie.height;
+      movie_.fps = output.movie.fps;
+      if (movie_.width % 2 != 0 || movie_.height % 2 != 0) {
+        throw InputError("output.movie.width and height must be even (H.264 yuv420p), got " +
+                         std::to_string(movie_.width) + "x" + std::to_string(movie_.height));
+      }
+      if (!(movie_.fps > 0.0)) throw InputError("output.movie.fps must be > 0");
+    }
+  }
+
+  ~MediaSink() override {
+    try {
+      finish();
+    } catch (...) {
+      // Already failing; the movie stays as movie.mp4.part.
+    }
+  }
+
+  double nextTime() const override {
+    double t = std::numeric_limits<double>::infinity();
+    if (frames_schedule_) t = std::min(t, frames_schedule_->next());
+    if (movie_schedule_) t = std::min(t, movie_schedule_->next());
+    return t;
+  }
+
+  void record(const Snapshot& snapshot) override {
+    if (finished_) return;
+    if (frames_schedule_ && frames_schedule_->take(snapshot.time) > 0) {
+      // One PNG per snapshot even when it covers several intervals: frames are pictures of
+      // instants, and the file index counts the pictures.
+      if (!frame_renderer_) {
+        std::filesystem::create_directories(run_dir_ / "frames");
+        frame_renderer_ = std::make_unique<Renderer>(frame_settings_);
+      }
+      frame_renderer_->render(snapshot, frame_image_);
+      frames_rendered_at_ = snapshot.time;
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", frame_index_++);
+      writePng(run_dir_ / "frames" / name, frame_image_);
+    }
+    if (movie_schedule_) {
+      const int due = movie_schedule_->take(snapshot.time);
+      if (due == 0) return;
+      const Image* image = nullptr;
+      if (frame_renderer_ && sameLook(frame_settings_, movie_settings_) &&
+          frame_image_.width > 0 && frames_rendered_at_ == snapshot.time) {
+        image = &frame_image_;  // drawn above for this very snapshot
+      } else {
+        if (!movie_renderer_) movie_renderer_ = std::make_unique<Renderer>(movie_settings_);
+        movie_renderer_->render(snapshot, movie_image_);
+        image = &movie_image_;
+      }
+      if (!movie_writer_) {
+        std::filesystem::create_directories(run_dir_);
+        movie_writer_ = std::make_unique<MovieWriter>(run_dir_ / "movie.mp4", movie_);
+      }
+      // Repeat the picture for every interval this snapshot covers, so movie time stays
+      // proportional to simulated time even when snapshots come less often than frames.
+      for (int k = 0; k < due; ++k) movie_writer_->addFrame(*image);
+    }
+  }
+
+  void finish() override {
+    if (finished_) return;
+    finished_ = true;
+    if (movie_writer_) movie_writer_->finish();
+  }
+
+ private:
+  static double checkedInterval(double interval, const char* key) {
+    if (!(interval > 0.0) || !std::isfinite(interval)) {
+      throw InputError(std::string(key) + " must be a positive time [s]");
+    }
+    return interval;
+  }
+  // The frame picture can go into the movie as it is.
+  static bool sameLook(const RenderSettings& a, const RenderSettings& b) {
+    return a.width == b.width && a.height == b.height && a.colour == b.colour;
+  }
+
+  std::filesystem::path run_dir_;
+  std::optional<Schedule> frames_schedule_, movie_schedule_;
+  RenderSettings frame_settings_, movie_settings_;
+  MovieSettings movie_;
+  std::unique_ptr<Renderer> frame_renderer_, movie_renderer_;
+  std::unique_ptr<MovieWriter> movie_writer_;
+  Image frame_image_, movie_image_;
+  double frames_rendered_at_ = -1.0;
+  int frame_index_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<SnapshotSink> makeMediaSink(const OutputDef& output,
+                                            const std::filesystem::path& run_dir,
+                                            const RenderSettings& style) {
+  if (!output.frames.present && !output.movie.present) return nullptr;
+  return std::make_unique<MediaSink>(output, run_dir, style);
+}
+
+}  // namespace crater
