@@ -6,5 +6,8 @@ namespace crater {
 
 int runCommand(int argc, char** argv);
 int checkCommand(int argc, char** argv);
+/// crater render RUN_DIR: frames, movie, figure sheet or VTK again from stored states
+/// (says the build has no renderer, exit 2, when built without CRATER_HAVE_RENDER).
+int renderCommand(int argc, char** argv);
 
 }  // namespace crater

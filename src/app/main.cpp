@@ -21,6 +21,10 @@ usage:
       simulate a scene into a run folder (default runs/<scene name>)
   crater check SCENE.yaml [--set KEY=VALUE]...
       validate a scene and print its derived quantities (masses, contact time, step)
+  crater render RUN_DIR [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk]
+      frames and movie again from a run's stored states, with other settings (default
+      DIR: RUN_DIR/render); --sheet: one figure of the states nearest those times [s];
+      --vtk: a ParaView/OVITO series (.vtp per state, .pvd)
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return crater::runCommand(argc, argv);
     if (command == "check") return crater::checkCommand(argc, argv);
+    if (command == "render") return crater::renderCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {

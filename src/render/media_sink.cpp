@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "core/errors.hpp"
 #include "render/image.hpp"
@@ -36,26 +37,49 @@ class Schedule {
   std::int64_t index_ = 0;
 };
 
+Camera cameraOf(const CameraDef& def, Camera camera) {
+  camera.mode = def.mode == "window"   ? Camera::Mode::kWindow
+                : def.mode == "follow" ? Camera::Mode::kFollow
+                                       : Camera::Mode::kDomain;
+  if (def.window) {
+    camera.x0 = (*def.window)[0];
+    camera.y0 = (*def.window)[1];
+    camera.x1 = (*def.window)[2];
+    camera.y1 = (*def.window)[3];
+  }
+  camera.follow_width = def.width;
+  return camera;
+}
+
+template <class Def>
+RenderSettings settingsOf(const Def& def, const RenderSettings& style) {
+  RenderSettings settings = style;
+  settings.width = def.width;
+  settings.height = def.height;
+  settings.colour = def.colour;
+  settings.colormap = def.colormap;
+  settings.force_chains = def.force_chains;
+  settings.camera = cameraOf(def.camera, style.camera);
+  return settings;
+}
+
 class MediaSink final : public SnapshotSink {
  public:
   MediaSink(const OutputDef& output, const std::filesystem::path& run_dir,
-            const RenderSettings& style)
-      : run_dir_(run_dir) {
+            const RenderSettings& style, double early)
+      : run_dir_(run_dir), early_(early) {
+    if (!(early >= 0.0) || !std::isfinite(early)) {
+      throw InputError("media sink: the early allowance must be a time >= 0 [s]");
+    }
     if (output.frames.present) {
       frames_schedule_.emplace(checkedInterval(output.frames.interval, "output.frames.interval"));
-      frame_settings_ = style;
-      frame_settings_.width = output.frames.width;
-      frame_settings_.height = output.frames.height;
-      frame_settings_.colour = output.frames.colour;
+      frame_settings_ = frameSettings(output.frames, style);
       Renderer validate(frame_settings_);  // settings errors now, not at the first frame
     }
     if (output.movie.present) {
       const double interval = output.movie.interval.value_or(output.frames.interval);
       movie_schedule_.emplace(checkedInterval(interval, "output.movie.interval"));
-      movie_settings_ = style;
-      movie_settings_.width = output.movie.width;
-      movie_settings_.height = output.movie.height;
-      movie_settings_.colour = output.movie.colour;
+      movie_settings_ = movieSettings(output.movie, style);
       Renderer validate(movie_settings_);
       movie_.width = output.movie.width;
       movie_.height = output.movie.height;
@@ -85,7 +109,7 @@ class MediaSink final : public SnapshotSink {
 
   void record(const Snapshot& snapshot) override {
     if (finished_) return;
-    if (frames_schedule_ && frames_schedule_->take(snapshot.time) > 0) {
+    if (frames_schedule_ && frames_schedule_->take(snapshot.time + early_) > 0) {
       // One PNG per snapshot even when it covers several intervals: frames are pictures of
       // instants, and the file index counts the pictures.
       if (!frame_renderer_) {
@@ -99,7 +123,7 @@ class MediaSink final : public SnapshotSink {
       writePng(run_dir_ / "frames" / name, frame_image_);
     }
     if (movie_schedule_) {
-      const int due = movie_schedule_->take(snapshot.time);
+      const int due = movie_schedule_->take(snapshot.time + early_);
       if (due == 0) return;
       const Image* image = nullptr;
       if (frame_renderer_ && sameLook(frame_settings_, movie_settings_) &&
@@ -135,10 +159,16 @@ class MediaSink final : public SnapshotSink {
   }
   // The frame picture can go into the movie as it is.
   static bool sameLook(const RenderSettings& a, const RenderSettings& b) {
-    return a.width == b.width && a.height == b.height && a.colour == b.colour;
+    const auto camera = [](const Camera& c) {
+      return std::tuple(c.mode, c.x0, c.y0, c.x1, c.y1, c.follow_width, c.margin);
+    };
+    return a.width == b.width && a.height == b.height && a.colour == b.colour &&
+           a.colormap == b.colormap && a.force_chains == b.force_chains &&
+           camera(a.camera) == camera(b.camera);
   }
 
   std::filesystem::path run_dir_;
+  double early_ = 0.0;  ///< a snapshot this much before a due time counts as at it [s]
   std::optional<Schedule> frames_schedule_, movie_schedule_;
   RenderSettings frame_settings_, movie_settings_;
   MovieSettings movie_;
@@ -152,11 +182,19 @@ class MediaSink final : public SnapshotSink {
 
 }  // namespace
 
+RenderSettings frameSettings(const FramesDef& frames, const RenderSettings& style) {
+  return settingsOf(frames, style);
+}
+
+RenderSettings movieSettings(const MovieDef& movie, const RenderSettings& style) {
+  return settingsOf(movie, style);
+}
+
 std::unique_ptr<SnapshotSink> makeMediaSink(const OutputDef& output,
                                             const std::filesystem::path& run_dir,
-                                            const RenderSettings& style) {
+                                            const RenderSettings& style, double early) {
   if (!output.frames.present && !output.movie.present) return nullptr;
-  return std::make_unique<MediaSink>(output, run_dir, style);
+  return std::make_unique<MediaSink>(output, run_dir, style, early);
 }
 
 }  // namespace crater

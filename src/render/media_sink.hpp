@@ -11,15 +11,27 @@
 
 namespace crater {
 
+/// The RenderSettings of the frames (size, colour mode, colour map, force chains, camera);
+/// what FramesDef does not hold (overlay, background, font, ranges, camera margin) is taken
+/// from `style`. Also the look of `crater render --sheet` panels.
+RenderSettings frameSettings(const FramesDef& frames, const RenderSettings& style = {});
+/// The same for the movie.
+RenderSettings movieSettings(const MovieDef& movie, const RenderSettings& style = {});
+
 /// Frames (output.frames: frames/frame_00000.png, frame k at about k * frames.interval) and
 /// the movie (output.movie: one movie frame per movie.interval, default frames.interval,
 /// played at movie.fps). nullptr when neither is present, so such a run creates no GL context
 /// and no encoder. Contexts and encoders are otherwise made at the first snapshot.
-/// `style` gives what OutputDef does not hold (colour map, camera, chains, overlay); its size
-/// and colour mode are replaced by the frames' and the movie's own. Throws InputError for bad
+/// `style` gives what OutputDef does not hold (overlay, background, font, ranges); size, colour
+/// mode, colour map, force chains and camera are the frames' and the movie's own. Throws InputError for bad
 /// settings (an odd movie size, a non-positive interval, an unknown colour mode).
+/// `early` [s]: a snapshot up to this long before a due time counts as taken at it. A run
+/// hands the sink snapshots at or after nextTime() and leaves it 0; `crater render` feeds
+/// stored states, which a run takes at the step nearest each output time, and passes half
+/// their spacing, so each frame is drawn from the stored state nearest its time.
 std::unique_ptr<SnapshotSink> makeMediaSink(const OutputDef& output,
                                             const std::filesystem::path& run_dir,
-                                            const RenderSettings& style = {});
+                                            const RenderSettings& style = {},
+                                            double early = 0.0);
 
 }  // namespace crater

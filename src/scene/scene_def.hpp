@@ -129,6 +129,18 @@ struct TimeDef {
   bool operator==(const TimeDef&) const = default;
 };
 
+/// output.frames.camera, output.movie.camera: which part of the world a picture shows.
+struct CameraDef {
+  /// camera.mode: "domain" (the whole box, or every body in free space), "window" (the
+  /// rectangle camera.window) or "follow" (a view camera.width wide centred on the projectile)
+  std::string mode = "domain";
+  /// camera.window: [x0, y0, x1, y1] [m], x0 < x1 and y0 < y1; required by mode window
+  std::optional<std::array<double, 4>> window;
+  double width = 0.05;                 ///< camera.width: width of the followed view [m]
+
+  bool operator==(const CameraDef&) const = default;
+};
+
 /// output.frames: PNG snapshots (drawn by the renderer).
 struct FramesDef {
   bool present = false;
@@ -136,6 +148,9 @@ struct FramesDef {
   int width = 1920;                    ///< output.frames.width [px]
   int height = 1080;                   ///< output.frames.height [px]
   std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
+  std::string colormap = "viridis";    ///< output.frames.colormap: viridis | inferno | magma | cividis
+  bool force_chains = false;           ///< output.frames.force_chains: draw contact segments
+  CameraDef camera;                    ///< output.frames.camera
 
   bool operator==(const FramesDef&) const = default;
 };
@@ -149,6 +164,9 @@ struct MovieDef {
   /// output.movie.interval: simulated time between movie frames [s]; default frames.interval
   std::optional<double> interval;
   std::string colour = "force";        ///< output.movie.colour
+  std::string colormap = "viridis";    ///< output.movie.colormap
+  bool force_chains = false;           ///< output.movie.force_chains
+  CameraDef camera;                    ///< output.movie.camera
 
   bool operator==(const MovieDef&) const = default;
 };

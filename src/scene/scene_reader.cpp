@@ -35,14 +35,19 @@ const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "ro
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie"};
-const Keys kFramesKeys{"interval", "width", "height", "colour"};
-const Keys kMovieKeys{"fps", "width", "height", "interval", "colour"};
+const Keys kFramesKeys{"interval", "width",        "height", "colour",
+                       "colormap", "force_chains", "camera"};
+const Keys kMovieKeys{"fps",      "width",        "height", "interval",
+                      "colour",   "colormap",     "force_chains", "camera"};
+const Keys kCameraKeys{"mode", "window", "width"};
 
 const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
 const Keys kRotations{"free", "locked", "driven"};
 const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
 const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
+const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
+const Keys kCameraModes{"domain", "window", "follow"};
 const Keys kPreparations{"ballistic"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
@@ -248,6 +253,36 @@ void readImageSize(const MapReader& map, std::string_view key, int& out) {
   out = static_cast<int>(*value);
 }
 
+/// camera: {mode, window: [x0, y0, x1, y1], width}; mode window needs a proper rectangle.
+CameraDef readCamera(const NodeRef& ref) {
+  CameraDef c;
+  const MapReader map(ref, kCameraKeys);
+  map.choice("mode", c.mode, kCameraModes);
+  if (const auto window = map.get("window")) {
+    const std::vector<double> w = readNumberList(*window, Bound::any());
+    const std::string rule = "must be [x0, y0, x1, y1] [m] with x0 < x1 and y0 < y1, got ";
+    if (w.size() != 4) window->fail(rule + window->given());
+    if (!(w[0] < w[2]) || !(w[1] < w[3])) {
+      window->fail(rule + "[" + formatNumber(w[0]) + ", " + formatNumber(w[1]) + ", " +
+                   formatNumber(w[2]) + ", " + formatNumber(w[3]) + "]");
+    }
+    c.window = std::array<double, 4>{w[0], w[1], w[2], w[3]};
+  }
+  map.number("width", c.width, Bound::positive());
+  if (c.mode == "window" && !c.window) {
+    ref.fail("mode window needs window: [x0, y0, x1, y1] [m]");
+  }
+  return c;
+}
+
+/// The look both frames and movie have: colour map, force chains, camera.
+template <class Def>
+void readLook(const MapReader& map, Def& def) {
+  map.choice("colormap", def.colormap, kColormaps);
+  map.flag("force_chains", def.force_chains);
+  if (const auto camera = map.get("camera")) def.camera = readCamera(*camera);
+}
+
 FramesDef readFrames(const NodeRef& ref) {
   FramesDef f;
   const MapReader map(ref, kFramesKeys);
@@ -256,6 +291,7 @@ FramesDef readFrames(const NodeRef& ref) {
   readImageSize(map, "width", f.width);
   readImageSize(map, "height", f.height);
   map.choice("colour", f.colour, kColours);
+  readLook(map, f);
   return f;
 }
 
@@ -268,6 +304,7 @@ MovieDef readMovie(const NodeRef& ref) {
   readImageSize(map, "height", m.height);
   map.optionalNumber("interval", m.interval, Bound::positive());
   map.choice("colour", m.colour, kColours);
+  readLook(map, m);
   return m;
 }
 

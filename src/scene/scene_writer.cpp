@@ -159,6 +159,23 @@ void writeTime(YAML::Emitter& out, const TimeDef& t) {
   out << YAML::EndMap;
 }
 
+/// colormap, force_chains and camera: the look frames and movie each have.
+template <class Def>
+void writeLook(YAML::Emitter& out, const Def& def) {
+  putText(out, "colormap", def.colormap);
+  putFlag(out, "force_chains", def.force_chains);
+  beginSection(out, "camera");
+  putText(out, "mode", def.camera.mode);
+  if (def.camera.window) {
+    const auto& w = *def.camera.window;
+    out << YAML::Key << "window" << YAML::Value << YAML::Flow << YAML::BeginSeq
+        << formatNumber(w[0]) << formatNumber(w[1]) << formatNumber(w[2]) << formatNumber(w[3])
+        << YAML::EndSeq;
+  }
+  putNumber(out, "width", def.camera.width);
+  out << YAML::EndMap;
+}
+
 void writeOutput(YAML::Emitter& out, const OutputDef& o) {
   beginSection(out, "output");
   putNumber(out, "interval", o.interval);
@@ -169,6 +186,7 @@ void writeOutput(YAML::Emitter& out, const OutputDef& o) {
     out << YAML::Key << "width" << YAML::Value << o.frames.width;
     out << YAML::Key << "height" << YAML::Value << o.frames.height;
     putText(out, "colour", o.frames.colour);
+    writeLook(out, o.frames);
     out << YAML::EndMap;
   }
   if (o.movie.present) {
@@ -178,6 +196,7 @@ void writeOutput(YAML::Emitter& out, const OutputDef& o) {
     out << YAML::Key << "height" << YAML::Value << o.movie.height;
     putOptional(out, "interval", o.movie.interval);
     putText(out, "colour", o.movie.colour);
+    writeLook(out, o.movie);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

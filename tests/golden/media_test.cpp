@@ -2,9 +2,12 @@
 // engine feeds (frames at their interval, movie at its own, nothing at all when not asked).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "golden/golden_compare.hpp"
@@ -194,6 +197,60 @@ TEST(MediaSink, FramesAndMovieOfOneLookShareOneContext) {
   EXPECT_EQ(GlContext::contextsCreated(), contexts + 1);
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00002.png"));
   EXPECT_EQ(probe(dir / "movie.mp4").at("nb_read_frames"), "3");
+}
+
+TEST(MediaSink, EarlyAllowanceTakesTheStoredStateNearestEachFrame) {
+  // Stored states are taken at the step nearest each output time, here 1 us before it.
+  std::vector<Snapshot> states;
+  for (int k = 0; k <= 4; ++k) {
+    Snapshot s = threeDisks();
+    s.time = k == 0 ? 0.0 : k * 1.0e-3 - 1.0e-6;
+    states.push_back(s);
+  }
+  OutputDef output;
+  output.frames.present = true;
+  output.frames.interval = 2.0e-3;
+  output.frames.width = 64;
+  output.frames.height = 48;
+  const auto framesWith = [&](double early, const std::string& name) {
+    const fs::path dir = scratchDir(name);
+    auto sink = makeMediaSink(output, dir, {}, early);
+    for (const Snapshot& s : states) sink->record(s);
+    sink->finish();
+    int n = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "frames")) n += entry.is_regular_file();
+    return n;
+  };
+  EXPECT_EQ(framesWith(0.5e-3, "sink_early"), 3);  // 0, 2 and 4 ms
+  EXPECT_EQ(framesWith(0.0, "sink_not_early"), 2);  // 0 and 3 ms: 2 and 4 ms were not yet due
+  EXPECT_THROW(makeMediaSink(output, scratchDir("sink_early_bad"), {}, -1.0), InputError);
+}
+
+TEST(MediaSink, SceneLookKeysReachTheFrames) {
+  OutputDef output;
+  output.frames.present = true;
+  output.frames.width = 64;
+  output.frames.height = 48;
+  const auto firstFrame = [&](const std::string& name) {
+    const fs::path dir = scratchDir(name);
+    auto sink = makeMediaSink(output, dir);
+    sink->record(pile());
+    sink->finish();
+    return readPng(dir / "frames" / "frame_00000.png").rgba;
+  };
+  const auto plain = firstFrame("sink_look_plain");
+  output.frames.colormap = "inferno";
+  const auto inferno = firstFrame("sink_look_inferno");
+  EXPECT_NE(inferno, plain);
+  output.frames.force_chains = true;
+  EXPECT_NE(firstFrame("sink_look_chains"), inferno);
+  output.frames.camera = {"window", std::array<double, 4>{0.0, 0.0, 0.005, 0.004}, 0.05};
+  EXPECT_NE(firstFrame("sink_look_window"), plain);
+  const RenderSettings settings = frameSettings(output.frames);
+  EXPECT_EQ(settings.colormap, "inferno");
+  EXPECT_TRUE(settings.force_chains);
+  EXPECT_EQ(settings.camera.mode, Camera::Mode::kWindow);
+  EXPECT_DOUBLE_EQ(settings.camera.x1, 0.005);
 }
 
 TEST(MediaSink, BadSettingsFailAtOnce) {

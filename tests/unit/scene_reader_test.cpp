@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +123,21 @@ const std::vector<BadCase> kBadCases = {
     {"huge movie height", "output:\n  movie: {height: 10000}\n", {},
      {"output.movie.height", "even integer up to 8192", "got 10000"}},
     {"zero fps", "output:\n  movie: {fps: 0}\n", {}, {"output.movie.fps: must be > 0"}},
+    {"colour map", "output:\n  frames: {colormap: jet}\n", {},
+     {"output.frames.colormap: must be one of viridis | inferno | magma | cividis, got 'jet'"}},
+    {"camera mode", "output:\n  movie: {camera: {mode: folow}}\n", {},
+     {"output.movie.camera.mode", "domain | window | follow", "did you mean 'follow'?"}},
+    {"camera window missing", "output:\n  frames: {camera: {mode: window}}\n", {},
+     {"2:20:", "output.frames.camera: mode window needs window: [x0, y0, x1, y1]"}},
+    {"camera window upside down", "output:\n  frames: {camera: {window: [0, 1, 1, 0]}}\n", {},
+     {"output.frames.camera.window: must be [x0, y0, x1, y1] [m] with x0 < x1 and y0 < y1",
+      "got [0, 1, 1, 0]"}},
+    {"camera window of three", "output:\n  frames: {camera: {window: [0, 0, 1]}}\n", {},
+     {"output.frames.camera.window", "got a list of 3 entries"}},
+    {"camera width", "name: a\n", {"output.frames.camera.width=0"},
+     {"--set output.frames.camera.width", "must be > 0"}},
+    {"force chains flag", "output:\n  frames: {force_chains: lots}\n", {},
+     {"output.frames.force_chains"}},
     {"max overlap", "time: {max_overlap: 0}\n", {}, {"time.max_overlap: must be in (0, 1]"}},
     {"bad flag", kBox + "walls: {left: maybe}\n", {},
      {"2:15:", "walls.left: must be true or false, got 'maybe'"}},
@@ -308,6 +325,23 @@ TEST(SceneOverrides, SetCreatesMissingSectionsAndLaterOnesWin) {
   EXPECT_FALSE(s.time.dt.has_value());
 }
 
+TEST(SceneOverrides, SetChangesTheLookOfFramesAndMovie) {
+  // What `crater render RUN_DIR --set ...` relies on: every look key is reachable by --set.
+  const SceneDef s = parseScene(kFullScene, kFile,
+                                {"output.frames.colormap=magma", "output.frames.force_chains=true",
+                                 "output.frames.camera.mode=window",
+                                 "output.frames.camera.window=[0.01, 0.1, 0.05, 0.13]",
+                                 "output.movie.camera={mode: follow, width: 0.04}"});
+  EXPECT_EQ(s.output.frames.colormap, "magma");
+  EXPECT_TRUE(s.output.frames.force_chains);
+  EXPECT_EQ(s.output.frames.camera.mode, "window");
+  EXPECT_EQ(s.output.frames.camera.window, (std::array<double, 4>{0.01, 0.1, 0.05, 0.13}));
+  EXPECT_EQ(s.output.movie.camera.mode, "follow");
+  EXPECT_DOUBLE_EQ(s.output.movie.camera.width, 0.04);
+  EXPECT_EQ(s.output.movie.colormap, "viridis");  // each section keeps its own look
+  EXPECT_FALSE(s.output.movie.force_chains);
+}
+
 TEST(SceneOverrides, SetAddressesOneProjectileOfAList) {
   const SceneDef s = parseScene("projectile: [{x: 0.01}, {x: 0.02}]\n", kFile,
                                 {"projectile[1].x=0.5", "projectile.0.omega=3"});
@@ -362,8 +396,10 @@ SceneDef fullScene() {
   s.time = {0.03, 1.0e-7, 0.05, "symplectic_euler", 0.25};
   s.output.interval = 2.0e-4;
   s.output.states = false;
-  s.output.frames = {true, 1.0e-3, 640, 480, "photoelastic"};
-  s.output.movie = {true, 60.0, 1280, 720, 5.0e-4, "speed"};
+  s.output.frames = {true,  1.0e-3, 640, 480, "photoelastic", "inferno",
+                     true,  {"window", std::array<double, 4>{0.01, 0.02, 0.05, 0.04}, 0.03}};
+  s.output.movie = {true,      60.0, 1280, 720, 5.0e-4, "speed",
+                    "cividis", true, {"follow", std::nullopt, 0.025}};
   s.source_path = "round-trip.yaml";
   return s;
 }
