@@ -21,7 +21,7 @@ projectile:
   velocity: [0, -20]              # m/s
   omega: 0                        # rad/s
 time:
-  end: 0.02                       # s (the run ends earlier when the projectile stops)
+  end: 0.05                       # s (the run ends earlier when the projectile stops)
 output:
   interval: 2.5e-4                # s: trajectory, energy, stored states
   frames: {interval: 2.0e-3, width: 1280, height: 720, colour: force}

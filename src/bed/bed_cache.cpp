@@ -11,7 +11,7 @@ namespace crater {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'R', 'B', 'E', 'D', '0', '0', '1'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 }  // namespace
 
@@ -25,6 +25,8 @@ void saveBed(const std::filesystem::path& path, const std::string& key, const Pr
   w.put(bed.settle_steps);
   w.put(bed.kinetic_ratio);
   w.put(bed.softening);
+  w.put(bed.soft_steps);
+  w.put(bed.ramp_steps);
   w.put(bed.preparation_wall_s);
   w.putArray(bed.grains);
   BinaryWriter head;
@@ -67,6 +69,8 @@ std::optional<PreparedBed> loadBed(const std::filesystem::path& path, const std:
     bed.settle_steps = r.get<std::int64_t>();
     bed.kinetic_ratio = r.get<double>();
     bed.softening = r.get<double>();
+    bed.soft_steps = r.get<std::int64_t>();
+    bed.ramp_steps = r.get<std::int64_t>();
     bed.preparation_wall_s = r.get<double>();
     bed.grains = r.getArray<BedGrain>(1ull << 32);
     bed.from_cache = true;

@@ -19,7 +19,8 @@ namespace {
 
 constexpr int kCheckEvery = 100;  // steps between kinetic-energy checks
 constexpr double kMaxSoftening = 1000.0;
-constexpr double kRampPerCrossing = 0.1;  // relative growth of k_n per sound crossing
+constexpr double kRampPerCrossing = 0.3;  // relative growth of k_n per sound crossing
+constexpr double kRestCrossings = 40.0;   // bound on the final rest, in sound crossings
 
 std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*field) {
   std::vector<double> out;
@@ -52,7 +53,7 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
   k.precision(17);
   const SizeDistributionDef& s = bed.size;
-  k << "crater-bed-v2 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
+  k << "crater-bed-v3 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
     << s.mean << ' ' << s.sigma;
   for (double d : s.diameters) k << " d" << d;
   for (double f : s.fractions) k << " f" << f;
@@ -122,7 +123,7 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   // not slow the compaction: a free grain's terminal speed g / c is 0.3 m/s.
   soft.background_damping = g / 0.3;
   const double compaction_time = g > 0 ? 0.5 * std::sqrt(top / g) : 0.0;
-  // Stage 2: stiffen to the scene's own law slowly, by 10 % per crossing of the pile by
+  // Stage 2: stiffen to the scene's own law slowly, by 30 % per crossing of the pile by
   // sound, so that the overlaps relax quasi-statically: a jump in k_n stores that much
   // more elastic energy at once, and even doublings set the pile rattling and slipping
   // again. Then settle.
@@ -152,6 +153,7 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   if (g > 0 && !disks.empty()) {
     run_until(std::max(compaction_time, 5 * crossing()), def.settle_energy, def.settle_max_time);
     bed.softening = alpha;
+    bed.soft_steps = world.steps();
     // Compacted, the pile only has to relax elastically: damp harder (terminal speed
     // 1 cm/s, rattling gone in a few ms).
     world.setBackgroundDamping(1000.0);
@@ -161,7 +163,11 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
       for (int k = 0; k < kCheckEvery; ++k) world.step();
       if (progress) progress(world.time(), ratio());
     }
-    bed.kinetic_ratio = run_until(5 * crossing(), def.settle_energy, def.settle_max_time);
+    bed.ramp_steps = world.steps() - bed.soft_steps;
+    // At the scene's stiffness the pile still creeps a little as the contacts the soft
+    // stage had closed open again; the rest is bounded, and its ratio reported.
+    bed.kinetic_ratio = run_until(5 * crossing(), def.settle_energy,
+                                  std::min(def.settle_max_time, kRestCrossings * crossing()));
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();

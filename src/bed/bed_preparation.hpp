@@ -30,6 +30,8 @@ struct PreparedBed {
   std::int64_t settle_steps = 0;
   double kinetic_ratio = 0.0;      ///< final mean KE per grain / (m g d) [-]
   double softening = 1.0;          ///< k_n / k_n of the soft compaction stage [-]
+  std::int64_t soft_steps = 0;     ///< steps of the soft compaction stage
+  std::int64_t ramp_steps = 0;     ///< steps of the stiffening ramp (the rest: final settling)
   double preparation_wall_s = 0.0; ///< wall time of deposition + settling [s]
   bool from_cache = false;
   std::string cache_file;          ///< where it is (or would be) cached

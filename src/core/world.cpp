@@ -77,6 +77,7 @@ void World::start() {
     throw InputError(msg.str());
   }
   dt_ = choice.dt;
+  sortSpatially();
   const Particles& p = particles_;
   min_radius_ = p.size() > 0 ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
   for (std::uint32_t k = 0; k < p.size(); ++k) {
@@ -87,6 +88,28 @@ void World::start() {
   started_ = true;
   computeForces();
   resetEnergyAccounts();
+}
+
+void World::sortSpatially() {
+  // Neighbours in space become neighbours in memory: bodies ordered by rows of cells about
+  // one grain high, then by x. With bodies in creation order (a random deposition), every
+  // pair of the force loop is a cache miss once the bodies outgrow the cache.
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  std::vector<double> radii(p.radius);
+  std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
+  const double row_height = 4.0 * radii[n / 2];
+  const double y0 = *std::min_element(p.y.begin(), p.y.end());
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t k = 0; k < n; ++k) order[k] = k;
+  auto row = [&](std::uint32_t k) { return std::floor((p.y[k] - y0) / row_height); };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const double ra = row(a), rb = row(b);
+    return ra < rb || (ra == rb && p.x[a] < p.x[b]);
+  });
+  p.permute(order);
+  for (std::uint32_t k = 0; k < n; ++k) index_of_id_[p.id[k]] = k;
 }
 
 void World::computeForces() {
@@ -243,26 +266,6 @@ EnergyReport World::energy() const {
   return e;
 }
 
-void World::freeze() {
-  Particles& p = particles_;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (p.inv_mass[k] == 0.0) continue;
-    p.vx[k] = p.vy[k] = p.vx_pred[k] = p.vy_pred[k] = 0.0;
-    if (p.rotation[k] == RotationMode::kFree) p.omega[k] = 0.0;
-  }
-}
-
-void World::place(std::uint32_t id, double x, double y) {
-  const std::uint32_t k = indexOf(id);
-  particles_.x[k] = x;
-  particles_.y[k] = y;
-  if (started_) {
-    neighbours_.rebuildAll(particles_);
-    computeForces();
-    resetEnergyAccounts();
-  }
-}
-
 void World::scaleStiffness(double factor) {
   for (ContactLaw* law : {&config_.body_law, &config_.wall_law}) {
     law->kn *= factor;
@@ -273,6 +276,12 @@ void World::scaleStiffness(double factor) {
   }
   dt_ /= std::sqrt(factor);
   if (started_) {
+    // Keep every tangential force k_t xi as it is: scaling k_t alone would load each
+    // sticking contact by `factor` at once, and the packing would have to move to relax it.
+    for (PairList* list : {&neighbours_.bodyPairs(), &neighbours_.largePairs(),
+                           &neighbours_.smallWallPairs(), &neighbours_.largeWallPairs()}) {
+      for (double& xi : list->xi) xi /= factor;
+    }
     neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                       config_.neighbours);
     computeForces();

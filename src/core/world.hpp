@@ -81,12 +81,9 @@ class World {
   /// the step count: equal hashes mean bit-identical states.
   std::uint64_t stateHash() const;
 
-  /// Resets the velocities and spins of mobile bodies to zero (bed settling).
-  void freeze();
-  /// Moves a body by hand (projectile placement); lists are rebuilt.
-  void place(std::uint32_t id, double x, double y);
   /// Multiplies k_n and k_t of every law by `factor` (dashpots follow as sqrt(factor), an
-  /// automatic dt as 1/sqrt(factor)). For bed preparation's stiffening ramp.
+  /// automatic dt as 1/sqrt(factor)), keeping the tangential forces (xi / factor). For bed
+  /// preparation's stiffening ramp.
   void scaleStiffness(double factor);
   void setBackgroundDamping(double per_second) { config_.background_damping = per_second; }
   /// Zeroes the accumulated dissipation and external work and takes the present energy as
@@ -95,6 +92,7 @@ class World {
 
  private:
   void computeForces();
+  void sortSpatially();
   void checkOverlap() const;
   /// v += h a; the dashpot's velocity becomes v + predict a (before the kick).
   void kick(double h, double predict);

@@ -36,6 +36,8 @@ Json bedJson(const PreparedBed& bed, std::size_t count) {
               {"settle_steps", bed.settle_steps},
               {"kinetic_ratio", bed.kinetic_ratio},
               {"softening", bed.softening},
+              {"soft_steps", bed.soft_steps},
+              {"ramp_steps", bed.ramp_steps},
               {"preparation_wall_s", bed.preparation_wall_s},
               {"from_cache", bed.from_cache},
               {"cache_file", bed.cache_file}};
@@ -163,7 +165,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   auto feedSinks = [&] {
     std::optional<Snapshot> shot;
     for (auto& sink : options.sinks) {
-      if (world.time() + 1e-12 * world.dt() >= sink->nextTime()) {
+      if (world.time() + 0.5 * world.dt() >= sink->nextTime()) {  // the step nearest its time
         if (!shot) shot = world.snapshot();
         sink->record(*shot);
       }
