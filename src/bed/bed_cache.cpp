@@ -1,17 +1,15 @@
 #include "bed/bed_cache.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.hpp"
-#include "io/atomic_file.hpp"
+#include "io/framed_file.hpp"
 #include "io/binary_codec.hpp"
 
 namespace crater {
 namespace {
 
-constexpr char kMagic[8] = {'C', 'R', 'B', 'E', 'D', '0', '0', '1'};
-constexpr std::uint32_t kVersion = 3;
+const FileFormat kBedFormat{"CRBED001", 3, "bed file",
+                            " (delete it to prepare the bed again, or set bed.cache: false)"};
 
 }  // namespace
 
@@ -29,36 +27,13 @@ void saveBed(const std::filesystem::path& path, const std::string& key, const Pr
   w.put(bed.ramp_steps);
   w.put(bed.preparation_wall_s);
   w.putArray(bed.grains);
-  BinaryWriter head;
-  head.put(kVersion);
-  head.put(fnv1a(w.bytes()));
-  head.put<std::uint64_t>(w.bytes().size());
-  writeFileAtomically(path, std::string(kMagic, sizeof kMagic) + head.bytes() + w.bytes());
+  writeFramedFile(path, kBedFormat, w.bytes());
 }
 
 std::optional<PreparedBed> loadBed(const std::filesystem::path& path, const std::string& key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string data = buffer.str();
-  const std::string advice = " (delete it to prepare the bed again, or set bed.cache: false)";
-  const std::size_t head = sizeof kMagic + 4 + 8 + 8;
-  if (data.size() < head || data.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
-    throw InputError(path.string() + ": not a Crater bed file" + advice);
-  }
-  BinaryReader h(std::string_view(data).substr(sizeof kMagic, head - sizeof kMagic));
-  const auto version = h.get<std::uint32_t>();
-  const auto checksum = h.get<std::uint64_t>();
-  const auto size = h.get<std::uint64_t>();
-  if (version != kVersion) {
-    throw InputError(path.string() + ": bed file version " + std::to_string(version) +
-                     ", this Crater reads version " + std::to_string(kVersion) + advice);
-  }
-  const std::string_view payload = std::string_view(data).substr(head);
-  if (payload.size() != size) throw InputError(path.string() + ": bed file is truncated" + advice);
-  if (fnv1a(payload) != checksum) throw InputError(path.string() + ": bed file is corrupt" + advice);
-  BinaryReader r(payload);
+  const std::optional<std::string> payload = readFramedFile(path, kBedFormat);
+  if (!payload) return std::nullopt;
+  BinaryReader r(*payload);
   try {
     if (r.getString(1 << 20) != key) return std::nullopt;
     PreparedBed bed;
@@ -77,7 +52,7 @@ std::optional<PreparedBed> loadBed(const std::filesystem::path& path, const std:
     bed.cache_file = path.string();
     return bed;
   } catch (const std::out_of_range&) {
-    throw InputError(path.string() + ": bed file is truncated" + advice);
+    throw InputError(path.string() + ": bed file is truncated" + kBedFormat.advice);
   }
 }
 

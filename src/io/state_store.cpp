@@ -2,18 +2,15 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.hpp"
-#include "io/atomic_file.hpp"
+#include "io/framed_file.hpp"
 #include "io/binary_codec.hpp"
 
 namespace crater {
 namespace {
 
-constexpr char kMagic[8] = {'C', 'R', 'S', 'T', 'A', 'T', 'E', '1'};
-constexpr std::uint32_t kVersion = 1;
+const FileFormat kStateFormat{"CRSTATE1", 1, "stored state", ""};
 constexpr std::uint64_t kMaxBodies = 1ull << 32;
 
 }  // namespace
@@ -45,40 +42,15 @@ void writeState(const std::filesystem::path& path, const Snapshot& s) {
   w.putArray(s.radius);
   w.putArray(s.contact_force);
   w.putArray(s.contacts);
-  std::string file(kMagic, sizeof kMagic);
-  BinaryWriter head;
-  head.put(kVersion);
-  head.put(fnv1a(w.bytes()));
-  head.put<std::uint64_t>(w.bytes().size());
-  file += head.bytes();
-  file += w.bytes();
-  writeFileAtomically(path, file);
+  writeFramedFile(path, kStateFormat, w.bytes());
 }
 
 Snapshot readState(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open stored state");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string data = buffer.str();
-  const std::size_t head = sizeof kMagic + 4 + 8 + 8;
-  if (data.size() < head || data.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
-    throw InputError(path.string() + ": not a Crater stored state (bad header)");
-  }
-  BinaryReader h(std::string_view(data).substr(sizeof kMagic, head - sizeof kMagic));
-  const auto version = h.get<std::uint32_t>();
-  const auto checksum = h.get<std::uint64_t>();
-  const auto size = h.get<std::uint64_t>();
-  if (version != kVersion) {
-    throw InputError(path.string() + ": stored state version " + std::to_string(version) +
-                     ", this Crater reads version " + std::to_string(kVersion));
-  }
-  const std::string_view payload = std::string_view(data).substr(head);
-  if (payload.size() != size) throw InputError(path.string() + ": stored state is truncated");
-  if (fnv1a(payload) != checksum) throw InputError(path.string() + ": stored state is corrupt (checksum)");
+  const std::optional<std::string> payload = readFramedFile(path, kStateFormat);
+  if (!payload) throw InputError(path.string() + ": cannot open stored state");
   Snapshot s;
   try {
-    BinaryReader r(payload);
+    BinaryReader r(*payload);
     s.time = r.get<double>();
     s.box_width = r.get<double>();
     s.box_height = r.get<double>();

@@ -121,6 +121,13 @@ output: {interval: 5.0e-4}
   const auto b = summaryOf(dir / "b");
   EXPECT_TRUE(b["bed"]["from_cache"].get<bool>());
   EXPECT_EQ(b["state_hash"], a["state_hash"]) << "a cached bed must give the same run";
+  // A damaged cache file is refused with exit 2, naming it, and the run writes nothing.
+  const std::filesystem::path cached = b["bed"]["cache_file"].get<std::string>();
+  const std::string bytes = readFile(cached);
+  writeFile(cached, bytes.substr(0, bytes.size() - 100));
+  const std::string c = "cd " + dir.string() + " && " + env + CRATER_BINARY + " " + cmd + "c 2>&1 | grep -q 'bed file is truncated'";
+  EXPECT_EQ(std::system(c.c_str()), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "c"));
 }
 
 // The same disks with a step far too long for their speed: they would pass through each
