@@ -18,9 +18,9 @@ namespace crater {
 namespace {
 
 constexpr int kCheckEvery = 100;  // steps between kinetic-energy checks
-constexpr double kMaxSoftening = 1000.0;
+constexpr double kMaxSoftening = 100.0;
 constexpr double kRampPerCrossing = 0.3;  // relative growth of k_n per sound crossing
-constexpr double kRestCrossings = 40.0;   // bound on the final rest, in sound crossings
+constexpr double kRestCrossings = 400.0;  // bound on the final rest, in sound crossings
 
 std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*field) {
   std::vector<double> out;
@@ -53,7 +53,7 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
   k.precision(17);
   const SizeDistributionDef& s = bed.size;
-  k << "crater-bed-v3 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
+  k << "crater-bed-v4 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
     << s.mean << ' ' << s.sigma;
   for (double d : s.diameters) k << " d" << d;
   for (double f : s.fractions) k << " f" << f;
@@ -109,7 +109,10 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   // mechanically stable; it compacts, in a time of order sqrt(H / g) (a tenth of a second
   // for a 0.14 m bed). The packing it reaches does not depend on k_n while overlaps stay
   // tiny, so it compacts with k_n / alpha (dt sqrt(alpha) longer), alpha chosen so the
-  // deepest overlap stays below 2e-3 d, and for at least half of sqrt(H / g).
+  // deepest overlap stays below 2e-3 d, and for at least half of sqrt(H / g). alpha is
+  // capped at 100: a softer pile closes more near-contacts, which open again on
+  // stiffening and set it creeping (measured on a 4,000-grain, 100-row pile: alpha = 1000
+  // needed 1.08M steps to come to rest, alpha = 100 needed 237k).
   const double rows = top / d;
   const double kn_soft = std::max(config.body_law.kn / kMaxSoftening, rows * m * g / (2e-3 * d));
   const double alpha = g > 0 ? std::clamp(config.body_law.kn / kn_soft, 1.0, kMaxSoftening) : 1.0;

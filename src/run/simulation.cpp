@@ -70,7 +70,17 @@ BodySpec projectileSpec(const ProjectileDef& def, const SceneDef& scene,
     surface_y = freeSurfaceHeight(gx, gy, gr, s.x, std::max(r, 5.0 * mean_d));
   }
   const double floor_y = std::isfinite(surface_y) ? surface_y : 0.0;
-  s.y = def.y.value_or(floor_y + def.gap + r);
+  if (def.y) {
+    s.y = *def.y;
+  } else {
+    // `gap` above the surface, and above every grain that stands proud of it under the
+    // projectile: the lowest height at which it would touch each grain, plus gap.
+    s.y = floor_y + def.gap + r;
+    for (const BedGrain& g : grains) {
+      const double reach = r + g.radius, dx = g.x - s.x;
+      if (std::abs(dx) < reach) s.y = std::max(s.y, g.y + std::sqrt(reach * reach - dx * dx) + def.gap);
+    }
+  }
   for (const BedGrain& g : grains) {
     const double reach = r + g.radius;
     if ((g.x - s.x) * (g.x - s.x) + (g.y - s.y) * (g.y - s.y) < reach * reach) {
