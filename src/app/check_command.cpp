@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
@@ -43,31 +45,35 @@ int checkCommand(int argc, char** argv) {
   World world(config);
   double far = 0.0;
   std::int64_t bodies = 0;
+  std::vector<std::string> labels;  // what each representative body stands for
   if (scene.bed.present) {
     const double d = smallestDiameter(scene.bed.size);
     world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
     world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
+    labels = {"lightest grain", ""};
     bodies += scene.bed.count;
   }
   for (const BodyDef& b : scene.bodies) {
     BodySpec s = bodySpecFor(b);
     s.x = far += 1.0;
     world.add(s);
+    labels.push_back("body");
     ++bodies;
   }
   for (const ProjectileDef& p : scene.projectiles) {
     world.add({.x = far += 1.0, .radius = 0.5 * p.diameter, .density = p.density});
+    labels.push_back("projectile");
     ++bodies;
   }
   const StepChoice step = world.timeStep();
   std::printf("scene %s (%s): valid\n", scene.name.c_str(), scene.source_path.c_str());
   std::printf("  bodies: %lld\n", static_cast<long long>(bodies));
   const Particles& p = world.particles();
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (k == 1 && scene.bed.present) continue;
-    std::printf("  %-12s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n",
-                k == 0 && scene.bed.present ? "lightest grain" : "body", p.radius[k], p.mass[k],
-                0.5 * p.mass[k] * p.radius[k] * p.radius[k]);
+  for (std::uint32_t id = 0; id < p.size(); ++id) {
+    if (labels[id].empty()) continue;
+    const std::uint32_t k = world.indexOf(id);
+    std::printf("  %-14s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n", labels[id].c_str(),
+                p.radius[k], p.mass[k], 0.5 * p.mass[k] * p.radius[k] * p.radius[k]);
   }
   const ContactDef& c = scene.contact;
   std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
