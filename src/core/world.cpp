@@ -311,7 +311,6 @@ Snapshot World::snapshot(bool with_contacts) const {
   s.wall_top = w.present[kWallTop];
   s.thickness = config_.thickness;
   s.kn = config_.body_law.kn;
-  const std::size_t n = p.size();
   s.id = p.id;
   s.kind = p.kind;
   s.x = p.x;
@@ -353,7 +352,6 @@ Snapshot World::snapshot(bool with_contacts) const {
   add_pairs(neighbours_.largePairs(), config_.body_law, false);
   add_pairs(neighbours_.smallWallPairs(), config_.wall_law, true);
   add_pairs(neighbours_.largeWallPairs(), config_.wall_law, true);
-  (void)n;
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "support/test_support.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -55,7 +56,9 @@ ProgramResult runCrater(const std::string& args, const std::filesystem::path& cw
 }
 
 std::filesystem::path freshDirectory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("crater-test-" + name);
+  // One folder per process: ctest runs the tests of one program in parallel processes.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("crater-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -40,7 +40,7 @@ struct ProgramResult {
 /// Runs `crater ARGS` (from CRATER_BINARY) in the working directory `cwd`.
 ProgramResult runCrater(const std::string& args, const std::filesystem::path& cwd = ".");
 
-/// A fresh, empty directory under the system's temporary directory.
+/// A fresh, empty directory under the system's temporary directory, private to this process.
 std::filesystem::path freshDirectory(const std::string& name);
 
 /// Writes text to a file, creating parents.

@@ -38,6 +38,9 @@ struct BadCase {
 };
 // clang-format on
 
+// ctest lists each row by its label, not by its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
+
 const std::string kBox = "domain: {width: 0.1, height: 0.2}\n";
 
 // Columns are 1-based: in "  restitution: 1.5" the value starts at column 16.
