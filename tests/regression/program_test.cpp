@@ -33,6 +33,18 @@ TEST(Program, CheckPrintsDerivedQuantities) {
   EXPECT_NE(r.output.find("stability limit"), std::string::npos);
 }
 
+// Every shipped scene is valid (the README and the benchmarks rely on them).
+TEST(Program, EveryShippedSceneChecks) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kSource + "/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto r = runCrater("check " + entry.path().string());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
 TEST(Program, TwoDiskRunWritesTheRunFolder) {
   const auto dir = test::freshDirectory("two-disks");
   const auto r = runCrater("run " + kSource + "/scenes/two_disks.yaml --quiet --out " + dir.string());
