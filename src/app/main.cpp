@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   } catch (const crater::InputError& e) {
     std::fprintf(stderr, "crater: error: %s\n", e.what());
     return 2;
+  } catch (const crater::Interrupted& e) {
+    std::fprintf(stderr, "crater: %s\n", e.what());
+    return 130;
   } catch (const crater::NumericalFailure& e) {
     std::fprintf(stderr, "crater: numerical failure: %s\n", e.what());
     return 3;

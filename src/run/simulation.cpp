@@ -96,7 +96,7 @@ BodySpec projectileSpec(const ProjectileDef& def, const SceneDef& scene,
 }  // namespace
 
 SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& bed_cache_dir,
-                           bool quiet) {
+                           bool quiet, const std::function<bool()>& interrupted) {
   SceneWorld out;
   const WorldConfig config = worldConfigFor(scene);
   PreparedBed bed;
@@ -105,6 +105,9 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     bed = prepareBed(scene.bed, config, scene.domain.width,
                      bed_cache_dir.empty() ? defaultBedCacheDir() : bed_cache_dir,
                      [&](double t, double ratio) {
+                       if (interrupted && interrupted()) {
+                         throw Interrupted("interrupted while preparing the bed; nothing was written");
+                       }
                        char text[96];
                        std::snprintf(text, sizeof text, "settling, t = %.3g s, KE/(m g d) = %.2e", t, ratio);
                        progress.note(text);
@@ -133,7 +136,8 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
 
 RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   const auto wall_start = Clock::now();
-  SceneWorld built = buildSceneWorld(scene, options.bed_cache_dir, options.quiet);
+  SceneWorld built =
+      buildSceneWorld(scene, options.bed_cache_dir, options.quiet, options.interrupted);
   World& world = *built.world;
   world.start();  // InputError here (dt above the limit) leaves nothing written
   const StepChoice step = world.timeStep();

@@ -39,8 +39,9 @@ struct SceneWorld {
   double surface_y = 0.0;          ///< free surface near the first projectile [m] (NaN: none)
   std::string bed_json;            ///< the bed's figures, a JSON object, or "null"
 };
+/// `interrupted` is polled while the bed settles; when it answers true, Interrupted is thrown.
 SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& bed_cache_dir,
-                           bool quiet);
+                           bool quiet, const std::function<bool()>& interrupted = {});
 
 /// Runs the scene into options.out_dir. Bad input throws InputError before anything is
 /// written; a blow-up or an interruption returns its status after writing the summary

@@ -154,5 +154,23 @@ TEST(Program, TunnellingIsStoppedWithExitThree) {
   EXPECT_EQ(summaryOf(dir / "out")["status"], "failed");
 }
 
+// SIGTERM while the bed settles ends the run at once with exit 130, writing nothing.
+TEST(Program, SigtermDuringBedPreparationExits130) {
+  const auto dir = test::freshDirectory("sigterm-bed");
+  writeFile(dir / "bed.yaml", "name: b\ndomain: {width: 0.1, height: 0.3}\nbed: {count: 5000, cache: false}\n");
+  const std::string script = "cd " + dir.string() + " && (" + CRATER_BINARY +
+                             " run bed.yaml --quiet --out out & p=$!; sleep 1; kill -TERM $p; wait $p; echo exit=$?)";
+  const auto r = runCrater("--version");  // the binary exists
+  ASSERT_EQ(r.exit_code, 0);
+  FILE* pipe = popen(script.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char buffer[256] = {};
+  std::string out;
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  pclose(pipe);
+  EXPECT_NE(out.find("exit=130"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace crater
