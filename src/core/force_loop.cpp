@@ -9,14 +9,44 @@ namespace {
 // PairList::touching states: apart, touching with a repulsive force, touching but clipped.
 constexpr std::uint8_t kApart = 0, kLoaded = 1, kClipped = 2;
 
+// Raw views of the arrays one loop touches. __restrict tells the compiler that the force
+// arrays it writes never alias the positions it reads, so those stay in registers instead
+// of being reloaded after every store (measured: see bench/core_bench).
+struct BodyArrays {
+  const double* __restrict x;
+  const double* __restrict y;
+  const double* __restrict vx;
+  const double* __restrict vy;
+  const double* __restrict vx_pred;
+  const double* __restrict vy_pred;
+  const double* __restrict omega;
+  const double* __restrict radius;
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict torque;
+  double* __restrict contact_force;
+
+  explicit BodyArrays(Particles& p)
+      : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
+        vx_pred(p.vx_pred.data()), vy_pred(p.vy_pred.data()), omega(p.omega.data()),
+        radius(p.radius.data()), fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()),
+        contact_force(p.contact_force.data()) {}
+};
+
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
-void pairLoop(Particles& p, PairList& pairs, const ContactLaw& law, double dt, ForceStats& stats) {
+void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
+              ForceStats& stats) {
+  const BodyArrays p(particles);
   const std::size_t n = pairs.size();
-  const std::uint32_t* pi = pairs.i.data();
-  const std::uint32_t* pj = pairs.j.data();
-  double* xi = pairs.xi.data();
-  std::uint8_t* touching = pairs.touching.data();
+  const std::uint32_t* __restrict pi = pairs.i.data();
+  const std::uint32_t* __restrict pj = pairs.j.data();
+  const double* __restrict gamma = pairs.gamma.data();
+  double* __restrict xi = pairs.xi.data();
+  std::uint8_t* __restrict touching = pairs.touching.data();
+  double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = stats.max_overlap_ratio;
+  std::int64_t contacts = 0;
+  std::size_t worst_pair = n;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
     const double dx = p.x[b] - p.x[a];
@@ -49,7 +79,7 @@ void pairLoop(Particles& p, PairList& pairs, const ContactLaw& law, double dt, F
     ContactForce f;
     const double onset_speed =
         touching[k] == kApart ? (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny : 0.0;
-    normalForce(law, pairs.gamma[k], delta, vn, dt, onset_speed, f);
+    normalForce(law, gamma[k], delta, vn, dt, onset_speed, f);
     touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
     double fxa = -f.normal * nx, fya = -f.normal * ny;
     if constexpr (kFriction) {
@@ -62,7 +92,7 @@ void pairLoop(Particles& p, PairList& pairs, const ContactLaw& law, double dt, F
       fya += f.tangential * nx;
       p.torque[a] += p.radius[a] * f.tangential;
       p.torque[b] += p.radius[b] * f.tangential;
-      stats.slip_dissipation += f.slip_dissipation;
+      slip_dissipation += f.slip_dissipation;
     }
     p.fx[a] += fxa;
     p.fy[a] += fya;
@@ -70,10 +100,18 @@ void pairLoop(Particles& p, PairList& pairs, const ContactLaw& law, double dt, F
     p.fy[b] -= fya;
     p.contact_force[a] += f.normal;
     p.contact_force[b] += f.normal;
-    stats.normal_dissipation += f.normal_dissipation;
-    ++stats.contacts;
-    stats.note(delta / std::min(p.radius[a], p.radius[b]), a, b);
+    normal_dissipation += f.normal_dissipation;
+    ++contacts;
+    const double ratio = delta / std::min(p.radius[a], p.radius[b]);
+    if (ratio > worst) {
+      worst = ratio;
+      worst_pair = k;
+    }
   }
+  stats.normal_dissipation += normal_dissipation;
+  stats.slip_dissipation += slip_dissipation;
+  stats.contacts += contacts;
+  if (worst_pair < n) stats.note(worst, pi[worst_pair], pj[worst_pair]);
 }
 
 template <bool kFriction>
