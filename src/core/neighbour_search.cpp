@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/world_state.hpp"
 
 namespace crater {
 namespace {
@@ -52,6 +53,36 @@ void NeighbourSearch::start(const Particles& p, const Walls& walls, const Contac
   large_skin_ = settings.large_skin > 0 ? settings.large_skin : 1.0 * max_small_radius;
   cell_size_ = 2.0 * max_small_radius + skin_;
   rebuildAll(p);
+}
+
+NeighbourState NeighbourSearch::exportState() const {
+  return {skin_,        large_skin_,  cell_size_,   small_,       large_,
+          is_large_,    small_pairs_, large_pairs_, small_walls_, large_walls_,
+          small_ref_x_, small_ref_y_, large_ref_x_, large_ref_y_, small_drift_at_large_build_,
+          stats_};
+}
+
+void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const ContactLaw& body_law,
+                              const ContactLaw& wall_law) {
+  walls_ = walls;
+  body_law_ = body_law;
+  wall_law_ = wall_law;
+  skin_ = s.skin;
+  large_skin_ = s.large_skin;
+  cell_size_ = s.cell_size;
+  small_ = std::move(s.small);
+  large_ = std::move(s.large);
+  is_large_ = std::move(s.is_large);
+  small_pairs_ = std::move(s.small_pairs);
+  large_pairs_ = std::move(s.large_pairs);
+  small_walls_ = std::move(s.small_walls);
+  large_walls_ = std::move(s.large_walls);
+  small_ref_x_ = std::move(s.small_ref_x);
+  small_ref_y_ = std::move(s.small_ref_y);
+  large_ref_x_ = std::move(s.large_ref_x);
+  large_ref_y_ = std::move(s.large_ref_y);
+  small_drift_at_large_build_ = s.small_drift_at_large_build;
+  stats_ = s.stats;
 }
 
 void NeighbourSearch::rebuildAll(const Particles& p) {

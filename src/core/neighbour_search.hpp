@@ -28,6 +28,8 @@ struct NeighbourSettings {
   std::size_t max_large = 256;  ///< beyond this many large bodies, all go into the grid
 };
 
+struct NeighbourState;
+
 struct NeighbourStats {
   std::int64_t small_builds = 0;
   std::int64_t large_builds = 0;
@@ -56,6 +58,12 @@ class NeighbourSearch {
 
   /// Rebuilds every list now (after bodies were added, moved by hand or reordered).
   void rebuildAll(const Particles& p);
+
+  /// The lists and their history as data, and back (checkpoints): restore() gives a search
+  /// that continues exactly as the exported one would have.
+  NeighbourState exportState() const;
+  void restore(NeighbourState state, const Walls& walls, const ContactLaw& body_law,
+               const ContactLaw& wall_law);
 
  private:
   void buildSmall(const Particles& p);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.hpp"
 
@@ -287,6 +288,63 @@ void World::scaleStiffness(double factor) {
     computeForces();
     resetEnergyAccounts();
   }
+}
+
+WorldState World::exportState() const {
+  if (!started_) throw std::logic_error("World::exportState before start()");
+  return {particles_,         index_of_id_,         constrained_,   dt_,
+          min_radius_,        time_,                steps_,         last_stats_,
+          max_overlap_seen_,  dissipated_normal_,   dissipated_friction_,
+          external_work_,     last_external_work_,  reference_energy_,
+          neighbours_.exportState()};
+}
+
+void World::restore(WorldState s) {
+  if (started_) throw std::logic_error("World::restore after start()");
+  const std::size_t n = s.particles.size();
+  const Particles& q = s.particles;
+  const bool sizes_agree =
+      s.index_of_id.size() == n && q.id.size() == n && q.kind.size() == n &&
+      q.rotation.size() == n && q.vx.size() == n && q.vy.size() == n && q.vx_pred.size() == n &&
+      q.vy_pred.size() == n && q.omega.size() == n && q.angle.size() == n && q.fx.size() == n &&
+      q.fy.size() == n && q.torque.size() == n && q.radius.size() == n && q.mass.size() == n &&
+      q.inv_mass.size() == n && q.inv_inertia.size() == n && q.gravity_scale.size() == n &&
+      q.contact_force.size() == n && q.y.size() == n;
+  bool indices_fit = sizes_agree;
+  for (std::size_t k = 0; indices_fit && k < n; ++k) {
+    indices_fit = s.index_of_id[k] < n && q.id[s.index_of_id[k]] == k;
+  }
+  auto fits = [&](const PairList& list, std::size_t j_limit) {
+    bool ok = list.j.size() == list.size() && list.gamma.size() == list.size() &&
+              list.xi.size() == list.size() && list.touching.size() == list.size();
+    for (std::size_t k = 0; ok && k < list.size(); ++k) ok = list.i[k] < n && list.j[k] < j_limit;
+    return ok;
+  };
+  const NeighbourState& nb = s.neighbours;
+  indices_fit = indices_fit && fits(nb.small_pairs, n) && fits(nb.large_pairs, n) &&
+                fits(nb.small_walls, 4) && fits(nb.large_walls, 4) && nb.is_large.size() == n &&
+                nb.small_ref_x.size() == nb.small.size() && nb.small_ref_y.size() == nb.small.size() &&
+                nb.large_ref_x.size() == nb.large.size() && nb.large_ref_y.size() == nb.large.size();
+  for (const std::vector<std::uint32_t>* members : {&nb.small, &nb.large, &std::as_const(s.constrained)}) {
+    for (std::size_t k = 0; indices_fit && k < members->size(); ++k) indices_fit = (*members)[k] < n;
+  }
+  if (!indices_fit) throw InputError("the stored world state is inconsistent (body arrays disagree)");
+  particles_ = std::move(s.particles);
+  index_of_id_ = std::move(s.index_of_id);
+  constrained_ = std::move(s.constrained);
+  dt_ = s.dt;
+  min_radius_ = s.min_radius;
+  time_ = s.time;
+  steps_ = s.steps;
+  last_stats_ = s.last_stats;
+  max_overlap_seen_ = s.max_overlap_seen;
+  dissipated_normal_ = s.dissipated_normal;
+  dissipated_friction_ = s.dissipated_friction;
+  external_work_ = s.external_work;
+  last_external_work_ = s.last_external_work;
+  reference_energy_ = s.reference_energy;
+  neighbours_.restore(std::move(s.neighbours), config_.walls, config_.body_law, config_.wall_law);
+  started_ = true;
 }
 
 void World::resetEnergyAccounts() {

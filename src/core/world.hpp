@@ -14,6 +14,7 @@
 #include "core/time_step.hpp"
 #include "core/vec2.hpp"
 #include "core/walls.hpp"
+#include "core/world_state.hpp"
 
 namespace crater {
 
@@ -86,6 +87,13 @@ class World {
   /// preparation's stiffening ramp.
   void scaleStiffness(double factor);
   void setBackgroundDamping(double per_second) { config_.background_damping = per_second; }
+  /// The whole state the next step depends on (checkpoints). A World built from the same
+  /// configuration and given it by restore() instead of bodies and start() steps on bit
+  /// for bit as this one would.
+  WorldState exportState() const;
+  /// Replaces an unstarted world's bodies by `state` and marks it started. Throws
+  /// InputError if the state does not fit this world (sizes that disagree).
+  void restore(WorldState state);
   /// Zeroes the accumulated dissipation and external work and takes the present energy as
   /// the reference of the balance (after bed preparation).
   void resetEnergyAccounts();
