@@ -3,6 +3,9 @@
 // wants a snapshot and builds one only then, so a scene with no sinks pays nothing.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include "core/snapshot.hpp"
 
 namespace crater {
@@ -16,6 +19,13 @@ class SnapshotSink {
   virtual void record(const Snapshot& snapshot) = 0;
   /// Flush and close every output (also on failure or interruption).
   virtual void finish() = 0;
+  /// At a checkpoint: makes everything recorded so far complete on disk and returns what
+  /// resume() needs to go on from here (a sink with no state returns nothing).
+  virtual std::string checkpoint() { return {}; }
+  /// Before the first record() of a resumed run: continue from a checkpoint() result.
+  virtual void resume(std::string_view /*state*/) {}
+  /// After finish() of a run that is done: what only a resume would have needed can go.
+  virtual void discardResumeData() {}
 };
 
 }  // namespace crater

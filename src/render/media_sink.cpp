@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cinttypes>
+#include <string>
 #include <limits>
 #include <optional>
 #include <tuple>
 
 #include "core/errors.hpp"
 #include "render/image.hpp"
+#include "render/movie_concat.hpp"
 #include "render/movie_writer.hpp"
 #include "render/png_io.hpp"
 #include "render/renderer.hpp"
@@ -31,6 +34,8 @@ class Schedule {
     }
     return due;
   }
+  std::int64_t index() const { return index_; }
+  void setIndex(std::int64_t index) { index_ = index; }
 
  private:
   double interval_;
@@ -135,8 +140,8 @@ class MediaSink final : public SnapshotSink {
         image = &movie_image_;
       }
       if (!movie_writer_) {
-        std::filesystem::create_directories(run_dir_);
-        movie_writer_ = std::make_unique<MovieWriter>(run_dir_ / "movie.mp4", movie_);
+        std::filesystem::create_directories(run_dir_ / kSegmentDir);
+        movie_writer_ = std::make_unique<MovieWriter>(segmentPath(segments_), movie_);
       }
       // Repeat the picture for every interval this snapshot covers, so movie time stays
       // proportional to simulated time even when snapshots come less often than frames.
@@ -147,7 +152,45 @@ class MediaSink final : public SnapshotSink {
   void finish() override {
     if (finished_) return;
     finished_ = true;
-    if (movie_writer_) movie_writer_->finish();
+    closeSegment();
+    if (segments_ == 0) return;
+    std::vector<std::filesystem::path> parts;
+    for (int k = 0; k < segments_; ++k) parts.push_back(segmentPath(k));
+    concatenateMovies(parts, run_dir_ / "movie.mp4");
+  }
+
+  // The movie so far becomes complete segments; the frames are complete files already.
+  std::string checkpoint() override {
+    closeSegment();
+    char text[128];
+    std::snprintf(text, sizeof text, "%" PRId64 " %" PRId64 " %d %d",
+                  frames_schedule_ ? frames_schedule_->index() : 0,
+                  movie_schedule_ ? movie_schedule_->index() : 0, frame_index_, segments_);
+    return text;
+  }
+
+  void resume(std::string_view state) override {
+    std::int64_t frames = 0, movie = 0;
+    int frame_index = 0, segments = 0;
+    const std::string text(state);
+    if (std::sscanf(text.c_str(), "%" SCNd64 " %" SCNd64 " %d %d", &frames, &movie, &frame_index,
+                    &segments) != 4 || segments < 0 || frame_index < 0) {
+      throw InputError("the checkpoint's frame and movie state is not readable: '" + text + "'");
+    }
+    for (int k = 0; k < segments; ++k) {
+      if (!std::filesystem::exists(segmentPath(k))) {
+        throw InputError("cannot resume the movie: " + segmentPath(k).string() + " is missing");
+      }
+    }
+    if (frames_schedule_) frames_schedule_->setIndex(frames);
+    if (movie_schedule_) movie_schedule_->setIndex(movie);
+    frame_index_ = frame_index;
+    segments_ = segments;
+  }
+
+  void discardResumeData() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(run_dir_ / kSegmentDir, ignored);
   }
 
  private:
@@ -167,6 +210,19 @@ class MediaSink final : public SnapshotSink {
            camera(a.camera) == camera(b.camera);
   }
 
+  static constexpr const char* kSegmentDir = "movie_segments";
+  std::filesystem::path segmentPath(int k) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "segment_%03d.mp4", k);
+    return run_dir_ / kSegmentDir / name;
+  }
+  void closeSegment() {
+    if (!movie_writer_) return;
+    movie_writer_->finish();
+    movie_writer_.reset();
+    ++segments_;
+  }
+
   std::filesystem::path run_dir_;
   double early_ = 0.0;  ///< a snapshot this much before a due time counts as at it [s]
   std::optional<Schedule> frames_schedule_, movie_schedule_;
@@ -177,6 +233,7 @@ class MediaSink final : public SnapshotSink {
   Image frame_image_, movie_image_;
   double frames_rendered_at_ = -1.0;
   int frame_index_ = 0;
+  int segments_ = 0;  ///< complete movie segments
   bool finished_ = false;
 };
 
