@@ -19,6 +19,12 @@ struct ProjectileOutcome {
   double stop_time = std::numeric_limits<double>::quiet_NaN();    ///< [s]; the end time if not stopped
 };
 
+/// What the tracker has seen so far (checkpoints).
+struct TrackerState {
+  ProjectileOutcome outcome;
+  double slow_since = -1.0;  ///< [s]; < 0 while moving
+};
+
 class ProjectileTracker {
  public:
   /// surface_y [m]; at rest when the speed stays below stop_speed [m/s] for stop_hold [s].
@@ -28,6 +34,11 @@ class ProjectileTracker {
   void observe(double t, double x, double y, double vx, double vy, bool touching);
   /// True once the projectile has been at rest for stop_hold after impact.
   bool atRest() const { return outcome_.stopped; }
+  TrackerState state() const { return {outcome_, slow_since_}; }
+  void restore(const TrackerState& s) {
+    outcome_ = s.outcome;
+    slow_since_ = s.slow_since;
+  }
   /// Closes the record at the end time.
   ProjectileOutcome finish(double t_end, double x, double y) const;
 

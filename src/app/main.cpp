@@ -19,6 +19,8 @@ constexpr const char* kUsage = R"(crater: 2D soft-disk DEM of projectiles hittin
 usage:
   crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]
       simulate a scene into a run folder (default runs/<scene name>)
+  crater run --resume RUN_DIR [--quiet]
+      continue a stopped run from its checkpoint, bit-identical to a run never stopped
   crater check SCENE.yaml [--set KEY=VALUE]...
       validate a scene and print its derived quantities (masses, contact time, step)
   crater render RUN_DIR [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk]

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+
 namespace crater {
 namespace {
 
@@ -59,16 +61,43 @@ StreamedFile::StreamedFile(std::filesystem::path path)
   if (!file_) fail("create", part_);
 }
 
+StreamedFile::StreamedFile(std::filesystem::path path, std::uint64_t keep_bytes)
+    : path_(std::move(path)), part_(path_.string() + ".part") {
+  std::string kept;
+  for (const std::filesystem::path& source : {part_, path_}) {
+    std::FILE* in = std::fopen(source.c_str(), "rb");
+    if (!in) continue;
+    kept.resize(keep_bytes);
+    const std::size_t got = std::fread(kept.data(), 1, keep_bytes, in);
+    std::fclose(in);
+    if (got == keep_bytes) break;
+    kept.clear();
+  }
+  if (kept.size() != keep_bytes) {
+    throw InputError("cannot resume " + path_.string() + ": neither it nor its .part file holds the " +
+                     std::to_string(keep_bytes) + " bytes the checkpoint recorded");
+  }
+  file_ = std::fopen(part_.c_str(), "wb");
+  if (!file_) fail("create", part_);
+  write(kept);
+}
+
 StreamedFile::~StreamedFile() {
   if (file_) std::fclose(file_);
 }
 
 void StreamedFile::write(std::string_view text) {
   if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("write", part_);
+  written_ += text.size();
 }
 
 void StreamedFile::flush() {
   if (std::fflush(file_) != 0) fail("write", part_);
+}
+
+void StreamedFile::sync() {
+  flush();
+  if (::fsync(::fileno(file_)) != 0) fail("write", part_);
 }
 
 void StreamedFile::commit() {

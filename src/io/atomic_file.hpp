@@ -3,6 +3,7 @@
 // crash cannot leave a renamed but empty file.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,10 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
 class StreamedFile {
  public:
   explicit StreamedFile(std::filesystem::path path);
+  /// Continues a file a checkpoint saw `keep_bytes` long: PATH.part starts again from the
+  /// first keep_bytes of PATH.part (a killed run) or, failing that, of PATH (an interrupted
+  /// one, whose tables were moved into place). Throws InputError if neither holds them.
+  StreamedFile(std::filesystem::path path, std::uint64_t keep_bytes);
   ~StreamedFile();
   StreamedFile(const StreamedFile&) = delete;
   StreamedFile& operator=(const StreamedFile&) = delete;
@@ -27,13 +32,18 @@ class StreamedFile {
   void write(std::string_view text);
   /// Flushes what was written so far to the .part file (survives a later crash).
   void flush();
+  /// Flushes and fsyncs: what was written survives a crash of the machine too.
+  void sync();
   /// Flushes, fsyncs, closes and renames into place.
   void commit();
   const std::filesystem::path& path() const { return path_; }
+  /// Bytes written so far, flushed or not.
+  std::uint64_t size() const { return written_; }
 
  private:
   std::filesystem::path path_, part_;
   std::FILE* file_ = nullptr;
+  std::uint64_t written_ = 0;
 };
 
 }  // namespace crater

@@ -36,8 +36,17 @@ const char* kindName(BodyKind kind) {
 }
 
 RunOutputs::RunOutputs(const std::filesystem::path& run_dir,
-                       std::optional<std::uint32_t> projectile_id, bool store_states)
+                       std::optional<std::uint32_t> projectile_id, bool store_states,
+                       const std::optional<RunOutputsState>& resume_from)
     : dir_(run_dir), projectile_(projectile_id), store_states_(store_states) {
+  if (resume_from) {
+    if (projectile_) {
+      trajectory_ = std::make_unique<StreamedFile>(dir_ / "trajectory.csv", resume_from->trajectory_bytes);
+    }
+    energy_ = std::make_unique<StreamedFile>(dir_ / "energy.csv", resume_from->energy_bytes);
+    states_ = resume_from->states;
+    return;
+  }
   if (projectile_) {
     trajectory_ = std::make_unique<StreamedFile>(dir_ / "trajectory.csv");
     trajectory_->write("t,x,y,vx,vy,omega,fx,fy,torque\n");
@@ -68,6 +77,18 @@ void RunOutputs::record(const World& world, const EnergyReport& e, double relati
     rows_since_flush_ = 0;
   }
   if (store_states_) writeState(statePath(dir_, states_++), world.snapshot());
+}
+
+RunOutputsState RunOutputs::checkpoint() {
+  RunOutputsState state;
+  if (trajectory_) {
+    trajectory_->sync();
+    state.trajectory_bytes = trajectory_->size();
+  }
+  energy_->sync();
+  state.energy_bytes = energy_->size();
+  state.states = states_;
+  return state;
 }
 
 void RunOutputs::finish(const World& world) {

@@ -12,12 +12,21 @@
 
 namespace crater {
 
+/// Where the outputs stood at a checkpoint.
+struct RunOutputsState {
+  std::uint64_t trajectory_bytes = 0, energy_bytes = 0;
+  std::int32_t states = 0;  ///< stored states written
+};
+
 class RunOutputs {
  public:
-  /// `projectile_id`: the body whose trajectory is written, if any.
+  /// `projectile_id`: the body whose trajectory is written, if any. With `resume_from`, the
+  /// tables continue from where that checkpoint saw them (rows written after it are dropped).
   RunOutputs(const std::filesystem::path& run_dir, std::optional<std::uint32_t> projectile_id,
-             bool store_states);
+             bool store_states, const std::optional<RunOutputsState>& resume_from = std::nullopt);
 
+  /// Puts every row so far on disk (fsync) and says where the outputs stand.
+  RunOutputsState checkpoint();
   /// One output row (trajectory, energy) and a stored state, at the world's present time.
   void record(const World& world, const EnergyReport& energy, double relative_residual);
   /// Writes final_state.csv and moves the streamed tables into place. Safe to call once,

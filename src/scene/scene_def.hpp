@@ -171,9 +171,19 @@ struct MovieDef {
   bool operator==(const MovieDef&) const = default;
 };
 
+/// output.checkpoint: when the run writes RUN_DIR/checkpoint.bin (also at the start and on
+/// SIGINT/SIGTERM), for `crater run --resume`.
+struct CheckpointDef {
+  double interval = 0.0;               ///< output.checkpoint.interval: simulated time [s]; 0 = none
+  double wall_interval = 300.0;        ///< output.checkpoint.wall_interval: wall time [s]; 0 = none
+
+  bool operator==(const CheckpointDef&) const = default;
+};
+
 struct OutputDef {
   double interval = 1.0e-4;            ///< output.interval: trajectory, energy, states [s]
   bool states = true;                  ///< output.states: write states/ for render and view
+  CheckpointDef checkpoint;
   FramesDef frames;
   MovieDef movie;
 

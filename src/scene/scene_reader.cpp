@@ -34,7 +34,8 @@ const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "ro
                            "y",        "gap",     "stop_speed", "stop_hold", "end_at_stop"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
-const Keys kOutputKeys{"interval", "states", "frames", "movie"};
+const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
+const Keys kCheckpointKeys{"interval", "wall_interval"};
 const Keys kFramesKeys{"interval", "width",        "height", "colour",
                        "colormap", "force_chains", "camera"};
 const Keys kMovieKeys{"fps",      "width",        "height", "interval",
@@ -313,6 +314,11 @@ OutputDef readOutput(const NodeRef& ref) {
   const MapReader map(ref, kOutputKeys);
   map.number("interval", o.interval, Bound::positive());
   map.flag("states", o.states);
+  if (const auto checkpoint = map.get("checkpoint")) {
+    const MapReader c(*checkpoint, kCheckpointKeys);
+    c.number("interval", o.checkpoint.interval, Bound::nonNegative());
+    c.number("wall_interval", o.checkpoint.wall_interval, Bound::nonNegative());
+  }
   if (const auto frames = map.get("frames")) o.frames = readFrames(*frames);
   if (const auto movie = map.get("movie")) o.movie = readMovie(*movie);
   return o;

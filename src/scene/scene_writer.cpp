@@ -180,6 +180,10 @@ void writeOutput(YAML::Emitter& out, const OutputDef& o) {
   beginSection(out, "output");
   putNumber(out, "interval", o.interval);
   putFlag(out, "states", o.states);
+  beginSection(out, "checkpoint");
+  putNumber(out, "interval", o.checkpoint.interval);
+  putNumber(out, "wall_interval", o.checkpoint.wall_interval);
+  out << YAML::EndMap;
   if (o.frames.present) {
     beginSection(out, "frames");
     putNumber(out, "interval", o.frames.interval);

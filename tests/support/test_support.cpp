@@ -55,6 +55,27 @@ ProgramResult runCrater(const std::string& args, const std::filesystem::path& cw
   return result;
 }
 
+int startCrater(const std::string& args, const std::filesystem::path& cwd,
+                const std::filesystem::path& log) {
+  // `exec` so that the pid is crater's own, not a shell's.
+  const std::string command = "cd '" + cwd.string() + "' && exec '" + std::string(CRATER_BINARY) +
+                              "' " + args + " >'" + log.string() + "' 2>&1";
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int waitCrater(int pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) throw std::runtime_error("waitpid failed");
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+}
+
 std::filesystem::path freshDirectory(const std::string& name) {
   // One folder per process: ctest runs the tests of one program in parallel processes.
   const auto dir = std::filesystem::temp_directory_path() /

@@ -40,6 +40,13 @@ struct ProgramResult {
 /// Runs `crater ARGS` (from CRATER_BINARY) in the working directory `cwd`.
 ProgramResult runCrater(const std::string& args, const std::filesystem::path& cwd = ".");
 
+/// `crater ARGS` started in the background (stdout and stderr to `log`): its pid, so a
+/// test can signal it mid-run.
+int startCrater(const std::string& args, const std::filesystem::path& cwd,
+                const std::filesystem::path& log);
+/// Waits for a started crater; its exit code, or 128 + the signal that killed it.
+int waitCrater(int pid);
+
 /// A fresh, empty directory under the system's temporary directory, private to this process.
 std::filesystem::path freshDirectory(const std::string& name);
 
