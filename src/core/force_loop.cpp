@@ -3,35 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/pair_kernel.hpp"
+
 namespace crater {
 namespace {
 
-// PairList::touching states: apart, touching with a repulsive force, touching but clipped.
-constexpr std::uint8_t kApart = 0, kLoaded = 1, kClipped = 2;
-
-// Raw views of the arrays one loop touches. __restrict tells the compiler that the force
-// arrays it writes never alias the positions it reads, so those stay in registers instead
-// of being reloaded after every store (measured: see bench/core_bench).
-struct BodyArrays {
-  const double* __restrict x;
-  const double* __restrict y;
-  const double* __restrict vx;
-  const double* __restrict vy;
-  const double* __restrict vx_pred;
-  const double* __restrict vy_pred;
-  const double* __restrict omega;
-  const double* __restrict radius;
-  double* __restrict fx;
-  double* __restrict fy;
-  double* __restrict torque;
-  double* __restrict contact_force;
-
-  explicit BodyArrays(Particles& p)
-      : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
-        vx_pred(p.vx_pred.data()), vy_pred(p.vy_pred.data()), omega(p.omega.data()),
-        radius(p.radius.data()), fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()),
-        contact_force(p.contact_force.data()) {}
-};
+constexpr std::uint8_t kApart = kPairApart, kLoaded = kPairLoaded, kClipped = kPairClipped;
 
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
@@ -49,62 +26,24 @@ void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, doub
   std::size_t worst_pair = n;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
-    const double dx = p.x[b] - p.x[a];
-    const double dy = p.y[b] - p.y[a];
-    const double reach = p.radius[a] + p.radius[b];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      if (touching[k] == kLoaded && law.onset_correction) {
-        // First step apart after a contact that ended with the spring loaded (e = 1).
-        const double d = std::sqrt(d2);
-        const double nx = dx / d, ny = dy / d;
-        const double parting = -((p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny);
-        const double since = sinceEdge(d - reach, parting, dt, true);
-        if (since >= 0.0) {
-          const double f = edgeSpringForce(law.kn, since, parting, dt);
-          p.fx[a] -= f * nx;
-          p.fy[a] -= f * ny;
-          p.fx[b] += f * nx;
-          p.fy[b] += f * ny;
-        }
-      }
-      if constexpr (kFriction) xi[k] = 0.0;  // contact over: its history ends
-      touching[k] = kApart;
-      continue;
-    }
-    const double d = std::max(std::sqrt(d2), 1e-300);
-    const double nx = dx / d, ny = dy / d;  // from a towards b
-    const double delta = reach - d;
-    const double vn = (p.vx_pred[a] - p.vx_pred[b]) * nx + (p.vy_pred[a] - p.vy_pred[b]) * ny;
-    ContactForce f;
-    const double onset_speed =
-        touching[k] == kApart ? (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny : 0.0;
-    normalForce(law, gamma[k], delta, vn, dt, onset_speed, f);
-    touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
-    double fxa = -f.normal * nx, fya = -f.normal * ny;
+    const PairForce f = evaluatePair<kFriction>(p, a, b, gamma[k], xi[k], touching[k], law, dt);
+    if (f.kind == PairForce::kNone) continue;
+    p.fx[a] += f.fx;
+    p.fy[a] += f.fy;
+    p.fx[b] -= f.fx;
+    p.fy[b] -= f.fy;
+    if (f.kind == PairForce::kEdge) continue;
     if constexpr (kFriction) {
-      // Slip of a's contact point relative to b's, along t = z x n, over the step.
-      const double dvx = p.vx[a] - p.vx[b];
-      const double dvy = p.vy[a] - p.vy[b];
-      const double vt = -dvx * ny + dvy * nx + p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
-      tangentialForce(law, delta, vt, dt, xi[k], f);
-      fxa += -f.tangential * ny;
-      fya += f.tangential * nx;
-      p.torque[a] += p.radius[a] * f.tangential;
-      p.torque[b] += p.radius[b] * f.tangential;
+      p.torque[a] += f.torque_a;
+      p.torque[b] += f.torque_b;
       slip_dissipation += f.slip_dissipation;
     }
-    p.fx[a] += fxa;
-    p.fy[a] += fya;
-    p.fx[b] -= fxa;
-    p.fy[b] -= fya;
     p.contact_force[a] += f.normal;
     p.contact_force[b] += f.normal;
     normal_dissipation += f.normal_dissipation;
     ++contacts;
-    const double ratio = delta / std::min(p.radius[a], p.radius[b]);
-    if (ratio > worst) {
-      worst = ratio;
+    if (f.overlap_ratio > worst) {
+      worst = f.overlap_ratio;
       worst_pair = k;
     }
   }
