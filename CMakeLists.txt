@@ -39,6 +39,8 @@ crater_layer(crater_io io crater_core nlohmann_json::nlohmann_json)
 crater_layer(crater_analysis analysis crater_core)
 crater_layer(crater_run run crater_scene crater_bed crater_io crater_analysis crater_core)
 target_compile_definitions(crater_run PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+crater_layer(crater_study study crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
+target_compile_definitions(crater_study PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 if(CRATER_WITH_RENDER)
   include(cmake/render.cmake OPTIONAL RESULT_VARIABLE crater_render_cmake)
@@ -46,7 +48,7 @@ endif()
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(crater ${app_sources})
-target_link_libraries(crater PRIVATE crater_run crater_scene crater_bed crater_io crater_analysis
+target_link_libraries(crater PRIVATE crater_study crater_run crater_scene crater_bed crater_io crater_analysis
                       crater_core Threads::Threads crater_warnings)
 target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 if(TARGET crater_render)

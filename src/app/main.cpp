@@ -25,6 +25,8 @@ usage:
       frames and movie again from a run's stored states, with other settings (default
       DIR: RUN_DIR/render); --sheet: one figure of the states nearest those times [s];
       --vtk: a ParaView/OVITO series (.vtp per state, .pvd)
+  crater study convergence|stability SCENE.yaml [--out DIR] [--set KEY=VALUE]...
+      error against run time over a dt ladder; stability map over k_n, speed, dt/t_c
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "run") return crater::runCommand(argc, argv);
     if (command == "check") return crater::checkCommand(argc, argv);
     if (command == "render") return crater::renderCommand(argc, argv);
+    if (command == "study") return crater::studyCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {
