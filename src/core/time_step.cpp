@@ -14,9 +14,24 @@ PairTimescale pairTimescale(const ContactLaw& law, double effective_mass) {
   t.contact_time = clippedCollision(law.zeta).duration / t.omega0;
   const double damped = 1.0 - law.zeta * law.zeta;
   t.half_period = damped > 0.0 ? std::numbers::pi / (t.omega0 * std::sqrt(damped)) : 0.0;
-  const double tangential = std::sqrt(3.0 * law.kt / law.kn);
-  const double fastest = std::sqrt(3.0) * t.omega0 * std::max(1.0, tangential);
-  t.critical_dt = 2.0 / fastest * (std::sqrt(1.0 + law.zeta * law.zeta) - law.zeta);
+  // Fastest modes of a hexagonal packing: normal w^2 = 3 w0^2 (time_step.hpp). The dashpots
+  // act along the same normals as the springs, so that mode's damping ratio is raised by
+  // the same sqrt(3): zeta_mode = sqrt(3) zeta.
+  //
+  // The dashpot of velocity Verlet sees the predicted v(t) + dt a(t) (world.cpp), which
+  // doubles the damping's weight in the amplification matrix: a damped mode is stable for
+  // w dt < 2 (sqrt(1 + (2 zeta)^2) - 2 zeta), not the textbook central-difference
+  // 2 (sqrt(1 + zeta^2) - zeta) (symplectic Euler's; the tighter bound is kept for both).
+  // `crater study stability` (docs/accuracy.md) found a pile unstable at 0.23 t_c for
+  // e = 0.5 where the textbook bound with the pair's zeta allowed 0.33 t_c.
+  const double packing = std::sqrt(3.0);
+  const double w_normal = packing * t.omega0;
+  const double z2 = 2.0 * packing * law.zeta;
+  const double normal_dt = 2.0 / w_normal * (std::sqrt(1.0 + z2 * z2) - z2);
+  // The tangential springs have no dashpot: their mode (contact point 3x as mobile) is undamped.
+  const double w_tangential = packing * t.omega0 * std::sqrt(3.0 * law.kt / law.kn);
+  const double tangential_dt = w_tangential > 0 ? 2.0 / w_tangential : normal_dt;
+  t.critical_dt = std::min(normal_dt, tangential_dt);
   return t;
 }
 

@@ -17,8 +17,8 @@ struct PairTimescale {
 
 /// For a pair of effective mass m* [kg] under `law`.
 ///
-/// Stability: the central-difference (velocity Verlet) step of a damped oscillator is stable
-/// for dt < (2 / w) (sqrt(1 + zeta^2) - zeta). The fastest mode w is the larger of the
+/// Stability: velocity Verlet with the dashpot on the predicted velocity is stable for a
+/// damped oscillator for dt < (2 / w) (sqrt(1 + 4 zeta^2) - 2 zeta) (docs/accuracy.md). The fastest mode w is the larger of the
 /// normal w0 and the tangential sqrt(3 k_t / m*) (a disk's contact point moves 3x faster
 /// under a tangential force than its centre: 1/m + R^2/I = 3/m), raised by sqrt(3) for a
 /// hexagonal packing, whose highest normal mode has w^2 = 6 k / m = 3 w0^2.
