@@ -148,12 +148,40 @@ void World::checkOverlap() const {
   } else {
     msg << " and body " << p.id[static_cast<std::size_t>(s.worst_j)];
   }
-  // An overlap that grows as v/omega0 shrinks as dt-independent stiffness grows: say both.
-  const double excess = s.max_overlap_ratio / config_.max_overlap;
-  msg << " is " << s.max_overlap_ratio << " of the smaller radius (limit " << config_.max_overlap
-      << ", time.max_overlap). The contact is too soft for the speeds reached or the step "
-      << "too long: try contact.kn >= " << config_.body_law.kn * excess * excess
-      << " N/m, or dt <= " << dt_ / excess << " s";
+  // The overlap an impact reaches is set by the stiffness, not by the step: undamped, the
+  // pair still closing at v_n peaks at delta_max = sqrt(delta^2 + m* v_n^2 / k_n), which
+  // stays below f r for k_n' >= k_n (delta_max / (f r))^2. A shorter step helps only when
+  // the step is unstable (above the limit).
+  const std::uint32_t i = s.worst_i;
+  const bool wall = s.worst_j < 0;
+  const std::size_t j = wall ? i : static_cast<std::size_t>(s.worst_j);
+  const ContactLaw& law = wall ? config_.wall_law : config_.body_law;
+  const double r_small = wall ? p.radius[i] : std::min(p.radius[i], p.radius[j]);
+  double inv_m = p.inv_mass[i], vn = 0.0;
+  if (wall) {
+    const auto [nx, ny] = Walls::normal(-1 - static_cast<int>(s.worst_j));
+    vn = p.vx[i] * nx + p.vy[i] * ny;
+  } else {
+    inv_m += p.inv_mass[j];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
+    if (d > 0) vn = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / d;
+  }
+  const double delta = s.max_overlap_ratio * r_small;
+  const double closing = std::max(0.0, vn);
+  const double peak = inv_m > 0 ? std::sqrt(delta * delta + closing * closing / (inv_m * law.kn)) : delta;
+  const double target = config_.max_overlap * r_small;
+  const StepChoice step = timeStep();
+  msg << " is " << s.max_overlap_ratio << " of the smaller radius (" << delta << " m; limit "
+      << config_.max_overlap << ", time.max_overlap), closing at " << closing
+      << " m/s. The contact is too soft for this impact: contact.kn >= "
+      << law.kn * (peak / target) * (peak / target)
+      << " N/m would keep this contact below the limit (others may need more)";
+  if (dt_ > step.limit) {
+    msg << "; the step is also unstable: use dt <= " << step.limit << " s (now " << dt_ << " s)";
+  } else {
+    msg << "; the step dt = " << dt_ << " s is within its stability limit " << step.limit
+        << " s, so a shorter one will not help";
+  }
   throw NumericalFailure(msg.str());
 }
 
