@@ -69,13 +69,15 @@ def convergence(d):
         return
     table = rows(ladder)
     seeds = [r for r in rows(d / "bed_seeds.csv") if r["status"] == "done"]
+    band_f = min(num(r["dt_fraction"]) for r in seeds) if seeds else math.nan
+    seeds = [r for r in seeds if num(r["dt_fraction"]) == band_f]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
     for ax, key, title in ((axes[0], "max_depth", "max depth"), (axes[1], "final_depth", "final depth")):
         values = [num(r[key]) for r in seeds]
         if len(values) >= 2:
             mean = sum(values) / len(values)
             std = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
-            ax.axhspan(1e-12, std * 1e3, color="0.85", label=f"seed-to-seed std ({len(values)} beds)")
+            ax.axhspan(1e-6, std * 1e3, color="0.85", label=f"seed-to-seed std ({len(values)} beds)")
             ax.axhline(std * 1e3, color="0.5", lw=0.8)
         for integ, style in (("velocity_verlet", STYLE[("velocity_verlet", "on")]),
                              ("symplectic_euler", STYLE[("symplectic_euler", "on")])):
@@ -84,12 +86,27 @@ def convergence(d):
             ys = [abs(num(r[key + "_error"])) * 1e3 for r in pts]
             ax.loglog(xs, ys, label=integ.replace("_", " "), ms=4, **style)
             label_dt(ax, xs, ys, [num(r["dt_fraction"]) for r in pts])
-        ax.set_title(f"bed impact: {title} vs smallest-dt run, same bed")
+        shifts = d / "bed_shifts.csv"
+        if shifts.exists():
+            all_seeds = [r for r in rows(d / "bed_seeds.csv") if r["status"] == "done"]
+            pts = rows(shifts)
+            xs, ys, es, fs = [], [], [], []
+            for r in pts:
+                f = num(r["dt_fraction"])
+                walls = [num(s["wall_s"]) for s in all_seeds if num(s["dt_fraction"]) == f]
+                xs.append(sum(walls) / max(1, len(walls)))
+                ys.append(abs(num(r[key + "_shift"])) * 1e3)
+                es.append(num(r[key + "_shift_stderr"]) * 1e3)
+                fs.append(f)
+            ax.errorbar(xs, ys, yerr=es, color="tab:green", marker="D", ms=4, ls=":", capsize=2,
+                        label="VV: mean shift from the band's dt over the beds (+- s.e.)")
+            label_dt(ax, xs, ys, fs)
+        ax.set_title(f"bed impact, {title}: against the smallest-dt run", fontsize=10)
         ax.set_xlabel("wall time of the impact [s]")
         ax.set_ylabel("|error| [mm]")
-        ax.set_ylim(bottom=1e-5)
+        ax.set_ylim(1e-2, 5.0)
         ax.grid(True, which="both", lw=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6, loc="upper right")
     fig.savefig(d / "convergence_bed.png", dpi=90)
     plt.close(fig)
 

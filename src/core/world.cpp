@@ -175,7 +175,7 @@ void World::checkOverlap() const {
       << config_.max_overlap << ", time.max_overlap), closing at " << closing
       << " m/s. The contact is too soft for this impact: contact.kn >= "
       << law.kn * (peak / target) * (peak / target)
-      << " N/m would keep this contact below the limit (others may need more)";
+      << " N/m at the very least (from this pair alone; bodies pushing behind it need more)";
   if (dt_ > step.limit) {
     msg << "; the step is also unstable: use dt <= " << step.limit << " s (now " << dt_ << " s)";
   } else {

@@ -1,5 +1,6 @@
 #include "study/convergence_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -62,7 +63,11 @@ void collisionPart(const SceneDef& scene, const ConvergenceOptions& o,
       std::vector<double> dts, e_rest, e_overlap, e_angle, e_spin;
       for (double f : ladder) {
         setup.dt_fraction = f;
-        const CollisionErrors c = measureCollisions(setup);
+        CollisionErrors c = measureCollisions(setup);
+        // Microseconds of work, on a shared machine: the fastest of three repeats.
+        for (int repeat = 1; repeat < 3; ++repeat) {
+          c.wall_s = std::min(c.wall_s, measureCollisions(setup).wall_s);
+        }
         table.cell(integ.name).cell(onset ? "on" : "off").cell(f).cell(c.dt)
             .cell(static_cast<long long>(c.steps)).cell(c.wall_s)
             .cell(c.restitution.rms).cell(c.restitution.max_abs).cell(c.restitution.mean)
@@ -115,7 +120,7 @@ void bedPart(const SceneDef& scene, const ConvergenceOptions& o, const std::vect
                     "final_depth", "stop_time", "residual", "max_overlap", "max_depth_error",
                     "final_depth_error"});
   StudyTable orders({"integrator", "measure", "observed_order"});
-  StudyTable seeds({"seed", "status", "wall_s", "max_depth", "final_depth", "residual"});
+  StudyTable seeds({"seed", "dt_fraction", "status", "wall_s", "max_depth", "final_depth", "residual"});
   summary << "(b) bed impact: " << bed.world->particles().size() << " bodies, bed seed "
           << scene.bed.seed << "; every run of the ladder hits the same prepared bed\n";
   for (const IntegratorChoice& integ : allIntegrators()) {
@@ -151,37 +156,81 @@ void bedPart(const SceneDef& scene, const ConvergenceOptions& o, const std::vect
                   integ.name.c_str(), ladder.back(), 1e3 * ref.max_depth, 1e3 * ref.final_depth, pm, pf);
     summary << line;
   }
-  double sum_m = 0, sum_f = 0, sq_m = 0, sq_f = 0;
-  int n = 0;
+  // Several beds, each hit at the ladder's steps from t_c/10 down to the spread's step:
+  // the seed-to-seed spread at that step, and the mean shift of each larger step from it
+  // over the same beds (paired, so the beds' own scatter cancels).
+  std::vector<double> ensemble;
+  for (double f : ladder) {
+    if (f >= o.band_dt_fraction * (1 - 1e-9)) ensemble.push_back(f);
+  }
+  if (ensemble.empty() || std::abs(ensemble.back() - o.band_dt_fraction) > 1e-9 * o.band_dt_fraction) {
+    ensemble.push_back(o.band_dt_fraction);
+  }
+  std::vector<std::vector<BedImpactResult>> by_seed;
   for (int s = 0; s < o.band_seeds; ++s) {
-    SceneDef v = variantOf(scene, allIntegrators().front(), o.band_dt_fraction);
-    v.bed.seed = scene.bed.seed + static_cast<std::uint64_t>(s);
-    say(o.quiet, "bed seed " + std::to_string(v.bed.seed) + " (spread)");
-    // Each seed's bed is prepared as `crater run` would with this scene's step.
     SceneDef prep = scene;
-    prep.bed.seed = v.bed.seed;
+    prep.bed.seed = scene.bed.seed + static_cast<std::uint64_t>(s);
+    say(o.quiet, "bed seed " + std::to_string(prep.bed.seed) + " (spread)");
+    // Each seed's bed is prepared as `crater run` would with this scene's step.
     const SceneWorld b = buildSceneWorld(prep, o.bed_cache_dir, true);
-    const BedImpactResult r = runBedImpact(v, b);
-    seeds.cell(static_cast<long long>(v.bed.seed)).cell(r.status).cell(r.wall_s).cell(r.max_depth)
-        .cell(r.final_depth).cell(r.residual);
-    seeds.endRow();
-    if (r.status != "done") continue;
-    sum_m += r.max_depth;
-    sum_f += r.final_depth;
-    sq_m += r.max_depth * r.max_depth;
-    sq_f += r.final_depth * r.final_depth;
-    ++n;
+    std::vector<BedImpactResult> runs;
+    for (double f : ensemble) {
+      const BedImpactResult r = runBedImpact(variantOf(prep, allIntegrators().front(), f), b);
+      seeds.cell(static_cast<long long>(prep.bed.seed)).cell(f).cell(r.status).cell(r.wall_s)
+          .cell(r.max_depth).cell(r.final_depth).cell(r.residual);
+      seeds.endRow();
+      runs.push_back(r);
+    }
+    by_seed.push_back(runs);
   }
-  if (n >= 2) {
-    const double mm = sum_m / n, mf = sum_f / n;
-    const double sm = std::sqrt(std::max(0.0, (sq_m - n * mm * mm) / (n - 1)));
-    const double sf = std::sqrt(std::max(0.0, (sq_f - n * mf * mf) / (n - 1)));
-    char line[220];
+  StudyTable shifts({"dt_fraction", "beds", "max_depth_shift", "max_depth_shift_stderr",
+                     "final_depth_shift", "final_depth_shift_stderr"});
+  auto meanStd = [](const std::vector<double>& v, double& mean, double& std) {
+    mean = 0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    double sq = 0;
+    for (double x : v) sq += (x - mean) * (x - mean);
+    std = v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : std::nan("");
+  };
+  const std::size_t ref = ensemble.size() - 1;
+  std::vector<double> ref_max, ref_final;
+  for (const auto& runs : by_seed) {
+    if (runs[ref].status != "done") continue;
+    ref_max.push_back(runs[ref].max_depth);
+    ref_final.push_back(runs[ref].final_depth);
+  }
+  if (ref_max.size() >= 2) {
+    double mm, sm, mf, sf;
+    meanStd(ref_max, mm, sm);
+    meanStd(ref_final, mf, sf);
+    char line[240];
     std::snprintf(line, sizeof line,
-                  "  seed-to-seed (%d beds, VV, dt = t_c*%g): max depth %.4g +- %.3g mm, final %.4g +- %.3g mm\n",
-                  n, o.band_dt_fraction, 1e3 * mm, 1e3 * sm, 1e3 * mf, 1e3 * sf);
+                  "  seed-to-seed (%zu beds, VV, dt = t_c*%g): max depth %.4g +- %.3g mm, final %.4g +- %.3g mm\n",
+                  ref_max.size(), o.band_dt_fraction, 1e3 * mm, 1e3 * sm, 1e3 * mf, 1e3 * sf);
     summary << line;
+    for (std::size_t k = 0; k < ref; ++k) {
+      std::vector<double> dm, df;
+      for (const auto& runs : by_seed) {
+        if (runs[k].status != "done" || runs[ref].status != "done") continue;
+        dm.push_back(runs[k].max_depth - runs[ref].max_depth);
+        df.push_back(runs[k].final_depth - runs[ref].final_depth);
+      }
+      if (dm.size() < 2) continue;
+      double a, sa, b, sb;
+      meanStd(dm, a, sa);
+      meanStd(df, b, sb);
+      const double n = std::sqrt(static_cast<double>(dm.size()));
+      shifts.cell(ensemble[k]).cell(static_cast<long long>(dm.size())).cell(a).cell(sa / n).cell(b)
+          .cell(sb / n);
+      shifts.endRow();
+      std::snprintf(line, sizeof line,
+                    "  mean shift at dt = t_c*%g over the same beds: max depth %+.3g +- %.2g mm, final %+.3g +- %.2g mm\n",
+                    ensemble[k], 1e3 * a, 1e3 * sa / n, 1e3 * b, 1e3 * sb / n);
+      summary << line;
+    }
   }
+  shifts.write(dir / "bed_shifts.csv");
   table.write(dir / "bed_ladder.csv");
   orders.write(dir / "bed_orders.csv");
   seeds.write(dir / "bed_seeds.csv");

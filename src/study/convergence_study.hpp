@@ -3,7 +3,8 @@
 //  (a) single collisions of the scene's grain and contact law against the closed forms
 //      (collision_cases.hpp), with the onset correction on and off;
 //  (b) the scene's bed impact: max and final depth against the smallest-dt run on the same
-//      prepared bed, beside the seed-to-seed spread of several beds at one dt.
+//      prepared bed, beside the seed-to-seed spread of several beds at one dt, and the mean
+//      shift of the larger steps from that dt over the same beds.
 #pragma once
 
 #include <filesystem>
@@ -25,7 +26,7 @@ struct ConvergenceOptions {
 };
 
 /// Writes collisions.csv, collision_orders.csv, and where there is a bed bed_ladder.csv,
-/// bed_seeds.csv, bed_orders.csv, then summary.txt, into `out_dir`. Returns summary.txt's text.
+/// bed_seeds.csv, bed_shifts.csv, bed_orders.csv, then summary.txt, into `out_dir`. Returns summary.txt's text.
 std::string runConvergenceStudy(const SceneDef& scene, const ConvergenceOptions& options,
                                 const std::filesystem::path& out_dir);
 

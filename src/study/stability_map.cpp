@@ -26,7 +26,7 @@ StabilityOptions defaultStabilityOptions() {
   StabilityOptions o;
   o.kn = {1e4, 1e5, 1e6, 1e7, 1e8};
   o.speeds = {1.0, 10.0, 30.0, 100.0, 300.0};
-  o.dt_fractions = {0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.7};
+  o.dt_fractions = {0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.225, 0.25, 0.3, 0.35, 0.4, 0.5, 0.7};
   return o;
 }
 

@@ -1,9 +1,9 @@
 // crater study stability: where the explicit step is stable, over k_n, impact speed and
-// dt / t_c. Runs go on for five times the
-// time the projectile needs to cross the pile (plus 20 of its contact times with a wall),
-// at most max_steps. The test problem is the scene's projectile (or a grain) dropped onto a small
+// dt / t_c. The test problem is the scene's projectile (or a grain) dropped onto a small
 // hexagonal pile of the scene's grains in a box: a packing has the fastest modes
-// (w^2 = 3 k / m*, time_step.hpp), and the impact sets the overlaps.
+// (w^2 = 3 k / m*, time_step.hpp), and the impact sets the overlaps. Each run goes on for
+// five times the time the projectile needs to cross the pile (plus 20 of its contact
+// times with a wall), at most max_steps.
 //
 // Outcome of each run:
 //   blow-up     stopped with NumericalFailure (overlap above time.max_overlap, tunnelling,
@@ -14,8 +14,8 @@
 //               (tunnelling risk: the contact is too soft for the speed)
 //   inaccurate  finished, overlaps small, energy balance residual above 1 %
 //   stable      none of these
-// For a linear contact the first two depend on different numbers: blow-up on dt / t_c
-// (and the damping ratio), the overlap on v / (omega_0 r), i.e. on v sqrt(m / k_n) / r.
+// For a linear contact the instability depends on dt / t_c (and the damping ratio) alone,
+// the overlap on v / (omega_0 r), i.e. on v sqrt(m / k_n) / r, and not on the step.
 #pragma once
 
 #include <filesystem>

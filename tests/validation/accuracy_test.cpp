@@ -75,8 +75,9 @@ TEST(Overdamped, RestitutionAndOverlapTimeMatchTheClippedModel) {
     s.density = kDensity;
     s.dt_fraction = 0.02;
     const CollisionErrors c = measureCollisions(s);
-    EXPECT_LT(c.restitution.max_abs, 0.02) << "e = " << e;
-    EXPECT_LT(c.overlap_time.max_abs, 0.01) << "e = " << e;
+    // Measured 0.13 % and 0.20 %, overlap time 0.13 % and 0.16 % (docs/accuracy.md).
+    EXPECT_LT(c.restitution.max_abs, 0.005) << "e = " << e;
+    EXPECT_LT(c.overlap_time.max_abs, 0.005) << "e = " << e;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -101,6 +102,10 @@ TEST(ExtremeResting, DiskOnAWallNeitherCreepsNorJitters) {
     if (k == 500000) y_half = p.y[0];
     if (k > 500000) fastest = std::max(fastest, std::hypot(p.vx[0], p.vy[0]));
   }
+  std::printf("resting disk after 1e6 steps: overlap / delta_s - 1 = %.3g, drift = %.3g delta_s, "
+              "max speed = %.3g delta_s omega0\n",
+              (r - p.y[0]) / delta_s - 1.0, std::abs(p.y[0] - y_half) / delta_s,
+              fastest / (delta_s * omega0));
   EXPECT_NEAR(r - p.y[0], delta_s, 1e-3 * delta_s) << "settled overlap";
   EXPECT_LT(std::abs(p.y[0] - y_half), 1e-6 * delta_s) << "creep";
   EXPECT_LT(std::abs(p.x[0] - 0.005), 1e-6 * delta_s) << "sideways creep";
