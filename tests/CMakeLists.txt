@@ -18,6 +18,7 @@ function(crater_test_family family)
 endfunction()
 
 set(all_layers crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
+list(PREPEND all_layers crater_study)
 crater_test_family(unit ${all_layers})
 crater_test_family(validation ${all_layers})
 crater_test_family(regression ${all_layers})
