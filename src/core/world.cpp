@@ -77,6 +77,14 @@ void World::start() {
         << " s, or dt: auto (dt_fraction * t_c)";
     throw InputError(msg.str());
   }
+  if (!config_.allow_unstable_dt && config_.dt <= 0.0 && choice.dt > choice.limit) {
+    std::ostringstream msg;
+    msg << "time.dt_fraction = " << config_.dt_fraction << " gives dt = " << choice.dt
+        << " s, above the stability limit " << choice.limit << " s (set by the "
+        << choice.limiting_pair << "; t_c = " << choice.contact_time
+        << " s): use dt_fraction <= " << choice.limit / choice.contact_time;
+    throw InputError(msg.str());
+  }
   dt_ = choice.dt;
   sortSpatially();
   const Particles& p = particles_;

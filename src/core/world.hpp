@@ -30,6 +30,9 @@ struct WorldConfig {
   double dt = 0.0;                    ///< [s]; 0 = dt_fraction * smallest contact time
   double dt_fraction = 0.02;          ///< [-]
   double max_overlap = 0.5;           ///< stop when delta exceeds this fraction of min(r_i, r_j)
+  /// Let start() take a step above the stability limit (the stability study maps what
+  /// happens there); otherwise an explicit or automatic dt above it is refused.
+  bool allow_unstable_dt = false;
   NeighbourSettings neighbours;
   /// Drag on every mobile body, a -= c v and alpha -= c omega [1/s]. For bed preparation
   /// only (undamped tangential springs would ring for ever); not in the energy balance.
@@ -59,7 +62,7 @@ class World {
   std::uint32_t add(const BodySpec& spec);
   /// The step the configuration asks for, its stability limit and the smallest contact time.
   StepChoice timeStep() const;
-  /// Fixes dt (InputError if an explicit dt exceeds the limit), builds the neighbour lists
+  /// Fixes dt (InputError if it exceeds the limit), builds the neighbour lists
   /// and evaluates the first forces. Call once, after adding bodies.
   void start();
   /// Advances one step of dt. Throws NumericalFailure on a blow-up.

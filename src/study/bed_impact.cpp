@@ -34,7 +34,9 @@ BedImpactResult runBedImpact(const SceneDef& scene, const SceneWorld& bed) {
   if (scene.projectiles.empty() || bed.projectile_ids.empty()) {
     throw InputError("the bed part of the convergence study needs a scene with a bed and a projectile");
   }
-  World world(worldConfigFor(scene));
+  WorldConfig config = worldConfigFor(scene);
+  config.allow_unstable_dt = true;  // the ladder's coarse end may pass the limit
+  World world(config);
   copyBodies(*bed.world, world);
   world.start();
   const ProjectileDef& def = scene.projectiles.front();

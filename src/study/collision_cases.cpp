@@ -33,6 +33,7 @@ Impact impact(const CollisionSetup& s, const ContactLaw& law, double vx, double 
   config.walls.width = 1.0e3;
   config.walls.height = 1.0;
   config.walls.present = {false, false, true, false};
+  config.allow_unstable_dt = true;  // a ladder may start above the limit of an overdamped law
   World world(config);
   const double r = s.radius;
   world.add({.x = 0.5 * config.walls.width, .y = r + gap, .vx = vx, .vy = -s.speed, .radius = r,

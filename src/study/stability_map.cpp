@@ -53,7 +53,9 @@ StabilityPoint runStabilityPoint(const SceneDef& scene, double kn, double speed,
   s.domain.height = top + 2.0 * pr + gap + 100.0 * d;
   s.time.dt.reset();
   s.time.dt_fraction = f;
-  World world(worldConfigFor(s));
+  WorldConfig config = worldConfigFor(s);
+  config.allow_unstable_dt = true;  // the map goes past the limit on purpose
+  World world(config);
   for (int j = 0; j < kRows; ++j) {
     const int n = j % 2 == 0 ? kColumns : kColumns - 1;
     for (int i = 0; i < n; ++i) {

@@ -88,6 +88,12 @@ TEST(Program, TimeStepAboveTheLimitIsRefusedWithTheLimit) {
   EXPECT_NE(r.output.find("above the stability limit"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("use dt <="), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // An automatic step is held to the same limit: a dt_fraction past it is refused too.
+  const auto a = runCrater("run " + kSource + "/scenes/two_disks.yaml --set time.dt_fraction=0.3 --out out", dir);
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE(a.output.find("above the stability limit"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("use dt_fraction <="), std::string::npos) << a.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 // Soft contacts hit hard: the overlap passes half a radius and the run stops with exit 3,
