@@ -50,7 +50,8 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(crater ${app_sources})
 target_link_libraries(crater PRIVATE crater_run crater_scene crater_bed crater_io crater_analysis
                       crater_core Threads::Threads crater_warnings)
-target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}"
+                           CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(crater PRIVATE crater_study)
 if(TARGET crater_render)
   target_link_libraries(crater PRIVATE crater_render)

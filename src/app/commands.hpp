@@ -9,6 +9,8 @@ int checkCommand(int argc, char** argv);
 /// crater render RUN_DIR: frames, movie, figure sheet or VTK again from stored states
 /// (says the build has no renderer, exit 2, when built without CRATER_HAVE_RENDER).
 int renderCommand(int argc, char** argv);
+/// crater bench: throughput of the reference problem at several sizes and thread counts.
+int benchCommand(int argc, char** argv);
 /// crater study convergence|stability SCENE.yaml: error against run time, stability map.
 int studyCommand(int argc, char** argv);
 

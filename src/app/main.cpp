@@ -29,6 +29,8 @@ usage:
       --vtk: a ParaView/OVITO series (.vtp per state, .pvd)
   crater study convergence|stability SCENE.yaml [--out DIR] [--set KEY=VALUE]...
       error against run time over a dt ladder; stability map over k_n, speed, dt/t_c
+  crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
+      throughput (particle-steps/s) of the reference problem at several sizes and threads
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "run") return crater::runCommand(argc, argv);
     if (command == "check") return crater::checkCommand(argc, argv);
     if (command == "render") return crater::renderCommand(argc, argv);
+    if (command == "bench") return crater::benchCommand(argc, argv);
     if (command == "study") return crater::studyCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;

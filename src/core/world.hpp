@@ -37,6 +37,7 @@ struct WorldConfig {
   /// Drag on every mobile body, a -= c v and alpha -= c omega [1/s]. For bed preparation
   /// only (undamped tangential springs would ring for ever); not in the energy balance.
   double background_damping = 0.0;
+  int threads = 1;                    ///< threads of the step loop (results do not depend on it)
 };
 
 /// Energy terms [J]. residual = (kinetic + rotational + elastic + gravitational)

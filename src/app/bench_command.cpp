@@ -1,0 +1,97 @@
+// crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...:
+// throughput of the performance reference problem at several sizes and thread counts.
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/command_line.hpp"
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+#include "run/bench_problem.hpp"
+#include "scene/scene_reader.hpp"
+
+#ifndef CRATER_SOURCE_DIR
+#define CRATER_SOURCE_DIR "."
+#endif
+
+namespace crater {
+namespace {
+
+constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
+
+Throughput of the performance reference problem (default scenes/bench/reference.yaml:
+16,000 mono-sized 1.5 mm disks, a 12 mm steel disk at 35 m/s, dt = 7.4e-8 s). Its bed is
+prepared once (cached), then cut to a narrower box or laid side by side to reach each size
+(same packing and depth), and stepped S times (default 2000, after 200 untimed steps) for
+each thread count. Prints particle-steps/s, ns per particle-step, contacts and neighbour
+pairs per particle and the memory per particle and per pair.
+
+  --sizes    grain counts (default 4000,16000,64000,256000)
+  --threads  thread counts (default 1,2)
+)";
+
+std::vector<long long> numberList(const std::string& option, const std::string& text) {
+  std::vector<long long> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    long long v = 0;
+    try {
+      v = std::stoll(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || v <= 0) {
+      throw InputError(option + " " + text + ": expected positive integers separated by commas, got '" + item + "'");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(option + ": give at least one value");
+  return out;
+}
+
+std::filesystem::path referenceScene() {
+  const std::filesystem::path here = "scenes/bench/reference.yaml";
+  if (std::filesystem::exists(here)) return here;
+  return std::filesystem::path(CRATER_SOURCE_DIR) / here;
+}
+
+}  // namespace
+
+int benchCommand(int argc, char** argv) {
+  const CommandLine line = parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps"}, {"--help"});
+  if (line.has("--help")) {
+    std::fputs(kBenchHelp, stdout);
+    return 0;
+  }
+  if (line.positional.size() > 1) throw InputError("crater bench takes at most one scene (see crater bench --help)");
+  const std::filesystem::path scene_file =
+      line.positional.empty() ? referenceScene() : std::filesystem::path(line.positional[0]);
+  const SceneDef scene = readScene(scene_file, line.sets);
+  const auto sizes = numberList("--sizes", line.value("--sizes").value_or("4000,16000,64000,256000"));
+  const auto threads = numberList("--threads", line.value("--threads").value_or("1,2"));
+  const auto steps = numberList("--steps", line.value("--steps").value_or("2000")).front();
+
+  const BenchBed base = benchBedOf(scene);
+  std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case\n",
+              scene_file.c_str(), base.grains.size(), steps);
+  std::printf("%10s %7s %16s %12s %10s %10s %12s %10s %12s\n", "particles", "threads",
+              "particle-steps/s", "ns/p-step", "contacts/p", "pairs/p", "state B/p", "B/pair", "RSS B/p");
+  for (long long size : sizes) {
+    const BenchBed bed = resizedBed(base, static_cast<std::size_t>(size));
+    for (long long t : threads) {
+      const BenchFigures f = runBenchCase(scene, bed, static_cast<int>(t), steps, 200);
+      std::printf("%10zu %7d %16.4g %12.2f %10.2f %10.2f %12.0f %10.1f %12.0f\n", f.particles, f.threads,
+                  f.particle_steps_per_s, 1e9 / f.particle_steps_per_s, f.contacts_per_particle,
+                  f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
+                  f.rss_bytes_per_particle);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace crater

@@ -1,0 +1,136 @@
+#include "run/bench_problem.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <unistd.h>
+
+#include "core/errors.hpp"
+#include "core/world.hpp"
+#include "run/scene_world.hpp"
+#include "run/world_setup.hpp"
+
+namespace crater {
+namespace {
+
+// Resident set size of this process [B], from /proc/self/statm (pages).
+double residentBytes() {
+  std::ifstream in("/proc/self/statm");
+  double pages_total = 0.0, pages_resident = 0.0;
+  in >> pages_total >> pages_resident;
+  return pages_resident * static_cast<double>(::sysconf(_SC_PAGESIZE));
+}
+
+template <class T>
+double bytesOf(const std::vector<T>& v) {
+  return static_cast<double>(v.capacity() * sizeof(T));
+}
+
+double pairListBytes(const PairList& p) {
+  return bytesOf(p.i) + bytesOf(p.j) + bytesOf(p.gamma) + bytesOf(p.xi) + bytesOf(p.touching);
+}
+
+}  // namespace
+
+BenchBed benchBedOf(const SceneDef& scene) {
+  if (!scene.domain.present || !scene.bed.present) {
+    throw InputError("crater bench needs a scene with a domain and a bed (scenes/bench/reference.yaml)");
+  }
+  SceneWorld built = buildSceneWorld(scene, {}, /*quiet=*/false);
+  const Particles& p = built.world->particles();
+  BenchBed bed;
+  bed.width = scene.domain.width;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    BodySpec s;
+    s.x = p.x[k];
+    s.y = p.y[k];
+    s.vx = p.vx[k];
+    s.vy = p.vy[k];
+    s.omega = p.omega[k];
+    s.radius = p.radius[k];
+    s.density = p.mass[k] / (std::numbers::pi * p.radius[k] * p.radius[k] * scene.thickness);
+    s.kind = p.kind[k];
+    s.rotation = p.rotation[k];
+    s.fixed = p.inv_mass[k] == 0.0;
+    (s.kind == BodyKind::kGrain ? bed.grains : bed.others).push_back(s);
+  }
+  return bed;
+}
+
+BenchBed resizedBed(const BenchBed& base, std::size_t target) {
+  BenchBed out;
+  const double n = static_cast<double>(base.grains.size());
+  if (static_cast<double>(target) < n) {
+    out.width = base.width * static_cast<double>(target) / n;
+    for (const BodySpec& g : base.grains) {
+      if (g.x + g.radius <= out.width) out.grains.push_back(g);
+    }
+  } else {
+    const int copies = std::max(1, static_cast<int>(std::lround(static_cast<double>(target) / n)));
+    out.width = base.width * copies;
+    for (int c = 0; c < copies; ++c) {
+      for (BodySpec g : base.grains) {
+        g.x += c * base.width;
+        out.grains.push_back(g);
+      }
+    }
+  }
+  for (BodySpec b : base.others) {
+    b.x += 0.5 * (out.width - base.width);
+    out.others.push_back(b);
+  }
+  return out;
+}
+
+BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int threads,
+                          std::int64_t steps, std::int64_t warmup) {
+  const double rss_before = residentBytes();
+  WorldConfig config = worldConfigFor(scene);
+  config.walls.width = bed.width;
+  config.threads = threads;
+  World world(config);
+  for (const BodySpec& g : bed.grains) world.add(g);
+  for (const BodySpec& b : bed.others) world.add(b);
+  world.start();
+  for (std::int64_t k = 0; k < warmup; ++k) world.step();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < steps; ++k) world.step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rss_after = residentBytes();
+
+  BenchFigures f;
+  f.particles = world.particles().size();
+  const double n = static_cast<double>(f.particles);
+  f.threads = threads;
+  f.steps = steps;
+  f.wall_s = wall;
+  f.particle_steps_per_s = wall > 0 ? n * static_cast<double>(steps) / wall : 0.0;
+  f.contacts_per_particle = static_cast<double>(world.lastForces().contacts) / n;
+  // What the world keeps between steps, from its exported state: the body arrays and the
+  // per-body lists, and the pair lists apart.
+  const WorldState state = world.exportState();
+  const Particles& p = state.particles;
+  double body_bytes = bytesOf(p.id) + bytesOf(p.kind) + bytesOf(p.rotation) + bytesOf(state.index_of_id);
+  for (const std::vector<double>* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega,
+                                       &p.angle, &p.fx, &p.fy, &p.torque, &p.radius, &p.mass,
+                                       &p.inv_mass, &p.inv_inertia, &p.gravity_scale, &p.contact_force}) {
+    body_bytes += bytesOf(*v);
+  }
+  const NeighbourState& nb = state.neighbours;
+  body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.is_large) + bytesOf(nb.small_ref_x) +
+                bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
+  double pairs = 0.0, pair_bytes = 0.0;
+  for (const PairList* list : {&nb.small_pairs, &nb.large_pairs, &nb.small_walls, &nb.large_walls}) {
+    pairs += static_cast<double>(list->size());
+    pair_bytes += pairListBytes(*list);
+  }
+  f.pairs_per_particle = pairs / n;
+  f.state_bytes_per_particle = body_bytes / n;
+  f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;
+  f.rss_bytes_per_particle = (rss_after - rss_before) / n;
+  return f;
+}
+
+}  // namespace crater

@@ -1,0 +1,48 @@
+// The performance reference problem at other sizes, for `crater bench`: the prepared
+// reference bed cut into a narrower box (fewer grains) or laid side by side (more), the
+// same packing and depth, the projectile in the middle; then a timed stretch of steps.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "scene/scene_def.hpp"
+
+namespace crater {
+
+/// The bodies of a scene's bed and projectile as a World holds them before start().
+struct BenchBed {
+  std::vector<BodySpec> grains;
+  std::vector<BodySpec> others;   ///< projectile(s) and explicit bodies
+  double width = 0.0;             ///< box width [m]
+};
+
+/// Builds the scene's world (bed from the cache, or prepared) and takes its bodies.
+BenchBed benchBedOf(const SceneDef& scene);
+
+/// About `target` grains: the bed cut to the first target/N of its width, or copied
+/// round(target/N) times side by side (a grain against a side wall meets its copy's
+/// opposite grain, both against walls before, so no overlap appears at the seams).
+/// The other bodies are moved to the middle of the new box at the same height.
+BenchBed resizedBed(const BenchBed& base, std::size_t target);
+
+struct BenchFigures {
+  std::size_t particles = 0;
+  int threads = 1;
+  std::int64_t steps = 0;
+  double wall_s = 0.0;
+  double particle_steps_per_s = 0.0;
+  double contacts_per_particle = 0.0;     ///< touching pairs, walls included, at the end
+  double pairs_per_particle = 0.0;        ///< in the neighbour lists
+  double state_bytes_per_particle = 0.0;  ///< body arrays and per-body list data [B]
+  double bytes_per_pair = 0.0;            ///< a neighbour-list entry with its history [B]
+  double rss_bytes_per_particle = 0.0;    ///< resident memory the run added, per body [B]
+};
+
+/// Runs `warmup` untimed steps, then `steps` timed ones, of the scene's contact laws and
+/// walls (box widened to bed.width) on these bodies.
+BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int threads,
+                          std::int64_t steps, std::int64_t warmup);
+
+}  // namespace crater
