@@ -24,3 +24,11 @@ crater_test_family(regression ${all_layers})
 if(TARGET crater_render)
   crater_test_family(golden crater_render ${all_layers})
 endif()
+if(TARGET crater_view)
+  crater_test_family(view crater_view PkgConfig::CRATER_HTTPLIB ${all_layers})
+  # The page in a real browser (Debian's chromium through Playwright): tests/browser/.
+  add_test(NAME browser.viewer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh
+                   $<TARGET_FILE:crater> ${CMAKE_BINARY_DIR}/browser_test)
+  set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600)
+endif()

@@ -9,5 +9,7 @@ int checkCommand(int argc, char** argv);
 /// crater render RUN_DIR: frames, movie, figure sheet or VTK again from stored states
 /// (says the build has no renderer, exit 2, when built without CRATER_HAVE_RENDER).
 int renderCommand(int argc, char** argv);
+/// crater view RUN_DIR | SCENE.yaml: the interactive viewer (a local web page).
+int viewCommand(int argc, char** argv);
 
 }  // namespace crater

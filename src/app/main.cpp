@@ -25,6 +25,9 @@ usage:
       frames and movie again from a run's stored states, with other settings (default
       DIR: RUN_DIR/render); --sheet: one figure of the states nearest those times [s];
       --vtk: a ParaView/OVITO series (.vtp per state, .pvd)
+  crater view RUN_DIR | SCENE.yaml [--port P] [--host H]
+      interactive inspection: a local web page (default http://127.0.0.1:8080/);
+      SCENE.yaml runs the scene live, paused and stepped from the page
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
     if (command == "run") return crater::runCommand(argc, argv);
     if (command == "check") return crater::checkCommand(argc, argv);
     if (command == "render") return crater::renderCommand(argc, argv);
+    if (command == "view") return crater::viewCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {

@@ -30,7 +30,15 @@ void pngWarning(png_structp, png_const_charp) {}
 
 // The libpng part of writePng; returns an error message, empty on success. No C++ objects
 // with destructors live in this frame, as setjmp/longjmp requires.
-std::string encode(std::FILE* file, const Image& image, png_bytep* rows, std::string& error) {
+void appendToString(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data),
+                                                          length);
+}
+void flushNothing(png_structp) {}
+
+// Writes to `file`, or, when it is null, appends to `memory`.
+std::string encode(std::FILE* file, std::string* memory, const Image& image, png_bytep* rows,
+                   std::string& error) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, pngError, pngWarning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
@@ -41,7 +49,11 @@ std::string encode(std::FILE* file, const Image& image, png_bytep* rows, std::st
     png_destroy_write_struct(&png, &info);
     return error.empty() ? "libpng error" : error;
   }
-  png_init_io(png, file);
+  if (file != nullptr) {
+    png_init_io(png, file);
+  } else {
+    png_set_write_fn(png, memory, appendToString, flushNothing);
+  }
   // Level 1 with Z_RLE, and the "up" filter alone instead of libpng's adaptive choice: for a
   // 1080p frame of a 16k-grain bed 24 ms and 650 kB here, against 50 ms and 616 kB adaptive
   // and 280 ms with zlib's defaults.
@@ -78,7 +90,7 @@ void writePng(const std::filesystem::path& path, const Image& image) {
     File file(std::fopen(temp.c_str(), "wb"));
     if (!file) throw std::runtime_error("cannot create " + temp.string());
     std::string libpng_message;
-    error = encode(file.get(), image, rows.data(), libpng_message);
+    error = encode(file.get(), nullptr, image, rows.data(), libpng_message);
     if (error.empty() && std::fflush(file.get()) != 0) error = "write failed (disk full?)";
   }
   if (!error.empty()) {
@@ -86,6 +98,23 @@ void writePng(const std::filesystem::path& path, const Image& image) {
     throw std::runtime_error("cannot write " + path.string() + ": " + error);
   }
   std::filesystem::rename(temp, path);
+}
+
+std::string encodePng(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw std::runtime_error("cannot encode a PNG: image has no pixels");
+  }
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(image.rgba.data() + image.offset(0, y));
+  }
+  std::string bytes, libpng_message;
+  bytes.reserve(image.rgba.size() / 4);
+  const std::string error = encode(nullptr, &bytes, image, rows.data(), libpng_message);
+  if (!error.empty()) throw std::runtime_error("cannot encode a PNG: " + error);
+  return bytes;
 }
 
 namespace {

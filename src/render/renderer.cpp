@@ -45,20 +45,37 @@ struct Renderer::Gpu {
   }
 };
 
-Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {
-  if (settings_.width < 1 || settings_.height < 1 || settings_.width > 16384 ||
-      settings_.height > 16384) {
+namespace {
+
+void checkSettings(const RenderSettings& settings) {
+  if (settings.width < 1 || settings.height < 1 || settings.width > 16384 ||
+      settings.height > 16384) {
     throw InputError("image size must be 1..16384 px each way, got " +
-                     std::to_string(settings_.width) + "x" + std::to_string(settings_.height));
+                     std::to_string(settings.width) + "x" + std::to_string(settings.height));
   }
-  parseColourMode(settings_.colour);  // throws on an unknown mode
-  Colormap check(settings_.colormap);
-  if (settings_.range && !(settings_.range->second > settings_.range->first)) {
+  parseColourMode(settings.colour);  // throws on an unknown mode
+  Colormap check(settings.colormap);
+  if (settings.range && !(settings.range->second > settings.range->first)) {
     throw InputError("colour range must have its upper end above its lower end");
   }
-  if (settings_.fringe_value && !(*settings_.fringe_value > 0.0)) {
+  if (settings.fringe_value && !(*settings.fringe_value > 0.0)) {
     throw InputError("photoelastic fringe value must be > 0 [N/m]");
   }
+}
+
+}  // namespace
+
+Renderer::Renderer(RenderSettings settings) : settings_(std::move(settings)) {
+  checkSettings(settings_);
+}
+
+void Renderer::setSettings(RenderSettings settings) {
+  checkSettings(settings);
+  const bool same_gpu = settings.width == settings_.width &&
+                        settings.height == settings_.height && settings.font == settings_.font &&
+                        settings.overlay.any() == settings_.overlay.any();
+  if (!same_gpu) gpu_.reset();
+  settings_ = std::move(settings);
 }
 
 Renderer::~Renderer() = default;

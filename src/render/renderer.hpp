@@ -27,6 +27,11 @@ class Renderer {
   void render(const Snapshot& snapshot, Image& image);
   void render(const Snapshot& snapshot, const OverlayDef& parts, Image& image);
 
+  /// New settings for the next frames (checked as the constructor does). The GL context is
+  /// kept when the size, font and overlay use stay the same, so a viewer can change camera,
+  /// colours and range per frame without making a context each time.
+  void setSettings(RenderSettings settings);
+
   const RenderSettings& settings() const { return settings_; }
   bool hasContext() const { return gpu_ != nullptr; }
 
