@@ -10,3 +10,8 @@ if(TARGET crater_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
   add_executable(render_bench render_bench.cpp)
   target_link_libraries(render_bench PRIVATE crater_render ${bench_layers} benchmark::benchmark)
 endif()
+if(TARGET crater_view AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view_bench.cpp)
+  add_executable(view_bench view_bench.cpp)
+  target_link_libraries(view_bench PRIVATE crater_view PkgConfig::CRATER_HTTPLIB ${bench_layers}
+                        benchmark::benchmark)
+endif()
