@@ -1,5 +1,7 @@
 #include "view/view_server.hpp"
 
+#include <sys/socket.h>
+
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -60,6 +62,12 @@ struct ViewServer::Http {
 ViewServer::ViewServer(ViewApi& api) : api_(api), http_(std::make_unique<Http>()) {
   httplib::Server& s = http_->server;
   s.set_payload_max_length(1 << 16);  // the page sends no bodies; nothing large is read
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second viewer would
+  // share a port already in use instead of being told.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
 
   s.Get("/", [](const httplib::Request&, httplib::Response& res) {
     const auto page = pageAsset("index.html");
@@ -143,10 +151,19 @@ int ViewServer::bind(const std::string& host, int port) {
   return port;
 }
 
-void ViewServer::serve() { http_->server.listen_after_bind(); }
+void ViewServer::serve() {
+  serving_.store(true);
+  if (!stopping_.load()) http_->server.listen_after_bind();
+  serving_.store(false);
+}
 
 void ViewServer::stop() {
   stopping_.store(true);
+  // serve() may have begun but not yet be listening, and httplib's stop() does nothing to
+  // a server that is not running: wait until it runs (or serve() saw stopping_ and left).
+  while (serving_.load() && !http_->server.is_running()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   http_->server.stop();
 }
 

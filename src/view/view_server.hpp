@@ -31,6 +31,7 @@ class ViewServer {
   ViewApi& api_;
   std::unique_ptr<Http> http_;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> serving_{false};
 };
 
 }  // namespace crater

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/errors.hpp"
 #include "io/state_store.hpp"
 #include "render/png_io.hpp"
 #include "support/test_support.hpp"
@@ -180,6 +181,12 @@ TEST_F(ViewServerTest, BadRequestsGetA4xxWithAMessage) {
   const auto run = client_->Get("/api/run");
   ASSERT_TRUE(run);
   EXPECT_EQ(nlohmann::json::parse(run->body)["states"].get<int>(), 2);
+}
+
+TEST_F(ViewServerTest, APortInUseIsRefused) {
+  ViewServer second(*api_);
+  EXPECT_THROW(second.bind("127.0.0.1", port_), InputError);
+  EXPECT_THROW(second.bind("203.0.113.7", 0), InputError);  // not an address of this machine
 }
 
 TEST_F(ViewServerTest, PageAndMovie) {
