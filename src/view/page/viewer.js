@@ -439,8 +439,11 @@ async function exportMp4() {
 
 // ---- live run and pushes --------------------------------------------------------------
 
+let liveVersion = -1;
 function showLive(live) {
-  if (!live) return;
+  // A reply to a button can arrive after a push that is newer: show the newest only.
+  if (!live || live.version < liveVersion) return;
+  liveVersion = live.version;
   $('live-status').textContent =
     `${live.phase}, t = ${(live.time * 1e3).toFixed(3)} ms${live.message ? ': ' + live.message : ''}`;
   $('live-status').dataset.phase = live.phase;
