@@ -72,7 +72,9 @@ PickRequest parsePickRequest(const QueryParams& params, int state_count) {
 
 MovieRequest parseMovieRequest(const QueryParams& params, int state_count) {
   MovieRequest r;
-  r.look = parseFrameRequest(params, state_count);
+  // The look's own state index does not matter for a movie: the first state's stands in.
+  r.look = parseFrameRequest(params.withDefault("state", params.text("first").value_or("0")),
+                             state_count);
   if (r.look.width > kMaxMovieSide || r.look.height > kMaxMovieSide) {
     throw RequestError(400, "a movie is at most " + std::to_string(kMaxMovieSide) +
                                 " px each way, asked " + std::to_string(r.look.width) + "x" +

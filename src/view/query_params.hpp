@@ -16,6 +16,12 @@ class QueryParams {
   explicit QueryParams(std::map<std::string, std::string> values) : values_(std::move(values)) {}
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+  /// A copy with `name` set to `value` where it is absent.
+  QueryParams withDefault(const std::string& name, const std::string& value) const {
+    QueryParams copy = *this;
+    copy.values_.emplace(name, value);
+    return copy;
+  }
   std::optional<std::string> text(const std::string& name) const;
 
   /// An integer in [low, high]; `fallback` when absent.

@@ -125,7 +125,9 @@ TEST(ViewMovieRequest, EvenSizesAndAnOrderedRange) {
   auto movie = [](std::map<std::string, std::string> values) {
     return [values] { parseMovieRequest(QueryParams(values), 10); };
   };
+  EXPECT_EQ(parseMovieRequest(query({{"first", "3"}, {"last", "4"}}), 10).look.state, 3);
   EXPECT_EQ(refusal(movie({{"state", "0"}, {"first", "5"}, {"last", "2"}}), "before first"), 400);
+  EXPECT_EQ(refusal(movie({{"last", "2"}}), "missing parameter 'first'"), 400);
   EXPECT_EQ(refusal(movie({{"state", "0"}, {"first", "0"}, {"last", "10"}}), "no stored state 10"), 404);
   EXPECT_EQ(refusal(movie({{"state", "0"}, {"first", "0"}, {"last", "1"}, {"width", "4000"}}), "movie"), 400);
   EXPECT_EQ(refusal(movie({{"state", "0"}, {"first", "0"}, {"last", "1"}, {"fps", "0"}}), "fps"), 400);
