@@ -8,6 +8,7 @@
 //     (the last stored state is the final state), shows that grain's id;
 //   - live mode: pause holds the simulation (no new states), step adds one stored state and
 //     the picture changes;
+//   - the PNG and MP4 exports download a PNG and an MP4;
 //   - the server exits with 0 on SIGTERM.
 // Writes WORK_DIR/viewer.png (a screenshot of the page).
 import { spawn } from 'node:child_process';
@@ -133,6 +134,18 @@ try {
   const forceColours = await picture(page);
   const speedColours = await afterNewFrame(page, () => page.selectOption('#colour', 'speed'));
   check(speedColours !== forceColours, 'switching the colour mode to speed changes the picture');
+
+  // Export: the view as PNG, states 0..5 as MP4, both as downloads.
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+  const pngBytes = readFileSync(await png.path());
+  check(pngBytes.subarray(1, 4).toString() === 'PNG' && pngBytes.length > 1000,
+        `export PNG downloads a PNG (${pngBytes.length} bytes)`);
+  await page.fill('#movie-first', '0');
+  await page.fill('#movie-last', '5');
+  const [mp4] = await Promise.all([page.waitForEvent('download', { timeout: 60000 }),
+                                   page.click('#export-mp4')]);
+  const mp4Bytes = readFileSync(await mp4.path());
+  check(mp4Bytes.subarray(4, 8).toString() === 'ftyp', `export MP4 downloads an MP4 (${mp4Bytes.length} bytes)`);
 
   // The README's screenshot: the whole box at a moment of the impact, force chains on.
   await page.selectOption('#colour', 'force');
