@@ -10,6 +10,7 @@ packages=(
   libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
   python3-matplotlib
+  libcpp-httplib-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -13,5 +13,7 @@ int renderCommand(int argc, char** argv);
 int benchCommand(int argc, char** argv);
 /// crater study convergence|stability SCENE.yaml: error against run time, stability map.
 int studyCommand(int argc, char** argv);
+/// crater view RUN_DIR | SCENE.yaml: the interactive viewer (a local web page).
+int viewCommand(int argc, char** argv);
 
 }  // namespace crater

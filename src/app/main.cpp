@@ -31,6 +31,9 @@ usage:
       error against run time over a dt ladder; stability map over k_n, speed, dt/t_c
   crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
       throughput (particle-steps/s) of the reference problem at several sizes and threads
+  crater view RUN_DIR | SCENE.yaml [--port P] [--host H]
+      interactive inspection: a local web page (default http://127.0.0.1:8080/);
+      SCENE.yaml runs the scene live, paused and stepped from the page
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     if (command == "render") return crater::renderCommand(argc, argv);
     if (command == "bench") return crater::benchCommand(argc, argv);
     if (command == "study") return crater::studyCommand(argc, argv);
+    if (command == "view") return crater::viewCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {
