@@ -17,7 +17,7 @@ function(crater_test_family family)
                        PROPERTIES TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(all_layers crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
+set(all_layers crater_sweep crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
 crater_test_family(unit ${all_layers})
 crater_test_family(validation ${all_layers})
 crater_test_family(regression ${all_layers})

@@ -9,5 +9,7 @@ int checkCommand(int argc, char** argv);
 /// crater render RUN_DIR: frames, movie, figure sheet or VTK again from stored states
 /// (says the build has no renderer, exit 2, when built without CRATER_HAVE_RENDER).
 int renderCommand(int argc, char** argv);
+/// crater sweep SWEEP.yaml: many runs (threads, or MPI ranks under mpirun), table, plots.
+int sweepCommand(int argc, char** argv);
 
 }  // namespace crater

@@ -25,6 +25,9 @@ usage:
       frames and movie again from a run's stored states, with other settings (default
       DIR: RUN_DIR/render); --sheet: one figure of the states nearest those times [s];
       --vtk: a ParaView/OVITO series (.vtp per state, .pvd)
+  crater sweep SWEEP.yaml [--jobs N] [--out DIR] [--quiet]
+      the product of a sweep file's values over a base scene, N runs at a time (or
+      mpirun -np N crater sweep ...); sweep.csv of every run's summary, plots/
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
     if (command == "run") return crater::runCommand(argc, argv);
     if (command == "check") return crater::checkCommand(argc, argv);
     if (command == "render") return crater::renderCommand(argc, argv);
+    if (command == "sweep") return crater::sweepCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {

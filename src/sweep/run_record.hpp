@@ -1,0 +1,31 @@
+// What a sweep knows about one run folder: whether it is complete (so a resumed sweep
+// skips it) and its row of the sweep table, read from summary.json.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep/run_plan.hpp"
+
+namespace crater {
+
+/// OUT/runs/<run name>.
+std::filesystem::path runFolder(const std::filesystem::path& out_dir, const PlannedRun& run);
+
+/// True when the folder's summary.json says status "done" and its scene.yaml is the
+/// planned one (a run of an edited sweep with other values is not complete).
+bool runIsComplete(const std::filesystem::path& folder, const PlannedRun& run);
+
+/// The table's header: run, the swept columns, then kSummaryColumns.
+std::string tableHeader(const std::vector<std::string>& swept_columns);
+
+/// One CSV line (no newline) for the run: its swept labels and its summary's figures;
+/// status "pending" with empty figures when it has no summary.
+std::string tableRow(const std::filesystem::path& folder, const PlannedRun& run);
+
+/// The summary figures in the table, after the swept columns. The last two (wall time,
+/// throughput) are the only ones that change between two identical sweeps.
+extern const std::vector<std::string> kSummaryColumns;
+
+}  // namespace crater

@@ -1,0 +1,39 @@
+// One sweep, start to finish, on one process or on every rank of an MPI job:
+//   1. find the runs not complete yet (resuming: a run whose summary.json says "done" for
+//      the planned scene is skipped);
+//   2. prepare each distinct bed they need once, before any run starts, spread over the
+//      ranks and jobs (no two jobs ever prepare the same bed);
+//   3. run them, `jobs` at a time per process, ranks taking every size-th pending run;
+//   4. gather the rows on rank 0, which writes OUT/sweep.csv.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+
+#include "sweep/run_plan.hpp"
+#include "sweep/sweep_communicator.hpp"
+
+namespace crater {
+
+struct SweepOptions {
+  std::filesystem::path out_dir;        ///< OUT: sweep.csv, runs/, plots/
+  std::filesystem::path bed_cache_dir;  ///< empty: defaultBedCacheDir()
+  int jobs = 1;                         ///< runs at once in this process
+  bool quiet = false;
+  std::function<bool()> interrupted;    ///< SIGINT/SIGTERM: no new runs, running ones stop
+};
+
+struct SweepResult {
+  int exit_code = 0;          ///< 0 all done, 3 a run failed, 130 interrupted (every rank)
+  std::size_t total = 0;      ///< runs in the plan
+  std::size_t skipped = 0;    ///< complete before this sweep started
+  std::size_t ran = 0;        ///< run by this process
+  std::size_t failed = 0;     ///< of those, not done
+  double wall_s = 0.0;        ///< this process, beds included [s]
+  std::filesystem::path table;  ///< OUT/sweep.csv (rank 0)
+};
+
+SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepCommunicator& comm);
+
+}  // namespace crater
