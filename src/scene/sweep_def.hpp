@@ -8,11 +8,13 @@
 
 namespace crater {
 
-/// One swept key: every value is one `--set KEY=VALUE` of a run.
+/// One swept key, or several keys that change together (a projectile diameter and the bed
+/// sized for it): every entry is one `--set KEY=VALUE` per key of a run.
 struct SweepAxisDef {
-  std::string key;                  ///< vary[i].key: the dotted scene key (as --set)
-  std::string column;               ///< vary[i].column: its table column (default: key)
-  std::vector<std::string> values;  ///< the --set VALUE text of each entry (YAML, flow style)
+  std::vector<std::string> keys;    ///< vary[i].key, or vary[i].keys: dotted scene keys (as --set)
+  std::string column;               ///< vary[i].column: its table column (default: the first key)
+  /// values[entry][k]: the --set VALUE text of keys[k] (YAML, flow style)
+  std::vector<std::vector<std::string>> values;
   std::vector<std::string> labels;  ///< the table text and folder-name part of each entry
   std::string where;                ///< "FILE:LINE:COL" of the axis, for messages
 };

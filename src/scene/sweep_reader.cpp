@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,8 +17,8 @@ namespace crater {
 namespace {
 
 const std::vector<std::string_view> kSweepKeys = {"name", "scene", "set", "vary", "plot"};
-const std::vector<std::string_view> kAxisKeys = {"key", "column", "values", "range", "template",
-                                                 "labels"};
+const std::vector<std::string_view> kAxisKeys = {"key", "keys", "column", "values", "range",
+                                                 "template", "labels"};
 const std::vector<std::string_view> kRangeKeys = {"from", "to", "step"};
 const std::vector<std::string_view> kPlotKeys = {"kind", "x", "group", "ensemble"};
 constexpr std::size_t kMaxAxisValues = 10000;
@@ -79,12 +80,23 @@ SweepAxisDef readAxis(const NodeRef& ref) {
   SweepAxisDef axis;
   axis.where = ref.where();
   const auto key = map.get("key");
-  if (!key) map.self().fail("missing 'key' (the dotted scene key to vary, as in --set KEY=VALUE)");
-  axis.key = readText(*key);
-  if (axis.key.empty() || axis.key.find('=') != std::string::npos) {
-    key->fail("must be a dotted scene key such as projectile.diameter, got " + key->given());
+  const auto keys = map.get("keys");
+  if (key.has_value() == keys.has_value()) {
+    map.self().fail("give exactly one of 'key' (the dotted scene key to vary, as in --set KEY=VALUE) "
+                    "or 'keys' (a list of keys that change together)");
   }
-  axis.column = axis.key;
+  if (key) {
+    axis.keys.push_back(readText(*key));
+  } else {
+    for (const NodeRef& entry : readList(*keys, "dotted scene keys")) axis.keys.push_back(readText(entry));
+    if (axis.keys.empty()) keys->fail("must list at least one key");
+  }
+  for (const std::string& k : axis.keys) {
+    if (k.empty() || k.find('=') != std::string::npos) {
+      (key ? *key : *keys).fail("must be a dotted scene key such as projectile.diameter, got '" + k + "'");
+    }
+  }
+  axis.column = axis.keys.front();
   if (const auto column = map.get("column")) axis.column = readText(*column);
   if (!plainName(axis.column)) {
     map.self().fail("column '" + axis.column +
@@ -96,23 +108,41 @@ SweepAxisDef readAxis(const NodeRef& ref) {
     map.self().fail("give exactly one of 'values' (a list) or 'range' ({from, to, step})");
   }
   bool all_scalars = true;
+  std::vector<std::string> labels;
   if (values) {
     for (const NodeRef& entry : readList(*values, "values")) {
-      if (!entry.node().IsScalar()) all_scalars = false;
       if (entry.node().IsNull()) entry.fail("an empty value; give the YAML value of the key");
-      axis.values.push_back(valueText(entry.node()));
+      if (axis.keys.size() == 1) {
+        if (!entry.node().IsScalar()) all_scalars = false;
+        axis.values.push_back({valueText(entry.node())});
+        labels.push_back(axis.values.back().front());
+        continue;
+      }
+      // Several keys: each entry is a list of one value per key; it is labelled by the first.
+      if (!entry.node().IsSequence() || entry.node().size() != axis.keys.size()) {
+        entry.fail("must be a list of " + std::to_string(axis.keys.size()) + " values, one per key in 'keys'");
+      }
+      std::vector<std::string> texts;
+      for (const YAML::Node& v : entry.node()) texts.push_back(valueText(v));
+      if (!entry.node()[0].IsScalar()) all_scalars = false;
+      labels.push_back(texts.front());
+      axis.values.push_back(std::move(texts));
     }
     if (axis.values.size() > kMaxAxisValues) values->fail("too many values (at most 10000)");
   } else {
-    for (double v : rangeValues(*range)) axis.values.push_back(shortNumber(v));
+    if (axis.keys.size() != 1) range->fail("a range needs a single 'key'; give 'values' for 'keys'");
+    for (double v : rangeValues(*range)) {
+      axis.values.push_back({shortNumber(v)});
+      labels.push_back(shortNumber(v));
+    }
   }
   if (axis.values.empty()) map.self().fail("no values to sweep");
-  std::vector<std::string> labels = axis.values;
   if (const auto templ = map.get("template")) {
+    if (axis.keys.size() != 1) templ->fail("a template needs a single 'key'");
     const std::string text = readText(*templ);
     const std::size_t at = text.find("{}");
     if (at == std::string::npos) templ->fail("must contain {} where each value goes, as in \"[0, -{}]\"");
-    for (std::string& v : axis.values) v = text.substr(0, at) + v + text.substr(at + 2);
+    for (auto& v : axis.values) v.front() = text.substr(0, at) + v.front() + text.substr(at + 2);
   }
   if (const auto given = map.get("labels")) {
     labels.clear();
@@ -166,7 +196,11 @@ SweepDef readSweepTree(const NodeRef& root, const std::string& base_dir) {
   for (const NodeRef& entry : readList(*vary, "axis maps {key: .., values: [..]}")) {
     SweepAxisDef axis = readAxis(entry);
     for (const SweepAxisDef& other : def.axes) {
-      if (other.key == axis.key) entry.fail("key '" + axis.key + "' is swept twice");
+      for (const std::string& k : axis.keys) {
+        if (std::find(other.keys.begin(), other.keys.end(), k) != other.keys.end()) {
+          entry.fail("key '" + k + "' is swept twice");
+        }
+      }
       if (other.column == axis.column) entry.fail("column '" + axis.column + "' is used twice");
     }
     def.axes.push_back(std::move(axis));

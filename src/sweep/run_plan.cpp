@@ -27,7 +27,9 @@ RunPlan buildRunPlan(const SweepDef& def) {
     for (std::size_t a = 0; a < def.axes.size(); ++a) {
       const SweepAxisDef& axis = def.axes[a];
       run.labels.push_back(axis.labels[digit[a]]);
-      run.sets.push_back(axis.key + "=" + axis.values[digit[a]]);
+      for (std::size_t k = 0; k < axis.keys.size(); ++k) {
+        run.sets.push_back(axis.keys[k] + "=" + axis.values[digit[a]][k]);
+      }
       if (!run.name.empty()) run.name += "_";
       // The last part of a dotted key names the folder part (projectile.diameter -> diameter).
       const std::size_t dot = axis.column.rfind('.');

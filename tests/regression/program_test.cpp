@@ -38,6 +38,7 @@ TEST(Program, EveryShippedSceneChecks) {
   int checked = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kSource + "/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().stem().string().ends_with("_sweep")) continue;  // sweep files: sweep_test.cpp
     const auto r = runCrater("check " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
     ++checked;

@@ -1,0 +1,31 @@
+# Base scene of the seed's figure 2 (docs/reproduction.md): a glass disk shot straight down
+# into a mono-sized bed of 1.5 mm glass disks. penetration_sweep.yaml varies the speed
+# (5..65 m/s), the diameter (with the box and the grain count scaled with it) and the bed
+# seed. Parameters the seed does not give are chosen in docs/reproduction.md#parameters.
+name: penetration
+thickness: 1.5e-3                 # m (one grain diameter)
+gravity: [0, -9.81]               # m/s^2
+contact:
+  kn: 1.0e6                       # N/m: overlaps < 1/3 of a grain radius at 65 m/s
+  kt_ratio: 0.2857                # k_t / k_n
+  restitution: 0.5
+  friction: 0.5
+domain: {width: 0.096, height: 0.2}    # 8 projectile diameters wide (12 mm)
+walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
+bed:
+  size: {kind: mono, diameter: 1.5e-3}
+  density: 2500                   # kg/m^3 (glass)
+  count: 3475                     # 6.5 projectile diameters deep (12 mm)
+  seed: 1
+projectile:
+  diameter: 12.0e-3               # m
+  density: 2500                   # kg/m^3 (glass, as the grains)
+  velocity: [0, -35]              # m/s
+  omega: 0
+  end_at_stop: true               # the run ends 2 ms after the speed falls below 5 cm/s ...
+time:
+  end: 0.015                      # s ... or here (the slow creep after the fast stop)
+  dt_fraction: 0.05               # dt = t_c / 20
+output:
+  interval: 2.5e-4                # s
+  states: false                   # 195 runs: no stored states (render one run by hand)

@@ -1,0 +1,187 @@
+// crater sweep end to end, on tiny beds and short runs: the table and the plots, beds
+// prepared once before the runs, resuming a killed sweep, and MPI against threads.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "support/test_support.hpp"
+
+namespace crater {
+namespace {
+
+using test::readFile;
+using test::writeFile;
+
+// 150 grains in a 3 cm box, a 6 mm disk; end_at_stop off so each run lasts time.end.
+void writeTinySweep(const std::filesystem::path& dir, double end_time) {
+  writeFile(dir / "tiny.yaml", R"(name: tiny
+domain: {width: 0.03, height: 0.06}
+bed: {size: {kind: mono, diameter: 1.5e-3}, count: 150, seed: 1}
+projectile: {diameter: 6.0e-3, velocity: [0, -5], end_at_stop: false}
+time: {end: )" + std::to_string(end_time) + R"(, dt_fraction: 0.05}
+output: {interval: 2.5e-4, states: false}
+)");
+  writeFile(dir / "tiny_sweep.yaml", R"(name: tiny-sweep
+scene: tiny.yaml
+vary:
+  - {key: projectile.velocity, column: speed, range: {from: 5, to: 10, step: 5}, template: "[0, -{}]"}
+  - {key: bed.seed, column: seed, values: [1, 2]}
+plot: {kind: generic, x: speed, ensemble: seed}
+)");
+}
+
+/// "cd DIR && CRATER_CACHE_DIR=DIR/cache crater ARGS 2>&1"
+test::ProgramResult sweepIn(const std::filesystem::path& dir, const std::string& args,
+                            const std::string& launcher = "") {
+  const std::string command = "cd '" + dir.string() + "' && CRATER_CACHE_DIR='" + (dir / "cache").string() +
+                              "' " + launcher + "'" + CRATER_BINARY + "' " + args + " 2>&1";
+  test::ProgramResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, got);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream parts(line);
+    for (std::string cell; std::getline(parts, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// The table without the columns that change from one identical sweep to the next.
+std::string withoutTimings(const std::string& table) {
+  std::string out;
+  for (auto& row : csvRows(table)) {
+    row.resize(row.size() - 2);  // wall_time_s, particle_steps_per_s (run_record.hpp)
+    for (const auto& c : row) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+std::filesystem::file_time_type mtime(const std::filesystem::path& p) {
+  return std::filesystem::last_write_time(p);
+}
+
+TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
+  const auto dir = test::freshDirectory("sweep-2x2");
+  writeTinySweep(dir, 0.004);
+  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = csvRows(readFile(dir / "out" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0][0], "run");
+  EXPECT_EQ(rows[0][1], "speed");
+  EXPECT_EQ(rows[0][2], "seed");
+  EXPECT_EQ(rows[0][3], "status");
+  EXPECT_EQ(rows[0][4], "max_depth");
+  std::map<std::string, int> seen;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    EXPECT_EQ(row[3], "done") << row[0];
+    ++seen[row[1] + "/" + row[2]];
+    // The table holds the run's own summary (a second path to the same figure).
+    const auto s = nlohmann::json::parse(readFile(dir / "out" / "runs" / row[0] / "summary.json"));
+    EXPECT_DOUBLE_EQ(std::stod(row[4]), s["projectile"]["max_depth"].get<double>()) << row[0];
+    EXPECT_DOUBLE_EQ(std::stod(s["projectile"]["impact_speed"].dump()), std::stod(row[11])) << row[0];
+    EXPECT_NEAR(std::stod(row[11]), std::stod(row[1]), 0.01) << "the swept speed reached the run";
+    // Both beds were made before the parallel phase, so every run found its bed cached.
+    EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << row[0];
+  }
+  EXPECT_EQ(seen, (std::map<std::string, int>{{"10/1", 1}, {"10/2", 1}, {"5/1", 1}, {"5/2", 1}}));
+  EXPECT_NE(r.output.find("bed 2/2 ready"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("bed 3/"), std::string::npos) << r.output;
+  const std::string png = readFile(dir / "out" / "plots" / "depth.png");
+  ASSERT_GT(png.size(), 5000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(readFile(dir / "out" / "plots" / "analysis.md").find("4 of 4 runs done"), std::string::npos);
+}
+
+TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
+  const auto dir = test::freshDirectory("sweep-resume");
+  writeTinySweep(dir, 0.02);  // about a second per run
+  // In braces, so that $! is crater's own pid (the kill must hit the sweep, not a shell).
+  const std::string start = "cd '" + dir.string() + "' && { CRATER_CACHE_DIR='" + (dir / "cache").string() +
+                            "' '" + CRATER_BINARY + "' sweep tiny_sweep.yaml --jobs 1 --out out > first.log 2>&1 & "
+                            "echo $! > pid; }";
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  const pid_t pid = std::stoi(readFile(dir / "pid"));
+  const auto runs = dir / "out" / "runs";
+  auto completed = [&] {
+    std::vector<std::filesystem::path> done;
+    if (!std::filesystem::exists(runs)) return done;
+    for (const auto& e : std::filesystem::directory_iterator(runs)) {
+      const auto summary = e.path() / "summary.json";
+      if (std::filesystem::exists(summary) &&
+          readFile(summary).find("\"status\": \"done\"") != std::string::npos) {
+        done.push_back(summary);
+      }
+    }
+    return done;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (completed().empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto before = completed();
+  ASSERT_GE(before.size(), 1u);
+  ASSERT_LT(before.size(), 4u) << "every run ended before the kill; the test needs longer runs";
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "sweep.csv")) << "killed before the table";
+  std::map<std::filesystem::path, std::filesystem::file_time_type> times;
+  for (const auto& p : before) times[p] = mtime(p);
+
+  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(before.size()) + " complete already"), std::string::npos) << r.output;
+  for (const auto& [path, time] : times) EXPECT_EQ(mtime(path), time) << path << " was run again";
+  EXPECT_EQ(completed().size(), 4u);
+  const auto rows = csvRows(readFile(dir / "out" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][3], "done");
+  // A third call runs nothing.
+  const auto again = sweepIn(dir, "sweep tiny_sweep.yaml --out out");
+  EXPECT_NE(again.output.find("4 complete already"), std::string::npos) << again.output;
+}
+
+TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
+#ifndef CRATER_HAVE_MPI
+  GTEST_SKIP() << "crater was built without MPI (Debian: libopenmpi-dev openmpi-bin)";
+#else
+  const auto dir = test::freshDirectory("sweep-mpi");
+  writeTinySweep(dir, 0.004);
+  const auto threads = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out threads");
+  ASSERT_EQ(threads.exit_code, 0) << threads.output;
+  const auto mpi = sweepIn(dir, "sweep tiny_sweep.yaml --out mpi",
+                           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                           "mpirun -np 2 ");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_NE(mpi.output.find("[rank 1/2]"), std::string::npos) << "rank 1 ran nothing:\n" << mpi.output;
+  EXPECT_NE(mpi.output.find("[rank 0/2]"), std::string::npos) << mpi.output;
+  const std::string a = readFile(dir / "threads" / "sweep.csv");
+  const std::string b = readFile(dir / "mpi" / "sweep.csv");
+  EXPECT_EQ(csvRows(b).size(), 5u);
+  EXPECT_EQ(withoutTimings(a), withoutTimings(b));
+  EXPECT_NE(a, b) << "the wall-time columns should differ; is the comparison looking at anything?";
+#endif
+}
+
+}  // namespace
+}  // namespace crater
