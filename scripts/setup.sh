@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
+  libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

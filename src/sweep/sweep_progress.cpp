@@ -28,6 +28,11 @@ void SweepProgress::note(const std::string& text) {
   std::fprintf(stderr, "%s: %s\n", prefix_.c_str(), text.c_str());
 }
 
+void SweepProgress::startRuns() {
+  const std::lock_guard lock(mutex_);
+  start_ = std::chrono::steady_clock::now();
+}
+
 void SweepProgress::started() {
   const std::lock_guard lock(mutex_);
   ++running_;
@@ -44,7 +49,7 @@ void SweepProgress::finished(const std::string& name, const std::string& status,
   const std::size_t ran = done_ - skipped_;
   // Runs end at a rate of ran/elapsed with every job busy; the rest go at the same rate.
   const double eta = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : NAN;
-  std::fprintf(stderr, "%s: %zu/%zu runs done (%zu skipped, %zu failed), %zu running, %s elapsed, ETA %s"
+  std::fprintf(stderr, "%s: %zu/%zu runs done (%zu skipped, %zu failed), %zu running, %s of runs, ETA %s"
                " | %s %s in %s\n",
                prefix_.c_str(), done_, total_, skipped_, failed_, running_,
                formatDuration(elapsed).c_str(), formatDuration(eta).c_str(), name.c_str(),

@@ -17,6 +17,8 @@ class SweepProgress {
   SweepProgress(std::string prefix, std::size_t total, std::size_t skipped, bool quiet);
 
   void note(const std::string& text);  ///< a free line (bed preparation)
+  /// The runs start now: the ETA is measured from here, not from the bed preparation.
+  void startRuns();
   void started();
   /// A run ended; `ok` false for a failed run, `name` and `status` go on the line.
   void finished(const std::string& name, const std::string& status, double wall_s);

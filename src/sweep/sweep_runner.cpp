@@ -118,6 +118,7 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   comm.barrier();  // every bed is in the cache before any run loads one
 
   if (exit_code == 0) {
+    progress.startRuns();
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
