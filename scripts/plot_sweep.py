@@ -335,6 +335,53 @@ def spin_mechanism(runs_dir, r):
             "max_vx": float(vx[np.argmax(np.abs(vx[:k_deep + 1]))])}
 
 
+def paired_spin_table(rows, args, beds, omegas):
+    """Spin +w against -w on the same bed (same seed): the bed's own bias (a crystal plane
+    that pushes every projectile one way) cancels in the difference."""
+    md = ["## Paired by bed: spin -ω against +ω on the same seed", "",
+          "Per seed: Δx = offset(−ω) − offset(+ω) (the seed's claim: > 0); the lateral speed "
+          "difference Δvx_s = vx_s(−ω) − vx_s(+ω); the spin-loss difference R (Δω(−ω) − Δω(+ω)) / 2, "
+          "which equals Δvx_s when all the spin is lost by friction at the bottom contact "
+          "(ratio 1); and the slope of offset against ω fitted per seed. Mean ± s.e. over seeds.", "",
+          "| bed | ω | n | Δx [mm] | t | Δvx_s [m/s] | R ΔΔω / 2 [m/s] | ratio |",
+          "|---|---|---|---|---|---|---|---|"]
+    seeds = groups_of(rows, args.ensemble) if args.ensemble else [None]
+    for bed in beds:
+        sub = [r for r in rows if args.group is None or r[args.group] == bed]
+        by = {(r[args.x], r.get(args.ensemble)): r for r in sub}
+        for w in omegas:
+            if number(w) <= 0 or (str(-int(number(w))) not in {x for x in omegas}):
+                continue
+            wn = str(-int(number(w)))
+            dx, dv, dl = [], [], []
+            for seed in seeds:
+                a, b = by.get((wn, seed)), by.get((w, seed))
+                if not a or not b:
+                    continue
+                dx.append(number(a["final_x_offset"]) - number(b["final_x_offset"]))
+                ma, mb = spin_mechanism(args.runs, a), spin_mechanism(args.runs, b)
+                if ma and mb:
+                    dv.append(ma["vx_s"] - mb["vx_s"])
+                    dl.append(ma["R"] * (ma["dw"] - mb["dw"]) / 2)
+            m, se, n = mean_se(dx)
+            v, sv, _ = mean_se(dv)
+            l, sl, _ = mean_se(dl)
+            md.append(f"| {bed} | {w} | {n} | {m * 1e3:.2f} ± {se * 1e3:.2f} | "
+                      f"{(m / se if se > 0 else float('nan')):.1f} | {v:.3f} ± {sv:.3f} | {l:.3f} ± {sl:.3f} | "
+                      f"{(v / l if l else float('nan')):.2f} |")
+        slopes = []
+        for seed in seeds:
+            pts = [r for r in sub if r.get(args.ensemble) == seed]
+            fit = line_fit([number(r[args.x]) for r in pts], [number(r["final_x_offset"]) for r in pts])
+            if fit:
+                slopes.append(fit["slope"])
+        m, se, n = mean_se(slopes)
+        md.append(f"| {bed} | slope per seed | {n} | {m * 1e6:.2f} ± {se * 1e6:.2f} µm per rad/s | "
+                  f"{(m / se if se > 0 else float('nan')):.1f} | | | |")
+    md.append("")
+    return md
+
+
 def plot_spin(rows, args):
     omegas = groups_of(rows, args.x)
     beds = groups_of(rows, args.group)
@@ -400,6 +447,7 @@ def plot_spin(rows, args):
             md.append(f"| {bed} | linear fit | {fit['n']} | slope {fit['slope'] * 1e6:.3f} ± "
                       f"{fit['slope_ci'] * 1e6:.3f} µm per rad/s | | | | | | |")
     md.append("")
+    md += paired_spin_table(rows, args, beds, omegas)
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel(axis_label(args.x))
     ax.set_ylabel("final x offset [mm] (+ right)")
