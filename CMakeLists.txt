@@ -41,6 +41,13 @@ crater_layer(crater_run run crater_scene crater_bed crater_io crater_analysis cr
 target_compile_definitions(crater_run PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 crater_layer(crater_study study crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
 target_compile_definitions(crater_study PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+crater_layer(crater_sweep sweep crater_run crater_scene crater_bed crater_io crater_core Threads::Threads)
+target_compile_definitions(crater_sweep PRIVATE CRATER_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
+# Optional: sweeps over MPI ranks (mpirun -np N crater sweep ...), when MPI is installed.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  crater_layer(crater_mpi mpi crater_sweep MPI::MPI_CXX)
+endif()
 
 if(CRATER_WITH_RENDER)
   include(cmake/render.cmake OPTIONAL RESULT_VARIABLE crater_render_cmake)
@@ -56,6 +63,11 @@ target_link_libraries(crater PRIVATE crater_run crater_scene crater_bed crater_i
 target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}"
                            CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(crater PRIVATE crater_study)
+target_link_libraries(crater PRIVATE crater_sweep)
+if(TARGET crater_mpi)
+  target_link_libraries(crater PRIVATE crater_mpi)
+  target_compile_definitions(crater PRIVATE CRATER_HAVE_MPI=1)
+endif()
 if(TARGET crater_render)
   target_link_libraries(crater PRIVATE crater_render)
   target_compile_definitions(crater PRIVATE CRATER_HAVE_RENDER=1)

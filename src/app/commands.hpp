@@ -15,5 +15,7 @@ int benchCommand(int argc, char** argv);
 int studyCommand(int argc, char** argv);
 /// crater view RUN_DIR | SCENE.yaml: the interactive viewer (a local web page).
 int viewCommand(int argc, char** argv);
+/// crater sweep SWEEP.yaml: many runs (threads, or MPI ranks under mpirun), table, plots.
+int sweepCommand(int argc, char** argv);
 
 }  // namespace crater

@@ -34,6 +34,9 @@ usage:
   crater view RUN_DIR | SCENE.yaml [--port P] [--host H]
       interactive inspection: a local web page (default http://127.0.0.1:8080/);
       SCENE.yaml runs the scene live, paused and stepped from the page
+  crater sweep SWEEP.yaml [--jobs N] [--out DIR] [--quiet]
+      the product of a sweep file's values over a base scene, N runs at a time (or
+      mpirun -np N crater sweep ...); sweep.csv of every run's summary, plots/
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return crater::benchCommand(argc, argv);
     if (command == "study") return crater::studyCommand(argc, argv);
     if (command == "view") return crater::viewCommand(argc, argv);
+    if (command == "sweep") return crater::sweepCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {
