@@ -27,8 +27,8 @@ RunPlan buildRunPlan(const SweepDef& def) {
     for (std::size_t a = 0; a < def.axes.size(); ++a) {
       const SweepAxisDef& axis = def.axes[a];
       run.labels.push_back(axis.labels[digit[a]]);
-      for (std::size_t k = 0; k < axis.keys.size(); ++k) {
-        run.sets.push_back(axis.keys[k] + "=" + axis.values[digit[a]][k]);
+      for (std::size_t key = 0; key < axis.keys.size(); ++key) {
+        run.sets.push_back(axis.keys[key] + "=" + axis.values[digit[a]][key]);
       }
       if (!run.name.empty()) run.name += "_";
       // The last part of a dotted key names the folder part (projectile.diameter -> diameter).
