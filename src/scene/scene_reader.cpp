@@ -13,6 +13,7 @@
 #include "scene/number_text.hpp"
 #include "scene/scene_checks.hpp"
 #include "scene/scene_overrides.hpp"
+#include "scene/yaml_documents.hpp"
 #include "scene/yaml_node_reader.hpp"
 
 namespace crater {
@@ -386,17 +387,7 @@ SceneDef parseScene(const std::string& yaml_text, const std::string& name_for_er
                     const std::vector<std::string>& overrides) {
   checkText(yaml_text, name_for_errors);
   SceneSource source{name_for_errors, {}};
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(source.at(e.mark) + ": YAML syntax error: " + e.msg);
-  }
-  if (documents.size() > 1) {
-    throw InputError(source.at(documents[1].Mark()) + ": a scene is one YAML document, got " +
-                     std::to_string(documents.size()) + " (remove the second '---')");
-  }
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  YAML::Node root = loadSingleDocument(yaml_text, source);
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(name_for_errors + ":1:1: the scene is empty; expected a map of keys (" +
                      joinNames(kTopKeys) + ")");
