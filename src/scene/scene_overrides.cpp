@@ -121,6 +121,11 @@ void applyOne(YAML::Node& root, const std::string& option, SceneSource& source) 
         if (node.IsMap() && step.name == "0" && !last) continue;
         failSet(key, path + " is not a list, so [" + step.name + "] names nothing");
       }
+      if (node.IsScalar()) {
+        // A list entry that is a single value ("- 0.01"): no keys to set inside it.
+        failSet(key, path + " is a single value ('" + node.Scalar() + "'), so it has no key '" +
+                         step.name + "'");
+      }
       path += (path.empty() ? "" : ".") + step.name;
       if (last) {
         node[step.name] = value;
