@@ -57,6 +57,14 @@ std::optional<double> parseNumber(std::string_view text) {
   return value;
 }
 
+bool isOutOfDoubleRange(std::string_view text) {
+  text = stripPlus(text);
+  double value = 0.0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && result.ec == std::errc::result_out_of_range &&
+         result.ptr == text.data() + text.size();
+}
+
 std::optional<std::int64_t> parseInteger(std::string_view text) {
   const std::string_view digits = stripPlus(text);
   std::int64_t value = 0;

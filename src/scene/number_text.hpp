@@ -22,6 +22,10 @@ std::string formatApprox(double value);
 /// Empty optional when the text is not a number or overflows a double.
 std::optional<double> parseNumber(std::string_view text);
 
+/// True when `text` is a number in form but beyond a double's range ("1e400", "1e-400"),
+/// so a message can say so instead of "not a number".
+bool isOutOfDoubleRange(std::string_view text);
+
 /// Parses the whole of `text` as an integer, also written as an integral float ("1e5",
 /// "16000.0"); empty when it is not one or does not fit an int64.
 std::optional<std::int64_t> parseInteger(std::string_view text);

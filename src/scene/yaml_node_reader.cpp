@@ -189,6 +189,10 @@ double readNumber(const NodeRef& ref, Bound bound) {
   const std::string expected = "must be a number" + (range.empty() ? "" : " " + range);
   const std::string text = numberText(ref, expected);
   const auto value = parseNumber(text);
+  if (!value && isOutOfDoubleRange(text)) {
+    ref.fail(expected + " that a double holds (magnitude below 1.8e308, and 0 or above "
+             "2.2e-308), got " + text);
+  }
   if (!value) ref.fail(expected + ", got '" + text + "'");
   if (!std::isfinite(*value)) {
     ref.fail("must be a finite number" + (range.empty() ? "" : " " + range) + ", got " + text);
