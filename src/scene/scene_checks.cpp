@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -50,6 +51,57 @@ void checkDisksInside(const SceneDef& scene, const SceneNodes& nodes) {
     checkInside(label + ".x", b.x, b.radius, box.width, "domain.width", n.x.value_or(n.self));
     checkInside(label + ".y", b.y, b.radius, box.height, "domain.height", n.y.value_or(n.self));
   }
+}
+
+/// A projectile without y is placed `gap` above the bed's surface (or the floor, y = 0), so
+/// its centre is at least at gap + r, and it must still lie inside: gap + diameter <= height.
+void checkDroppedProjectilesFit(const SceneDef& scene, const SceneNodes& nodes) {
+  const double height = scene.domain.height;
+  for (std::size_t i = 0; i < scene.projectiles.size(); ++i) {
+    const ProjectileDef& p = scene.projectiles[i];
+    if (p.y || p.gap + p.diameter <= height) continue;
+    const NodeRef& at = nodes.projectiles[i].self;
+    at.failHere(at.key() + ": without y it is placed gap = " + formatNumber(p.gap) +
+                " m above the bed's surface (or the floor), so its top is at least at " +
+                formatApprox(p.gap + p.diameter) + " m, above domain.height = " +
+                formatNumber(height) + " m; lower " + at.key() + ".gap or give " + at.key() +
+                ".y");
+  }
+}
+
+/// The least mean squared diameter E[d^2] [m^2] the bed's grains can have (exact for mono,
+/// uniform in d and discrete number fractions; min^2 for the truncated normal).
+double leastMeanSquareDiameter(const SizeDistributionDef& size) {
+  if (size.kind == "mono") return size.diameter * size.diameter;
+  if (size.kind == "uniform") {
+    return (size.min * size.min + size.min * size.max + size.max * size.max) / 3.0;
+  }
+  if (size.kind == "discrete") {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < size.diameters.size(); ++k) {
+      sum += size.fractions[k] * size.diameters[k] * size.diameters[k];
+    }
+    return sum;
+  }
+  return size.min * size.min;
+}
+
+/// The grains cover count * pi/4 * E[d^2]; no packing of disks is denser than the hexagonal
+/// one, phi = pi / (2 sqrt 3) = 0.9069, so a bed needing more than phi * width * height
+/// cannot fit in the box (the run would fail at its first step with a huge overlap).
+void checkBedFits(const SceneDef& scene, const SceneNodes& nodes) {
+  if (!scene.bed.present || !nodes.bed) return;
+  const double kHexagonalPacking = std::numbers::pi / (2.0 * std::sqrt(3.0));
+  const double grain_area = static_cast<double>(scene.bed.count) * 0.25 * std::numbers::pi *
+                            leastMeanSquareDiameter(scene.bed.size);
+  const double box_area = scene.domain.width * scene.domain.height;
+  if (grain_area <= kHexagonalPacking * box_area) return;
+  nodes.bed->failHere("bed: " + std::to_string(scene.bed.count) + " grains cover " +
+                      formatApprox(grain_area) + " m^2, more than the domain (" +
+                      formatNumber(scene.domain.width) + " x " +
+                      formatNumber(scene.domain.height) + " m) can hold even at the densest "
+                      "packing (0.907 of " + formatApprox(box_area) +
+                      " m^2); lower bed.count or enlarge the domain");
 }
 
 /// Disks that overlap at the start get a huge repulsion in the first step; say which two.
@@ -115,6 +167,8 @@ void checkScene(const SceneDef& scene, const SceneNodes& nodes) {
     }
   } else {
     checkDisksInside(scene, nodes);
+    checkDroppedProjectilesFit(scene, nodes);
+    checkBedFits(scene, nodes);
   }
   checkNoOverlaps(scene, nodes);
 }
