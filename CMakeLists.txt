@@ -13,6 +13,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(CRATER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CRATER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
+option(CRATER_BUILD_FUZZ "Build only the core and scene layers and the libFuzzer target (clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -34,6 +35,10 @@ endfunction()
 
 crater_layer(crater_core core Eigen3::Eigen)
 crater_layer(crater_scene scene crater_core yaml-cpp)
+if(CRATER_BUILD_FUZZ)  # scripts/fuzz.sh: nothing else is needed
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 crater_layer(crater_bed bed crater_core crater_io crater_analysis)
 crater_layer(crater_io io crater_core nlohmann_json::nlohmann_json)
 crater_layer(crater_analysis analysis crater_core)

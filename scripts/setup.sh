@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
+  clang libclang-rt-dev llvm
 )
 missing=()
 for p in "${packages[@]}"; do
