@@ -1,0 +1,82 @@
+// Bad input through the program: `crater check` and `crater run` exit 2 with the message,
+// and a run refused for bad input leaves an existing run folder exactly as it was.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "support/test_support.hpp"
+
+namespace crater {
+namespace {
+
+using test::readFile;
+using test::runCrater;
+using test::writeFile;
+
+const std::string kSource = CRATER_SOURCE_DIR;
+
+/// Every file under `dir` (relative path -> bytes), so any change shows.
+std::map<std::string, std::string> contentsOf(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string name = std::filesystem::relative(entry.path(), dir).string();
+    files[name] = entry.is_regular_file() ? readFile(entry.path()) : std::string("<folder>");
+  }
+  return files;
+}
+
+struct BadRun {
+  const char* label;
+  std::string scene;  ///< scene text; empty: scenes/two_disks.yaml
+  std::string sets;   ///< extra --set options
+  std::string expected;
+};
+
+// Cases caught by the reader, by the cross-field checks, and at run time before a step
+// (the time-step limit); each must leave the old run folder untouched.
+const BadRun kBadRuns[] = {
+    {"syntax error", "name: x\nbodies: [\n", "", "YAML syntax error"},
+    {"stray comma (fuzz find)", ",Up\n", "", "unexpected ','"},
+    {"out of range by --set", "", "--set contact.restitution=1.5", "contact.restitution"},
+    {"bodies overlap", "", "--set bodies.1.x=-0.5e-3", "bodies[1]: overlaps bodies[0]"},
+    {"binary garbage", std::string("\x89PNG\r\n\x1a\n\0\0", 10), "", "not a YAML text file"},
+    {"absurd grain count",
+     "name: x\ndomain: {width: 0.1, height: 0.1}\nbed: {count: 1e12}\n", "",
+     "bed.count: must be an integer in [1, 100000000], got 1e12"},
+    {"bed larger than the box",
+     "name: x\ndomain: {width: 0.08, height: 0.02}\nbed: {size: {kind: mono, diameter: 1.5e-3}, "
+     "count: 2000}\n", "", "can hold even at the densest packing"},
+    {"dropped projectile above the box",
+     "name: x\ndomain: {width: 0.08, height: 0.2}\nprojectile: {diameter: 8e-3, gap: 0.5}\n", "",
+     "above domain.height = 0.2 m"},
+    {"time step above the limit", "", "--set time.dt=1e-5", "above the stability limit"},
+};
+
+TEST(BadInputRun, CheckAndRunExitTwoAndLeaveTheRunFolderAlone) {
+  const auto dir = test::freshDirectory("bad-input-run");
+  const std::string out = (dir / "run").string();
+  ASSERT_EQ(runCrater("run " + kSource + "/scenes/two_disks.yaml --quiet --out " + out).exit_code,
+            0);
+  const auto before = contentsOf(out);
+  ASSERT_TRUE(before.contains("summary.json"));
+  for (const BadRun& c : kBadRuns) {
+    std::string scene = kSource + "/scenes/two_disks.yaml";
+    if (!c.scene.empty()) {
+      scene = (dir / "bad.yaml").string();
+      writeFile(scene, c.scene);
+    }
+    const auto check = runCrater("check " + scene + " " + c.sets);
+    // The time-step limit is a run-time check that `crater check` reports as well.
+    EXPECT_EQ(check.exit_code, 2) << c.label << "\n" << check.output;
+    EXPECT_NE(check.output.find(c.expected), std::string::npos) << c.label << "\n" << check.output;
+    const auto run = runCrater("run " + scene + " --quiet --out " + out + " " + c.sets);
+    EXPECT_EQ(run.exit_code, 2) << c.label << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.expected), std::string::npos) << c.label << "\n" << run.output;
+    EXPECT_EQ(contentsOf(out), before) << c.label << ": the old run folder changed";
+  }
+}
+
+}  // namespace
+}  // namespace crater
