@@ -2,8 +2,9 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer: configures build-asan/ with gcc
 # (-fsanitize=address,undefined, -O1 -g, assertions on; no renderer, no benchmarks), builds
 # crater and the test programs and runs them through ctest. Fails on a failing test and on
-# any sanitizer report, also one from a crater process a test started (reports are logged
-# to build-asan/sanitizer-logs/ as well as stderr).
+# any sanitizer report: one in ctest's log (also from a test that passed), or one logged
+# to build-asan/sanitizer-logs/ (ASAN_OPTIONS log_path: also from a crater process a test
+# started and whose output it does not print).
 # Usage: scripts/sanitize.sh [CTEST_ARGS...]   default: the unit, validation and regression
 # families. Environment: CRATER_ASAN_DIR (build folder, default build-asan).
 set -euo pipefail
@@ -30,6 +31,13 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
 cd "$build_dir"
 status=0
 ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
+# A report on a test program's own stderr is in ctest's log even when its test passed.
+if grep -qE 'runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)' Testing/Temporary/LastTest.log; then
+  echo "sanitize: sanitizer reports in the test output:" >&2
+  grep -nE 'runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)|SUMMARY: ' \
+    Testing/Temporary/LastTest.log | head -40 >&2
+  status=1
+fi
 reports=$(find "$logs" -type f | sort)
 if [ -n "$reports" ]; then
   echo "sanitize: sanitizer reports:" >&2

@@ -59,7 +59,8 @@ class BinaryReader {
     if (n > max_count) throw std::out_of_range("array length out of range");
     need(n * sizeof(T));
     std::vector<T> values(n);
-    std::memcpy(values.data(), in_.data() + at_, n * sizeof(T));
+    // An empty vector's data() may be null, and memcpy(nullptr, .., 0) is undefined.
+    if (n > 0) std::memcpy(values.data(), in_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
     return values;
   }
