@@ -11,6 +11,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
   libcpp-httplib-dev
   libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy
+  clang libclang-rt-dev llvm
 )
 missing=()
 for p in "${packages[@]}"; do
