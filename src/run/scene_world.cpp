@@ -111,7 +111,22 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
                .density = bed.density, .kind = BodyKind::kGrain});
   }
-  for (const BodyDef& b : scene.bodies) world.add(bodySpecFor(b));
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
+    const BodySpec spec = bodySpecFor(scene.bodies[k]);
+    // A body inside the prepared bed would start with an overlap of a grain's size: say
+    // so now (exit 2) rather than stop at step 0 with advice about stiffness.
+    for (const BedGrain& g : bed.grains) {
+      const double reach = spec.radius + g.radius;
+      if ((g.x - spec.x) * (g.x - spec.x) + (g.y - spec.y) * (g.y - spec.y) < reach * reach) {
+        throw InputError("bodies[" + std::to_string(k) + "] at (" + std::to_string(spec.x) + ", " +
+                         std::to_string(spec.y) + ") m overlaps a grain of the prepared bed (at (" +
+                         std::to_string(g.x) + ", " + std::to_string(g.y) +
+                         ") m; the bed's surface is near y = " + std::to_string(bed.surface_height) +
+                         " m): place it above the bed");
+      }
+    }
+    world.add(spec);
+  }
   out.surface_y = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < scene.projectiles.size(); ++k) {
     double surface = 0.0;

@@ -140,6 +140,17 @@ output: {interval: 5.0e-4}
   const auto b = summaryOf(dir / "b");
   EXPECT_TRUE(b["bed"]["from_cache"].get<bool>());
   EXPECT_EQ(b["state_hash"], a["state_hash"]) << "a cached bed must give the same run";
+  // A body placed inside the prepared bed is bad input (exit 2), caught before any step.
+  const std::string inside = "cd " + dir.string() + " && " + env + CRATER_BINARY + " " + cmd +
+                             "inside '--set=bodies=[{x: 0.02, y: 0.004, radius: 1.0e-3}]' 2>&1";
+  FILE* pipe = popen(inside.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string said;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 2) << said;
+  EXPECT_NE(said.find("overlaps a grain of the prepared bed"), std::string::npos) << said;
+  EXPECT_FALSE(std::filesystem::exists(dir / "inside"));
   // A damaged cache file is refused with exit 2, naming it, and the run writes nothing.
   const std::filesystem::path cached = b["bed"]["cache_file"].get<std::string>();
   const std::string bytes = readFile(cached);
