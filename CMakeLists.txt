@@ -18,6 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP)  # optional: without it, --threads N runs serially (the same results)
 
 add_library(crater_warnings INTERFACE)
 target_compile_options(crater_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -33,6 +34,9 @@ function(crater_layer name dir)
 endfunction()
 
 crater_layer(crater_core core Eigen3::Eigen)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(crater_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
 crater_layer(crater_scene scene crater_core yaml-cpp)
 crater_layer(crater_bed bed crater_core crater_io crater_analysis)
 crater_layer(crater_io io crater_core nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 // Micro-benchmarks of the core: one full step, the force loop alone and the neighbour
 // build, on a hexagonal packing of N 1.5 mm disks under gravity (no bed preparation).
-// Figures are particle-steps per second (items/s).
+// Figures are particle-steps per second (items/s). The step runs on 1 and 2 threads
+// (stepBench/N/threads, wall-clock time): the same bits either way, so the ratio of the two
+// is the speed-up.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,8 +13,9 @@
 namespace crater {
 namespace {
 
-WorldConfig benchConfig(double width) {
+WorldConfig benchConfig(double width, int threads = 1) {
   WorldConfig c;
+  c.threads = threads;
   c.body_law.kn = 2.5e6;
   c.body_law.kt = 2.0 / 7.0 * 2.5e6;
   c.body_law.mu = 0.5;
@@ -25,10 +28,10 @@ WorldConfig benchConfig(double width) {
 }
 
 // N disks in rows of 160 (a 0.24 m box), touching neighbours: the contact density of a bed.
-World hexBed(std::int64_t n) {
+World hexBed(std::int64_t n, int threads = 1) {
   const double r = 0.75e-3;
   const int per_row = 160;
-  World world(benchConfig(per_row * 2 * r + r));
+  World world(benchConfig(per_row * 2 * r + r, threads));
   for (std::int64_t k = 0; k < n; ++k) {
     const auto row = k / per_row, col = k % per_row;
     world.add({.x = r + 2 * r * static_cast<double>(col) + (row % 2 ? r : 0.0),
@@ -39,11 +42,15 @@ World hexBed(std::int64_t n) {
 }
 
 void stepBench(benchmark::State& state) {
-  World world = hexBed(state.range(0));
+  World world = hexBed(state.range(0), static_cast<int>(state.range(1)));
   for (auto _ : state) world.step();
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(stepBench)->Arg(4000)->Arg(16000)->Arg(64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(stepBench)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{4000, 16000, 64000}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void neighbourBuildBench(benchmark::State& state) {
   World world = hexBed(state.range(0));

@@ -1,5 +1,5 @@
-// crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]
-// crater run --resume RUN_DIR [--quiet]
+// crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet]
+// crater run --resume RUN_DIR [--threads N] [--quiet]
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -19,8 +19,8 @@
 namespace crater {
 namespace {
 
-constexpr const char* kRunHelp = R"(crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]
-crater run --resume RUN_DIR [--quiet]
+constexpr const char* kRunHelp = R"(crater run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet]
+crater run --resume RUN_DIR [--threads N] [--quiet]
 
 Simulates the scene and writes the run folder (default runs/<scene name>): scene.yaml
 (as run), summary.json, trajectory.csv, energy.csv, final_state.csv, states/, and the
@@ -33,6 +33,10 @@ Ctrl-C or SIGTERM (after finishing the step; the outputs so far are closed and p
 summary.json says status: interrupted, exit 130). `--resume RUN_DIR` continues from it:
 the result is bit-identical to a run never stopped (same state hash, tables, states and
 frames; the movie holds the same frames). A run that is done removes its checkpoint.
+
+--threads N steps the world on N threads (default 1). The results are bit-identical for
+any N (same state hash and outputs), so it is not a scene key and a run may be resumed
+with another N.
 
 exit codes: 0 done, 2 bad input, 3 numerical failure (blow-up, overlap), 130 interrupted
 )";
@@ -48,10 +52,25 @@ bool runIsDone(const std::filesystem::path& run_dir) {
   return summary.is_object() && summary.value("status", "") == "done";
 }
 
+int parseThreads(const std::optional<std::string>& text) {
+  if (!text) return 1;
+  std::size_t used = 0;
+  int threads = 0;
+  try {
+    threads = std::stoi(*text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text->size() || threads < 1 || threads > 1024) {
+    throw InputError("--threads " + *text + ": give a whole number of threads from 1 to 1024");
+  }
+  return threads;
+}
+
 }  // namespace
 
 int runCommand(int argc, char** argv) {
-  const CommandLine line = parseCommandLine(argc, argv, 2, {"--out"}, {"--quiet", "--resume", "--help"});
+  const CommandLine line = parseCommandLine(argc, argv, 2, {"--out", "--threads"}, {"--quiet", "--resume", "--help"});
   if (line.has("--help")) {
     std::fputs(kRunHelp, stdout);
     return 0;
@@ -71,6 +90,7 @@ int runCommand(int argc, char** argv) {
   options.resolved_scene_yaml = writeScene(scene);
   options.quiet = line.has("--quiet");
   options.resume = line.has("--resume");
+  options.threads = parseThreads(line.value("--threads"));
   if (options.resume && !std::filesystem::exists(options.out_dir / "checkpoint.bin") &&
       runIsDone(options.out_dir)) {
     if (!options.quiet) std::printf("crater: %s is already done; nothing to resume\n", options.out_dir.c_str());

@@ -24,28 +24,34 @@ void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, doub
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = stats.max_overlap_ratio;
   std::int64_t contacts = 0;
   std::size_t worst_pair = n;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t a = pi[k], b = pj[k];
-    const PairForce f = evaluatePair<kFriction>(p, a, b, gamma[k], xi[k], touching[k], law, dt);
-    if (f.kind == PairForce::kNone) continue;
-    p.fx[a] += f.fx;
-    p.fy[a] += f.fy;
-    p.fx[b] -= f.fx;
-    p.fy[b] -= f.fy;
-    if (f.kind == PairForce::kEdge) continue;
-    if constexpr (kFriction) {
-      p.torque[a] += f.torque_a;
-      p.torque[b] += f.torque_b;
-      slip_dissipation += f.slip_dissipation;
+  for (std::size_t block = 0; block < n; block += kPairBlock) {
+    const std::size_t end = std::min(n, block + kPairBlock);
+    double block_normal = 0.0, block_slip = 0.0;
+    for (std::size_t k = block; k < end; ++k) {
+      const std::uint32_t a = pi[k], b = pj[k];
+      const PairForce f = evaluatePair<kFriction>(p, a, b, gamma[k], xi[k], touching[k], law, dt);
+      if (f.kind == PairForce::kNone) continue;
+      p.fx[a] += f.fx;
+      p.fy[a] += f.fy;
+      p.fx[b] -= f.fx;
+      p.fy[b] -= f.fy;
+      if (f.kind == PairForce::kEdge) continue;
+      if constexpr (kFriction) {
+        p.torque[a] += f.torque_a;
+        p.torque[b] += f.torque_b;
+        block_slip += f.slip_dissipation;
+      }
+      p.contact_force[a] += f.normal;
+      p.contact_force[b] += f.normal;
+      block_normal += f.normal_dissipation;
+      ++contacts;
+      if (f.overlap_ratio > worst) {
+        worst = f.overlap_ratio;
+        worst_pair = k;
+      }
     }
-    p.contact_force[a] += f.normal;
-    p.contact_force[b] += f.normal;
-    normal_dissipation += f.normal_dissipation;
-    ++contacts;
-    if (f.overlap_ratio > worst) {
-      worst = f.overlap_ratio;
-      worst_pair = k;
-    }
+    normal_dissipation += block_normal;
+    slip_dissipation += block_slip;
   }
   stats.normal_dissipation += normal_dissipation;
   stats.slip_dissipation += slip_dissipation;

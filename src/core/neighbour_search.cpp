@@ -4,10 +4,15 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/pair_kernel.hpp"
+#include "core/parallel_chunks.hpp"
 #include "core/world_state.hpp"
 
 namespace crater {
 namespace {
+
+// Bodies per chunk of the threaded displacement check and pair search.
+constexpr std::size_t kBodyChunk = 1024;
 
 // Grid budget: a few cells per small body, so memory stays O(N).
 std::size_t cellBudget(std::size_t bodies) { return std::max<std::size_t>(1024, 4 * bodies); }
@@ -19,6 +24,29 @@ void requireFinite(const Particles& p, const std::vector<std::uint32_t>& members
                              " has a non-finite position (NaN or inf): the run blew up");
     }
   }
+}
+
+// takeHistoryFrom on several threads: each block of `fresh` looks up where its first key
+// lies in `old` (both sorted by key) and merges from there, so each pair finds the same
+// old pair as in the serial merge.
+void takeHistoryThreaded(PairList& fresh, const PairList& old, int threads) {
+  forEachChunk(threads, fresh.size(), kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
+    const std::uint64_t first = PairList::key(fresh.i[begin], fresh.j[begin]);
+    std::size_t lo = 0, hi = old.size();
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (PairList::key(old.i[mid], old.j[mid]) < first) lo = mid + 1; else hi = mid;
+    }
+    std::size_t m = lo;
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint64_t want = PairList::key(fresh.i[k], fresh.j[k]);
+      while (m < old.size() && PairList::key(old.i[m], old.j[m]) < want) ++m;
+      if (m < old.size() && PairList::key(old.i[m], old.j[m]) == want) {
+        fresh.xi[k] = old.xi[m];
+        fresh.touching[k] = old.touching[m];
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -99,9 +127,10 @@ double NeighbourSearch::pairDashpot(const Particles& p, std::uint32_t a, std::ui
 double NeighbourSearch::maxDisplacement(const Particles& p,
                                         const std::vector<std::uint32_t>& members,
                                         const std::vector<double>& rx,
-                                        const std::vector<double>& ry) const {
+                                        const std::vector<double>& ry, std::size_t begin,
+                                        std::size_t end) const {
   double worst = 0.0;
-  for (std::size_t k = 0; k < members.size(); ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = members[k];
     const double dx = p.x[b] - rx[k];
     const double dy = p.y[b] - ry[k];
@@ -113,45 +142,105 @@ double NeighbourSearch::maxDisplacement(const Particles& p,
 }
 
 void NeighbourSearch::update(const Particles& p) {
-  const double small_drift = maxDisplacement(p, small_, small_ref_x_, small_ref_y_);
+  double small_drift = 0.0;
+  if (threads_ > 1) {
+    // A maximum is exact in any order: the chunks' maxima give the serial one.
+    chunk_max_.assign(chunkCount(small_.size(), kBodyChunk), 0.0);
+    forEachChunk(threads_, small_.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
+      chunk_max_[c] = maxDisplacement(p, small_, small_ref_x_, small_ref_y_, begin, end);
+    });
+    for (double d : chunk_max_) small_drift = std::max(small_drift, d);
+  } else {
+    small_drift = maxDisplacement(p, small_, small_ref_x_, small_ref_y_, 0, small_.size());
+  }
   if (!(2.0 * small_drift < skin_)) {
     rebuildAll(p);
     return;
   }
   if (large_.empty()) return;
-  const double large_drift = maxDisplacement(p, large_, large_ref_x_, large_ref_y_);
+  const double large_drift = maxDisplacement(p, large_, large_ref_x_, large_ref_y_, 0, large_.size());
   if (!(large_drift + small_drift + small_drift_at_large_build_ < large_skin_)) {
     buildLarge(p, /*grid_is_current=*/false);
     small_drift_at_large_build_ = small_drift;
   }
 }
 
+void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
+                                   std::vector<std::uint32_t>& out) const {
+  const std::size_t first = out.size();
+  const int cx = grid_.columnOf(p.x[a]);
+  const int cy = grid_.rowOf(p.y[a]);
+  for (int gy = std::max(0, cy - 1); gy <= std::min(grid_.rows() - 1, cy + 1); ++gy) {
+    for (int gx = std::max(0, cx - 1); gx <= std::min(grid_.columns() - 1, cx + 1); ++gx) {
+      for (const std::uint32_t* it = grid_.begin(gx, gy); it != grid_.end(gx, gy); ++it) {
+        const std::uint32_t b = *it;
+        if (b <= a) continue;
+        const double dx = p.x[b] - p.x[a];
+        const double dy = p.y[b] - p.y[a];
+        const double reach = p.radius[a] + p.radius[b] + skin_;
+        if (dx * dx + dy * dy < reach * reach) out.push_back(b);
+      }
+    }
+  }
+  std::sort(out.begin() + static_cast<long>(first), out.end());
+}
+
+void NeighbourSearch::findSmallPairs(const Particles& p) {
+  scratch_.clear();
+  std::vector<std::uint32_t> found;
+  for (std::uint32_t a : small_) {
+    found.clear();
+    findPartners(p, a, found);
+    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b));
+  }
+}
+
+void NeighbourSearch::findSmallPairsThreaded(const Particles& p) {
+  // Each chunk of bodies finds its pairs on its own; the chunks are then laid end to end in
+  // body order, which is the list the serial search pushes.
+  const std::size_t chunks = chunkCount(small_.size(), kBodyChunk);
+  chunk_partners_.resize(chunks);
+  chunk_owners_.resize(chunks);
+  forEachChunk(threads_, small_.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
+    std::vector<std::uint32_t>& partners = chunk_partners_[c];
+    std::vector<std::uint32_t>& owners = chunk_owners_[c];
+    partners.clear();
+    owners.clear();
+    for (std::size_t q = begin; q < end; ++q) {
+      findPartners(p, small_[q], partners);
+      owners.resize(partners.size(), small_[q]);
+    }
+  });
+  chunk_offset_.assign(chunks + 1, 0);
+  for (std::size_t c = 0; c < chunks; ++c) chunk_offset_[c + 1] = chunk_offset_[c] + chunk_partners_[c].size();
+  const std::size_t total = chunk_offset_[chunks];
+  scratch_.i.resize(total);
+  scratch_.j.resize(total);
+  scratch_.gamma.resize(total);
+  scratch_.xi.assign(total, 0.0);
+  scratch_.touching.assign(total, 0);
+  forEachChunk(threads_, chunks, 1, [&](std::size_t c, std::size_t, std::size_t) {
+    std::size_t k = chunk_offset_[c];
+    for (std::size_t q = 0; q < chunk_partners_[c].size(); ++q, ++k) {
+      const std::uint32_t a = chunk_owners_[c][q], b = chunk_partners_[c][q];
+      scratch_.i[k] = a;
+      scratch_.j[k] = b;
+      scratch_.gamma[k] = pairDashpot(p, a, b);
+    }
+  });
+}
+
 void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
   grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
-  scratch_.clear();
-  std::vector<std::uint32_t> found;
-  for (std::uint32_t a : small_) {
-    const int cx = grid_.columnOf(p.x[a]);
-    const int cy = grid_.rowOf(p.y[a]);
-    found.clear();
-    for (int gy = std::max(0, cy - 1); gy <= std::min(grid_.rows() - 1, cy + 1); ++gy) {
-      for (int gx = std::max(0, cx - 1); gx <= std::min(grid_.columns() - 1, cx + 1); ++gx) {
-        for (const std::uint32_t* it = grid_.begin(gx, gy); it != grid_.end(gx, gy); ++it) {
-          const std::uint32_t b = *it;
-          if (b <= a) continue;
-          const double dx = p.x[b] - p.x[a];
-          const double dy = p.y[b] - p.y[a];
-          const double reach = p.radius[a] + p.radius[b] + skin_;
-          if (dx * dx + dy * dy < reach * reach) found.push_back(b);
-        }
-      }
-    }
-    std::sort(found.begin(), found.end());
-    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b));
+  if (threads_ > 1) {
+    findSmallPairsThreaded(p);
+    takeHistoryThreaded(scratch_, small_pairs_, threads_);
+  } else {
+    findSmallPairs(p);
+    scratch_.takeHistoryFrom(small_pairs_);
   }
-  scratch_.takeHistoryFrom(small_pairs_);
   std::swap(scratch_, small_pairs_);
 
   buildWalls(p, small_, skin_, scratch_);

@@ -42,6 +42,9 @@ class NeighbourSearch {
              const ContactLaw& wall_law, const NeighbourSettings& settings);
   /// Rebuilds the lists that motion since their build has made stale; keeps history.
   void update(const Particles& p);
+  /// Threads of the displacement check and the small-body build; the lists are the same
+  /// for any number (1: the serial code).
+  void setThreads(int threads) { threads_ = threads; }
 
   PairList& bodyPairs() { return small_pairs_; }
   PairList& largePairs() { return large_pairs_; }
@@ -67,12 +70,18 @@ class NeighbourSearch {
 
  private:
   void buildSmall(const Particles& p);
+  /// scratch_ = the pairs of small bodies, sorted, with their dashpots (no history yet).
+  void findSmallPairs(const Particles& p);
+  void findSmallPairsThreaded(const Particles& p);
+  /// Appends to `out` the pairs (a, b > a) within reach of small body a, sorted by b.
+  void findPartners(const Particles& p, std::uint32_t a, std::vector<std::uint32_t>& out) const;
   void buildLarge(const Particles& p, bool grid_is_current);
   void buildWalls(const Particles& p, const std::vector<std::uint32_t>& members, double skin,
                   PairList& out) const;
   double pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b) const;
   double maxDisplacement(const Particles& p, const std::vector<std::uint32_t>& members,
-                         const std::vector<double>& rx, const std::vector<double>& ry) const;
+                         const std::vector<double>& rx, const std::vector<double>& ry,
+                         std::size_t begin, std::size_t end) const;
 
   Walls walls_;
   ContactLaw body_law_, wall_law_;
@@ -84,6 +93,11 @@ class NeighbourSearch {
   std::vector<double> small_ref_x_, small_ref_y_, large_ref_x_, large_ref_y_;
   double small_drift_at_large_build_ = 0.0;
   NeighbourStats stats_;
+  int threads_ = 1;
+  /// Scratch of the threaded build: each chunk's pairs (owner a, partner b) and where they go.
+  std::vector<std::vector<std::uint32_t>> chunk_partners_, chunk_owners_;
+  std::vector<std::size_t> chunk_offset_;
+  std::vector<double> chunk_max_;
 };
 
 /// Every pair within distance r_i + r_j + skin, by brute force O(N^2), sorted by (i, j):

@@ -6,15 +6,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "core/contact_law.hpp"
 #include "core/pair_list.hpp"
+#include "core/particles.hpp"
 
 namespace crater {
 
 // PairList::touching states: apart, touching with a repulsive force, touching but clipped.
 constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
+
+/// Pairs per block of a force loop. The energy a step dissipates is summed per block, then
+/// the blocks in order, by the serial and the threaded loop alike: a floating-point sum
+/// depends on its order, and this order does not depend on the number of threads.
+constexpr std::size_t kPairBlock = 1024;
 
 /// Raw views of the arrays a force loop touches. __restrict tells the compiler that the
 /// force arrays it writes never alias the positions it reads, so those stay in registers

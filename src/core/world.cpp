@@ -8,10 +8,12 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace crater {
 namespace {
 constexpr double kMaxStepTravel = 0.5;  // of the smallest radius, per step
+constexpr std::size_t kBodyChunk = 1024;  // bodies per chunk of the threaded kick and drift
 }  // namespace
 
 World::World(const WorldConfig& config) : config_(config) {}
@@ -84,6 +86,7 @@ void World::start() {
   for (std::uint32_t k = 0; k < p.size(); ++k) {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
+  neighbours_.setThreads(config_.threads);
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                     config_.neighbours);
   started_ = true;
@@ -115,12 +118,19 @@ void World::sortSpatially() {
 
 void World::computeForces() {
   Particles& p = particles_;
-  std::fill(p.fx.begin(), p.fx.end(), 0.0);
-  std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  std::fill(p.torque.begin(), p.torque.end(), 0.0);
-  std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
   ForceStats stats;
-  addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats);
+  if (config_.threads > 1) {
+    // Sets the arrays, zero fill included, to what the serial lines below would give.
+    threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
+                              neighbours_.stats().small_builds, config_.threads);
+  } else {
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+    std::fill(p.fy.begin(), p.fy.end(), 0.0);
+    std::fill(p.torque.begin(), p.torque.end(), 0.0);
+    std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
+    addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats);
+  }
+  // The few pairs of large bodies and walls stay serial, after the body pairs.
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
   addWallForces(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law, dt_, stats);
   addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats);
@@ -187,11 +197,21 @@ void World::checkOverlap() const {
 }
 
 void World::kick(double h, double predict) {
+  const std::size_t n = particles_.size();
+  if (config_.threads > 1) {
+    forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      kickRange(begin, end, h, predict);
+    });
+  } else {
+    kickRange(0, n, h, predict);
+  }
+}
+
+void World::kickRange(std::size_t begin, std::size_t end, double h, double predict) {
   Particles& p = particles_;
   const double gx = config_.gravity.x(), gy = config_.gravity.y();
-  const std::size_t n = p.size();
   const double c = config_.background_damping;  // 0 outside bed preparation
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const double drag = c * p.gravity_scale[k];
     const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
     const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
@@ -204,18 +224,33 @@ void World::kick(double h, double predict) {
 }
 
 void World::drift(double h) {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
+  const std::size_t n = particles_.size();
   double fastest = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  if (config_.threads > 1) {
+    // A maximum is exact in any order: the chunks' maxima give the serial one.
+    chunk_max_.assign(chunkCount(n, kBodyChunk), 0.0);
+    forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
+      chunk_max_[c] = driftRange(begin, end, h);
+    });
+    for (double v2 : chunk_max_) fastest = std::max(fastest, v2);
+  } else {
+    fastest = driftRange(0, n, h);
+  }
+  // A body that moves more than half the smallest radius in one step can pass through
+  // another between two force evaluations: stop rather than tunnel silently.
+  if (!(std::sqrt(fastest) * h <= kMaxStepTravel * min_radius_)) checkTravel(h);
+}
+
+double World::driftRange(std::size_t begin, std::size_t end, double h) {
+  Particles& p = particles_;
+  double fastest = 0.0;
+  for (std::size_t k = begin; k < end; ++k) {
     p.x[k] += h * p.vx[k];
     p.y[k] += h * p.vy[k];
     p.angle[k] += h * p.omega[k];
     fastest = std::max(fastest, p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
   }
-  // A body that moves more than half the smallest radius in one step can pass through
-  // another between two force evaluations: stop rather than tunnel silently.
-  if (!(std::sqrt(fastest) * h <= kMaxStepTravel * min_radius_)) checkTravel(h);
+  return fastest;
 }
 
 void World::checkTravel(double h) const {
@@ -372,6 +407,7 @@ void World::restore(WorldState s) {
   last_external_work_ = s.last_external_work;
   reference_energy_ = s.reference_energy;
   neighbours_.restore(std::move(s.neighbours), config_.walls, config_.body_law, config_.wall_law);
+  neighbours_.setThreads(config_.threads);
   started_ = true;
 }
 

@@ -11,6 +11,7 @@
 #include "core/neighbour_search.hpp"
 #include "core/particles.hpp"
 #include "core/snapshot.hpp"
+#include "core/threaded_pair_forces.hpp"
 #include "core/time_step.hpp"
 #include "core/vec2.hpp"
 #include "core/walls.hpp"
@@ -34,6 +35,9 @@ struct WorldConfig {
   /// Drag on every mobile body, a -= c v and alpha -= c omega [1/s]. For bed preparation
   /// only (undamped tangential springs would ring for ever); not in the energy balance.
   double background_damping = 0.0;
+  /// Threads of the step loop. Any number gives the same bits as 1 (threaded_pair_forces.hpp);
+  /// 1 runs the serial code, without OpenMP.
+  int threads = 1;
 };
 
 /// Energy terms [J]. residual = (kinetic + rotational + elastic + gravitational)
@@ -104,7 +108,10 @@ class World {
   void checkOverlap() const;
   /// v += h a; the dashpot's velocity becomes v + predict a (before the kick).
   void kick(double h, double predict);
+  void kickRange(std::size_t begin, std::size_t end, double h, double predict);
   void drift(double h);
+  /// Moves bodies [begin, end); returns their largest v^2 [m^2/s^2].
+  double driftRange(std::size_t begin, std::size_t end, double h);
   [[noreturn]] void checkTravel(double h) const;
 
   WorldConfig config_;
@@ -122,6 +129,8 @@ class World {
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
   double last_external_work_ = 0.0;  ///< of the latest step [J]
   double reference_energy_ = 0.0;
+  ThreadedPairForces threaded_pairs_;  ///< scratch of threads > 1, rebuilt from the lists
+  std::vector<double> chunk_max_;      ///< scratch of threaded reductions
 };
 
 }  // namespace crater

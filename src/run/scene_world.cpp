@@ -84,9 +84,10 @@ BodySpec projectileSpec(const ProjectileDef& def, const SceneDef& scene,
 }  // namespace
 
 SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& bed_cache_dir,
-                           bool quiet, const std::function<bool()>& interrupted) {
+                           bool quiet, const std::function<bool()>& interrupted, int threads) {
   SceneWorld out;
-  const WorldConfig config = worldConfigFor(scene);
+  WorldConfig config = worldConfigFor(scene);
+  config.threads = threads;
   PreparedBed bed;
   if (scene.bed.present) {
     Progress progress("preparing bed", quiet);

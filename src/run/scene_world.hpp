@@ -22,7 +22,9 @@ struct SceneWorld {
   std::string bed_json;            ///< the bed's figures, a JSON object, or "null"
 };
 /// Builds the world a scene describes. `interrupted` is polled while the bed settles; when it answers true, Interrupted is thrown.
+/// `threads` steps the bed's settling and the world (WorldConfig::threads).
 SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& bed_cache_dir,
-                           bool quiet, const std::function<bool()>& interrupted = {});
+                           bool quiet, const std::function<bool()>& interrupted = {},
+                           int threads = 1);
 
 }  // namespace crater

@@ -31,13 +31,15 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 SceneWorld startWorld(const SceneDef& scene, RunOptions& options,
                       std::optional<RunCheckpoint>& checkpoint) {
   if (!checkpoint) {
-    SceneWorld built =
-        buildSceneWorld(scene, options.bed_cache_dir, options.quiet, options.interrupted);
+    SceneWorld built = buildSceneWorld(scene, options.bed_cache_dir, options.quiet,
+                                       options.interrupted, options.threads);
     built.world->start();  // InputError here (dt above the limit) leaves nothing written
     return built;
   }
   SceneWorld built;
-  built.world = std::make_unique<World>(worldConfigFor(scene));
+  WorldConfig config = worldConfigFor(scene);
+  config.threads = options.threads;
+  built.world = std::make_unique<World>(config);
   built.world->restore(std::move(checkpoint->world));
   built.projectile_ids = checkpoint->projectile_ids;
   built.surface_y = checkpoint->surface_y;

@@ -26,6 +26,7 @@ struct RunOptions {
   /// Continue from out_dir/checkpoint.bin (InputError if there is none, or it belongs to
   /// another scene than resolved_scene_yaml).
   bool resume = false;
+  int threads = 1;  ///< of the step loop (WorldConfig::threads); any number, the same results
 };
 
 struct RunResult {

@@ -1,0 +1,146 @@
+// WorldConfig::threads: a world stepped on 2 or 3 threads is the same bits as on 1 (state
+// hash, every energy term, the force statistics, the neighbour lists and their history),
+// frictional or not, in velocity Verlet and symplectic Euler, and across a checkpoint.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "core/pair_kernel.hpp"
+#include "support/test_support.hpp"
+
+namespace crater {
+namespace {
+
+// 3,000 polydisperse grains packed with overlaps and random velocities in a closed box
+// under gravity, and a large disk hitting them at 20 m/s: many blocks of pairs and chunks of bodies, list rebuilds, walls,
+// a large-body list, contacts that open and close (the edge impulse of a parting contact).
+WorldConfig bedConfig(double friction, Integrator integrator, int threads) {
+  WorldConfig config = test::makeConfig(test::makeLaw(0.5, friction), 0.02, /*gravity=*/true);
+  config.walls = test::boxWalls(0.066, 0.09, true, true, true, true);
+  config.integrator = integrator;
+  config.threads = threads;
+  return config;
+}
+
+std::unique_ptr<World> makeBed(double friction, Integrator integrator, int threads) {
+  auto world = std::make_unique<World>(bedConfig(friction, integrator, threads));
+  std::uint64_t state = 2024;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int row = 0; row < 50; ++row) {
+    for (int col = 0; col < 60; ++col) {
+      world->add({.x = 1.0e-3 + col * 1.0e-3, .y = 1.0e-3 + row * 1.0e-3,
+                  .vx = 2.0 * (uniform() - 0.5), .vy = 2.0 * (uniform() - 0.5),
+                  .omega = 2000.0 * (uniform() - 0.5), .radius = 0.45e-3 + 0.1e-3 * uniform()});
+    }
+  }
+  world->add({.x = 0.033, .y = 0.0562, .vy = -20.0, .radius = 5e-3, .density = 7800,
+              .kind = BodyKind::kProjectile});
+  world->start();
+  return world;
+}
+
+void expectSameBits(const World& serial, const World& threaded, int threads) {
+  SCOPED_TRACE(testing::Message() << threads << " threads, step " << serial.steps());
+  EXPECT_EQ(threaded.stateHash(), serial.stateHash());
+  const EnergyReport a = serial.energy(), b = threaded.energy();
+  EXPECT_EQ(b.kinetic, a.kinetic);
+  EXPECT_EQ(b.rotational, a.rotational);
+  EXPECT_EQ(b.elastic, a.elastic);
+  EXPECT_EQ(b.gravitational, a.gravitational);
+  EXPECT_EQ(b.dissipated_normal, a.dissipated_normal);
+  EXPECT_EQ(b.dissipated_friction, a.dissipated_friction);
+  EXPECT_EQ(b.external_work, a.external_work);
+  EXPECT_EQ(b.residual, a.residual);
+  const ForceStats& fa = serial.lastForces();
+  const ForceStats& fb = threaded.lastForces();
+  EXPECT_EQ(fb.contacts, fa.contacts);
+  EXPECT_EQ(fb.max_overlap_ratio, fa.max_overlap_ratio);
+  EXPECT_EQ(fb.worst_i, fa.worst_i);
+  EXPECT_EQ(fb.worst_j, fa.worst_j);
+  EXPECT_EQ(fb.normal_dissipation, fa.normal_dissipation);
+  EXPECT_EQ(fb.slip_dissipation, fa.slip_dissipation);
+  const Particles& p = serial.particles();
+  const Particles& q = threaded.particles();
+  EXPECT_EQ(q.fx, p.fx);
+  EXPECT_EQ(q.torque, p.torque);
+  EXPECT_EQ(q.contact_force, p.contact_force);
+  EXPECT_EQ(q.vx_pred, p.vx_pred);
+}
+
+void expectSameLists(const World& serial, const World& threaded) {
+  const PairList& a = serial.neighbours().bodyPairs();
+  const PairList& b = threaded.neighbours().bodyPairs();
+  EXPECT_EQ(b.i, a.i);
+  EXPECT_EQ(b.j, a.j);
+  EXPECT_EQ(b.gamma, a.gamma);
+  EXPECT_EQ(b.xi, a.xi);
+  EXPECT_EQ(b.touching, a.touching);
+  EXPECT_EQ(threaded.neighbours().stats().small_builds, serial.neighbours().stats().small_builds);
+}
+
+// Steps worlds on 1 and more threads side by side, comparing every `every` steps.
+void stepAndCompare(double friction, Integrator integrator, std::vector<int> thread_counts,
+                    int steps, int every) {
+  const auto serial = makeBed(friction, integrator, 1);
+  std::vector<std::unique_ptr<World>> threaded;
+  for (int t : thread_counts) threaded.push_back(makeBed(friction, integrator, t));
+  // The threaded paths have work to share: several blocks of pairs and chunks of bodies.
+  ASSERT_GT(serial->particles().size(), 2u * 1024u);
+  ASSERT_GT(serial->neighbours().bodyPairs().size(), 2u * kPairBlock);
+  for (std::size_t k = 0; k < threaded.size(); ++k) expectSameBits(*serial, *threaded[k], thread_counts[k]);
+  for (int done = 0; done < steps; done += every) {
+    for (int s = 0; s < every; ++s) {
+      serial->step();
+      for (auto& w : threaded) w->step();
+    }
+    for (std::size_t k = 0; k < threaded.size(); ++k) expectSameBits(*serial, *threaded[k], thread_counts[k]);
+  }
+  for (auto& w : threaded) expectSameLists(*serial, *w);
+  // What the comparison covered: rebuilt lists, touching pairs, the large body's list.
+  EXPECT_GT(serial->neighbours().stats().small_builds, 3);
+  EXPECT_GT(serial->lastForces().contacts, 500);
+  EXPECT_GT(serial->neighbours().largePairs().size(), 0u);
+  if (friction > 0.0) {
+    EXPECT_GT(serial->energy().dissipated_friction, 0.0);
+  }
+}
+
+TEST(ThreadedWorld, FrictionalVerletIsBitIdenticalOnTwoAndThreeThreads) {
+  stepAndCompare(0.5, Integrator::kVelocityVerlet, {2, 3}, 2000, 250);
+}
+
+TEST(ThreadedWorld, FrictionlessSymplecticEulerIsBitIdentical) {
+  stepAndCompare(0.0, Integrator::kSymplecticEuler, {2}, 1500, 250);
+}
+
+TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
+  stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 1000, 250);
+}
+
+// A checkpoint does not remember the thread count: a state exported on 1 thread and
+// restored on 2 steps on as the 1-thread world does, and the other way round.
+TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
+  const auto one = makeBed(0.5, Integrator::kVelocityVerlet, 1);
+  const auto two = makeBed(0.5, Integrator::kVelocityVerlet, 2);
+  for (int k = 0; k < 600; ++k) {
+    one->step();
+    two->step();
+  }
+  World two_from_one(bedConfig(0.5, Integrator::kVelocityVerlet, 2));
+  two_from_one.restore(one->exportState());
+  World one_from_two(bedConfig(0.5, Integrator::kVelocityVerlet, 1));
+  one_from_two.restore(two->exportState());
+  for (int k = 0; k < 600; ++k) {
+    one->step();
+    two_from_one.step();
+    one_from_two.step();
+  }
+  expectSameBits(*one, two_from_one, 2);
+  expectSameBits(*one, one_from_two, 1);
+}
+
+}  // namespace
+}  // namespace crater
