@@ -14,7 +14,9 @@ function(crater_test_family family)
     CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
   add_dependencies(${family}_tests crater)
   gtest_discover_tests(${family}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-                       PROPERTIES TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+                       PROPERTIES TIMEOUT 600 DISCOVERY_TIMEOUT 60
+                       # threads that sleep at a barrier, not spin: the tests share 2 cores
+                       ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 set(all_layers crater_run crater_scene crater_bed crater_io crater_analysis crater_core)

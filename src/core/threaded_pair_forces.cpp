@@ -54,7 +54,8 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     for (std::size_t k = begin; k < end; ++k) {
       const PairForce f =
           evaluatePair<kFriction>(p, pi[k], pj[k], gamma[k], xi[k], touching[k], law, dt);
-      out[k] = {f.fx, f.fy, f.torque_a, f.torque_b, f.normal, f.kind};
+      // What the serial loop skips is stored as +0.0 (see PairResult).
+      out[k] = {f.fx, f.fy, f.torque_a, f.torque_b, f.normal};
       if (f.kind != PairForce::kContact) continue;
       if constexpr (kFriction) s.slip_dissipation += f.slip_dissipation;
       s.normal_dissipation += f.normal_dissipation;
@@ -84,17 +85,12 @@ void ThreadedPairForces::gather(Particles& particles, int threads) const {
       for (std::uint32_t q = start[b]; q < start[b + 1]; ++q) {
         const std::uint32_t e = entries[q];
         const PairResult& r = results[e >> 1];
-        if (r.kind == PairForce::kNone) continue;
-        const bool second = (e & 1u) != 0;
-        if (second) {
-          sx -= r.fx;
-          sy -= r.fy;
-        } else {
-          sx += r.fx;
-          sy += r.fy;
-        }
-        if (r.kind == PairForce::kEdge) continue;
-        if constexpr (kFriction) st += second ? r.torque_b : r.torque_a;
+        const std::uint32_t second = e & 1u;
+        // b -= f is b + (-f) in IEEE arithmetic, and -1 * f = -f exactly.
+        const double sign = second ? -1.0 : 1.0;
+        sx += sign * r.fx;
+        sy += sign * r.fy;
+        if constexpr (kFriction) st += (&r.torque_a)[second];
         sc += r.normal;
       }
       fx[b] = sx;

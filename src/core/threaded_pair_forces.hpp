@@ -3,9 +3,8 @@
 //   pass 1, over blocks of pairs: evaluate every pair (evaluatePair, the kernel the serial
 //           loop uses) and store what it gives each side;
 //   pass 2, over bodies: add each body's contributions in the order the serial loop adds
-//           them, i.e. by increasing pair index, with the same operations (a += f, b -= f,
-//           nothing at all for a pair the serial loop skips: even adding +0.0 would turn
-//           a -0.0 into +0.0).
+//           them, i.e. by increasing pair index, with the same operations (a += f; b -= f,
+//           which IEEE defines as b + (-f)).
 // The per-body index of pairs (pass 2's order) is rebuilt when the list is.
 #pragma once
 
@@ -29,10 +28,13 @@ class ThreadedPairForces {
                  ForceStats& stats, std::int64_t list_generation, int threads);
 
  private:
-  /// What one pair gives its two bodies (see PairForce); 48 bytes, one load per side.
+  /// What one pair gives its two bodies (see PairForce). A term the serial loop does not add
+  /// (a pair apart; the torque and normal force of a parting pair's edge impulse) is +0.0
+  /// here, and adding it changes no bit: a sum that starts at +0.0 is never -0.0 (in
+  /// round-to-nearest x + y is -0.0 only when both are -0.0), and s + 0.0 = s for every
+  /// other s. So pass 2 adds every term, with no branch on the pair's state.
   struct PairResult {
     double fx, fy, torque_a, torque_b, normal;
-    std::uint8_t kind;
   };
   /// One block's share of the statistics, combined in block order.
   struct BlockStats {

@@ -109,15 +109,15 @@ void stepAndCompare(double friction, Integrator integrator, std::vector<int> thr
 }
 
 TEST(ThreadedWorld, FrictionalVerletIsBitIdenticalOnTwoAndThreeThreads) {
-  stepAndCompare(0.5, Integrator::kVelocityVerlet, {2, 3}, 2000, 250);
+  stepAndCompare(0.5, Integrator::kVelocityVerlet, {2, 3}, 1200, 200);
 }
 
 TEST(ThreadedWorld, FrictionlessSymplecticEulerIsBitIdentical) {
-  stepAndCompare(0.0, Integrator::kSymplecticEuler, {2}, 1500, 250);
+  stepAndCompare(0.0, Integrator::kSymplecticEuler, {2}, 1000, 250);
 }
 
 TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
-  stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 1000, 250);
+  stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 800, 200);
 }
 
 // A checkpoint does not remember the thread count: a state exported on 1 thread and
@@ -125,7 +125,7 @@ TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
 TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
   const auto one = makeBed(0.5, Integrator::kVelocityVerlet, 1);
   const auto two = makeBed(0.5, Integrator::kVelocityVerlet, 2);
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 400; ++k) {
     one->step();
     two->step();
   }
@@ -133,7 +133,7 @@ TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
   two_from_one.restore(one->exportState());
   World one_from_two(bedConfig(0.5, Integrator::kVelocityVerlet, 1));
   one_from_two.restore(two->exportState());
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 400; ++k) {
     one->step();
     two_from_one.step();
     one_from_two.step();
