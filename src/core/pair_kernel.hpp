@@ -52,7 +52,8 @@ struct PairForce {
   enum Kind : std::uint8_t { kNone = 0, kEdge = 1, kContact = 2 };
   Kind kind = kNone;        ///< kEdge: a parting contact's last spring impulse, force only
   double fx = 0.0, fy = 0.0;            ///< on a [N]
-  double torque_a = 0.0, torque_b = 0.0;  ///< [N m]
+  double torque_a = 0.0, torque_b = 0.0;  ///< r_a F_t, r_b F_t [N m]
+  double tangential = 0.0;              ///< F_t [N], so a loop can form r F_t itself
   double normal = 0.0;                  ///< |F_n| [N]
   double normal_dissipation = 0.0, slip_dissipation = 0.0;  ///< [J]
   double overlap_ratio = 0.0;           ///< delta / min(r_a, r_b) [-]
@@ -107,6 +108,7 @@ inline PairForce evaluatePair(const BodyArrays& p, std::uint32_t a, std::uint32_
     out.fy += f.tangential * nx;
     out.torque_a = p.radius[a] * f.tangential;
     out.torque_b = p.radius[b] * f.tangential;
+    out.tangential = f.tangential;
     out.slip_dissipation = f.slip_dissipation;
   }
   out.normal = f.normal;

@@ -55,7 +55,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       const PairForce f =
           evaluatePair<kFriction>(p, pi[k], pj[k], gamma[k], xi[k], touching[k], law, dt);
       // What the serial loop skips is stored as +0.0 (see PairResult).
-      out[k] = {f.fx, f.fy, f.torque_a, f.torque_b, f.normal};
+      out[k] = {f.fx, f.fy, f.tangential, f.normal};
       if (f.kind != PairForce::kContact) continue;
       if constexpr (kFriction) s.slip_dissipation += f.slip_dissipation;
       s.normal_dissipation += f.normal_dissipation;
@@ -74,6 +74,7 @@ void ThreadedPairForces::gather(Particles& particles, int threads) const {
   const std::uint32_t* __restrict start = body_start_.data();
   const std::uint32_t* __restrict entries = entries_.data();
   const PairResult* __restrict results = results_.data();
+  const double* __restrict radius = particles.radius.data();
   double* __restrict fx = particles.fx.data();
   double* __restrict fy = particles.fy.data();
   double* __restrict torque = particles.torque.data();
@@ -90,7 +91,7 @@ void ThreadedPairForces::gather(Particles& particles, int threads) const {
         const double sign = second ? -1.0 : 1.0;
         sx += sign * r.fx;
         sy += sign * r.fy;
-        if constexpr (kFriction) st += (&r.torque_a)[second];
+        if constexpr (kFriction) st += radius[b] * r.tangential;
         sc += r.normal;
       }
       fx[b] = sx;

@@ -28,13 +28,14 @@ class ThreadedPairForces {
                  ForceStats& stats, std::int64_t list_generation, int threads);
 
  private:
-  /// What one pair gives its two bodies (see PairForce). A term the serial loop does not add
-  /// (a pair apart; the torque and normal force of a parting pair's edge impulse) is +0.0
-  /// here, and adding it changes no bit: a sum that starts at +0.0 is never -0.0 (in
+  /// What one pair gives its two bodies (see PairForce), 32 bytes: each body forms its
+  /// torque r F_t itself, the same product the kernel forms. A term the serial loop does not
+  /// add (a pair apart; the torque and normal force of a parting pair's edge impulse) is
+  /// +0.0 here, and adding it changes no bit: a sum that starts at +0.0 is never -0.0 (in
   /// round-to-nearest x + y is -0.0 only when both are -0.0), and s + 0.0 = s for every
   /// other s. So pass 2 adds every term, with no branch on the pair's state.
   struct PairResult {
-    double fx, fy, torque_a, torque_b, normal;
+    double fx, fy, tangential, normal;
   };
   /// One block's share of the statistics, combined in block order.
   struct BlockStats {
