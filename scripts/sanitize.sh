@@ -20,7 +20,10 @@ cmake -S "$here" -B "$build_dir" "${generator[@]}" "${launcher[@]}" \
   -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCRATER_WITH_RENDER=OFF -DCRATER_BUILD_BENCH=OFF -DCRATER_BUILD_TESTS=ON >/dev/null
+  -DCRATER_WITH_RENDER=OFF -DCRATER_BUILD_BENCH=OFF -DCRATER_BUILD_TESTS=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON >/dev/null
+# Without MPI: OpenMPI's own start-up allocations are reported as leaks by LeakSanitizer,
+# and the MPI sweep runs the same sweep code the thread tests cover (its test then skips).
 cmake --build "$build_dir" -j "$(nproc)"
 
 logs="$build_dir/sanitizer-logs"
