@@ -1,6 +1,7 @@
 #include "run/bench_problem.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -30,6 +31,17 @@ double bytesOf(const std::vector<T>& v) {
 
 double pairListBytes(const PairList& p) {
   return bytesOf(p.i) + bytesOf(p.j) + bytesOf(p.gamma) + bytesOf(p.xi) + bytesOf(p.touching);
+}
+
+// The height at which a disk of radius r at x would rest on the grains under it: the
+// highest centre height that touches one of them [m].
+double restingHeight(const std::vector<BodySpec>& grains, double x, double r) {
+  double h = r;
+  for (const BodySpec& g : grains) {
+    const double reach = r + g.radius, dx = g.x - x;
+    if (std::abs(dx) < reach) h = std::max(h, g.y + std::sqrt(reach * reach - dx * dx));
+  }
+  return h;
 }
 
 }  // namespace
@@ -77,8 +89,13 @@ BenchBed resizedBed(const BenchBed& base, std::size_t target) {
       }
     }
   }
+  // The other bodies go to the middle of the new box, as high above the grains there as
+  // they were above those under them (the surface is rough: keeping y could start the
+  // projectile inside the bed).
   for (BodySpec b : base.others) {
+    const double clearance = b.y - restingHeight(base.grains, b.x, b.radius);
     b.x += 0.5 * (out.width - base.width);
+    b.y = restingHeight(out.grains, b.x, b.radius) + clearance;
     out.others.push_back(b);
   }
   return out;
