@@ -64,4 +64,19 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   permuteArray(contact_force, order);
 }
 
+BodySpec Particles::spec(std::size_t k, double thickness) const {
+  BodySpec s;
+  s.x = x[k];
+  s.y = y[k];
+  s.vx = vx[k];
+  s.vy = vy[k];
+  s.omega = omega[k];
+  s.radius = radius[k];
+  s.density = mass[k] / (std::numbers::pi * radius[k] * radius[k] * thickness);
+  s.kind = kind[k];
+  s.rotation = rotation[k];
+  s.fixed = inv_mass[k] == 0.0;
+  return s;
+}
+
 }  // namespace crater

@@ -56,6 +56,8 @@ struct Particles {
 
   /// Reorders every array so that new index k holds old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
+  /// What add() would take to make body k again (its density from m = rho pi r^2 t).
+  BodySpec spec(std::size_t k, double thickness) const;
 };
 
 }  // namespace crater

@@ -55,17 +55,7 @@ BenchBed benchBedOf(const SceneDef& scene) {
   BenchBed bed;
   bed.width = scene.domain.width;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    BodySpec s;
-    s.x = p.x[k];
-    s.y = p.y[k];
-    s.vx = p.vx[k];
-    s.vy = p.vy[k];
-    s.omega = p.omega[k];
-    s.radius = p.radius[k];
-    s.density = p.mass[k] / (std::numbers::pi * p.radius[k] * p.radius[k] * scene.thickness);
-    s.kind = p.kind[k];
-    s.rotation = p.rotation[k];
-    s.fixed = p.inv_mass[k] == 0.0;
+    const BodySpec s = p.spec(k, scene.thickness);
     (s.kind == BodyKind::kGrain ? bed.grains : bed.others).push_back(s);
   }
   return bed;

@@ -15,17 +15,7 @@ void copyBodies(const World& from, World& to) {
   const Particles& p = from.particles();
   const double thickness = from.config().thickness;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    BodySpec s;
-    s.x = p.x[k];
-    s.y = p.y[k];
-    s.vx = p.vx[k];
-    s.vy = p.vy[k];
-    s.omega = p.omega[k];
-    s.radius = p.radius[k];
-    s.density = p.mass[k] / (std::numbers::pi * p.radius[k] * p.radius[k] * thickness);
-    s.kind = p.kind[k];
-    s.rotation = p.rotation[k];
-    s.fixed = p.inv_mass[k] == 0.0;
+    const BodySpec s = p.spec(k, thickness);
     to.add(s);
   }
 }
