@@ -14,6 +14,16 @@ option(CRATER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CRATER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
 option(CRATER_BUILD_FUZZ "Build only the core and scene layers and the libFuzzer target (clang)" OFF)
+option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+
+# Floating-point flags that change no result: no errno from sqrt and no trapping FP
+# exceptions let the pair kernel's selects be if-converted and vectorised; -ffp-contract=off
+# keeps a*b+c two roundings on machines with FMA, so a run gives the same bits with and
+# without -march=native (bench/RESULTS.md has the speed each flag buys).
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(CRATER_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -10,53 +10,72 @@ namespace {
 
 constexpr std::uint8_t kApart = kPairApart, kLoaded = kPairLoaded, kClipped = kPairClipped;
 
+// Adds a batch's results to its bodies: a gets +f, b gets -f (b + (-f) in IEEE terms), in
+// pair order. Every entry is added, apart pairs' +0.0 included (see PairBatch): no branch.
+// The list is sorted by (i, j), so a run of pairs shares body a: its sums stay in registers
+// for the run (a store and a reload of the same address per pair would chain each addition
+// to the last through store forwarding). A body's contributions as j come from pairs with a
+// smaller i, all before its own run, so the order of the additions is unchanged.
+template <bool kFriction>
+void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin, std::size_t count,
+                  const PairBatch& batch) {
+  std::size_t k = 0;
+  while (k < count) {
+    const std::uint32_t a = q.i[begin + k];
+    const double ra = p.radius[a];
+    double fx = p.fx[a], fy = p.fy[a], torque = p.torque[a], contact = p.contact_force[a];
+    for (; k < count && q.i[begin + k] == a; ++k) {
+      const std::uint32_t b = q.j[begin + k];
+      fx += batch.fx[k];
+      fy += batch.fy[k];
+      p.fx[b] -= batch.fx[k];
+      p.fy[b] -= batch.fy[k];
+      if constexpr (kFriction) {
+        torque += ra * batch.tangential[k];
+        p.torque[b] += p.radius[b] * batch.tangential[k];
+      }
+      contact += batch.normal[k];
+      p.contact_force[b] += batch.normal[k];
+    }
+    p.fx[a] = fx;
+    p.fy[a] = fy;
+    if constexpr (kFriction) p.torque[a] = torque;
+    p.contact_force[a] = contact;
+  }
+}
+
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
 void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
               ForceStats& stats) {
   const BodyArrays p(particles);
+  const PairArrays q(pairs);
   const std::size_t n = pairs.size();
-  const std::uint32_t* __restrict pi = pairs.i.data();
-  const std::uint32_t* __restrict pj = pairs.j.data();
-  const double* __restrict gamma = pairs.gamma.data();
-  double* __restrict xi = pairs.xi.data();
-  std::uint8_t* __restrict touching = pairs.touching.data();
-  double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = stats.max_overlap_ratio;
-  std::int64_t contacts = 0;
-  std::size_t worst_pair = n;
+  PairBatch batch;
+  double normal_dissipation = 0.0, slip_dissipation = 0.0;
+  PairBlockStats worst;
+  worst.worst = stats.max_overlap_ratio;
+  worst.worst_pair = n;
   for (std::size_t block = 0; block < n; block += kPairBlock) {
-    const std::size_t end = std::min(n, block + kPairBlock);
-    double block_normal = 0.0, block_slip = 0.0;
-    for (std::size_t k = block; k < end; ++k) {
-      const std::uint32_t a = pi[k], b = pj[k];
-      const PairForce f = evaluatePair<kFriction>(p, a, b, gamma[k], xi[k], touching[k], law, dt);
-      if (f.kind == PairForce::kNone) continue;
-      p.fx[a] += f.fx;
-      p.fy[a] += f.fy;
-      p.fx[b] -= f.fx;
-      p.fy[b] -= f.fy;
-      if (f.kind == PairForce::kEdge) continue;
-      if constexpr (kFriction) {
-        p.torque[a] += f.torque_a;
-        p.torque[b] += f.torque_b;
-        block_slip += f.slip_dissipation;
-      }
-      p.contact_force[a] += f.normal;
-      p.contact_force[b] += f.normal;
-      block_normal += f.normal_dissipation;
-      ++contacts;
-      if (f.overlap_ratio > worst) {
-        worst = f.overlap_ratio;
-        worst_pair = k;
-      }
+    const std::size_t block_end = std::min(n, block + kPairBlock);
+    PairBlockStats s;
+    s.worst = worst.worst;
+    s.worst_pair = worst.worst_pair;
+    for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
+      const std::size_t count = std::min(kPairBatch, block_end - begin);
+      s.contacts += evaluatePairBatch<kFriction>(p, q, begin, count, law, dt, batch);
+      addBatchStats(batch, begin, count, s);
+      scatterBatch<kFriction>(p, q, begin, count, batch);
     }
-    normal_dissipation += block_normal;
-    slip_dissipation += block_slip;
+    normal_dissipation += s.normal_dissipation;
+    slip_dissipation += s.slip_dissipation;
+    stats.contacts += s.contacts;
+    worst.worst = s.worst;
+    worst.worst_pair = s.worst_pair;
   }
   stats.normal_dissipation += normal_dissipation;
   stats.slip_dissipation += slip_dissipation;
-  stats.contacts += contacts;
-  if (worst_pair < n) stats.note(worst, pi[worst_pair], pj[worst_pair]);
+  if (worst.worst_pair < n) stats.note(worst.worst, q.i[worst.worst_pair], q.j[worst.worst_pair]);
 }
 
 template <bool kFriction>

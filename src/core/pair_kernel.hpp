@@ -1,7 +1,13 @@
-// The force of one body-body pair of a list, as a pure function of the pair's state: what
-// the serial loop adds at once and the threaded loop stores per pair and gathers per body.
-// One definition for both, so that they add the very same numbers (bit-identical runs for
-// any number of threads).
+// The forces of body-body pairs of a list, as a pure function of the pairs' state: what the
+// serial loop adds at once and the threaded loop stores per pair and gathers per body. One
+// definition for both, so that they add the very same numbers (bit-identical runs for any
+// number of threads).
+//
+// The kernel works on a batch of pairs at a time and has no branch in its loop: every pair
+// is evaluated as if touching, and selects keep what its state asks for (apart, first step of
+// a contact, touching, sliding, the first step apart after a loaded contact). About 40 % of a
+// bed's list pairs are apart and which ones changes from pair to pair, so a branch on it was
+// mispredicted often; without branches the loop also vectorises (see bench/RESULTS.md).
 #pragma once
 
 #include <algorithm>
@@ -22,6 +28,11 @@ constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
 /// the blocks in order, by the serial and the threaded loop alike: a floating-point sum
 /// depends on its order, and this order does not depend on the number of threads.
 constexpr std::size_t kPairBlock = 1024;
+
+/// Pairs per batch of the kernel: its results (7 doubles a pair) stay in the L1 cache
+/// between the loop that makes them and the one that adds them to the bodies.
+constexpr std::size_t kPairBatch = 128;
+static_assert(kPairBlock % kPairBatch == 0, "a block is whole batches");
 
 /// Raw views of the arrays a force loop touches. __restrict tells the compiler that the
 /// force arrays it writes never alias the positions it reads, so those stay in registers
@@ -47,74 +58,196 @@ struct BodyArrays {
         contact_force(p.contact_force.data()) {}
 };
 
-/// What one pair gives: a gets (fx, fy), b gets (-fx, -fy).
-struct PairForce {
-  enum Kind : std::uint8_t { kNone = 0, kEdge = 1, kContact = 2 };
-  Kind kind = kNone;        ///< kEdge: a parting contact's last spring impulse, force only
-  double fx = 0.0, fy = 0.0;            ///< on a [N]
-  double torque_a = 0.0, torque_b = 0.0;  ///< r_a F_t, r_b F_t [N m]
-  double tangential = 0.0;              ///< F_t [N], so a loop can form r F_t itself
-  double normal = 0.0;                  ///< |F_n| [N]
-  double normal_dissipation = 0.0, slip_dissipation = 0.0;  ///< [J]
-  double overlap_ratio = 0.0;           ///< delta / min(r_a, r_b) [-]
+/// Raw views of a pair list: the pairs, their dashpots and the history the kernel updates.
+struct PairArrays {
+  const std::uint32_t* __restrict i;
+  const std::uint32_t* __restrict j;
+  const double* __restrict gamma;
+  double* __restrict xi;
+  std::uint8_t* __restrict touching;
+
+  explicit PairArrays(PairList& list)
+      : i(list.i.data()), j(list.j.data()), gamma(list.gamma.data()), xi(list.xi.data()),
+        touching(list.touching.data()) {}
 };
 
-/// Evaluates pair k (bodies a < b) and updates its history (xi, touching).
+/// What the pairs of one batch give, struct of arrays: body a of pair k gets (fx, fy) and
+/// torque r_a F_t, body b gets (-fx, -fy) and r_b F_t. A pair apart gives +0.0 everywhere;
+/// the first step apart after a loaded contact (e = 1) gives its last spring impulse as
+/// (fx, fy) only. Adding a +0.0 changes no sum (s + 0.0 = s unless s = -0.0, and a sum that
+/// starts at +0.0 is never -0.0), so the loops add every entry without looking at the state.
+struct PairBatch {
+  alignas(64) double fx[kPairBatch];
+  alignas(64) double fy[kPairBatch];
+  alignas(64) double tangential[kPairBatch];          ///< F_t [N]
+  alignas(64) double normal[kPairBatch];              ///< |F_n| [N]
+  alignas(64) double normal_dissipation[kPairBatch];  ///< [J]
+  alignas(64) double slip_dissipation[kPairBatch];    ///< [J]
+  alignas(64) double overlap_ratio[kPairBatch];       ///< delta / min(r_a, r_b), < 0 apart
+};
+
+/// Statistics of the pairs of one block, in pair order.
+struct PairBlockStats {
+  double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = 0.0;
+  std::int64_t contacts = 0;
+  std::size_t worst_pair = 0;  ///< pair index of `worst`; only meaningful if it rose
+};
+
+/// The body data of a batch's pairs, gathered into lanes: loaded one pair at a time by
+/// scalar loads (faster here than vector gathers, see bench/RESULTS.md), so that the force
+/// loop reads contiguous arrays only.
+struct PairInputs {
+  alignas(64) double dx[kPairBatch];   ///< x_b - x_a [m]
+  alignas(64) double dy[kPairBatch];
+  alignas(64) double ra[kPairBatch];   ///< radii [m]
+  alignas(64) double rb[kPairBatch];
+  alignas(64) double rvx[kPairBatch];  ///< v_a - v_b, drift velocity [m/s]
+  alignas(64) double rvy[kPairBatch];
+  alignas(64) double pvx[kPairBatch];  ///< v_a - v_b, predicted velocity [m/s]
+  alignas(64) double pvy[kPairBatch];
+  alignas(64) double spin[kPairBatch];  ///< omega_a r_a + omega_b r_b [m/s]
+};
+
+// Vector gathers (vgatherqpd) made the whole kernel slower on the project's machine.
+#if defined(__GNUC__) && !defined(__clang__)
+#define CRATER_SCALAR_LOOP __attribute__((optimize("no-tree-vectorize")))
+#else
+#define CRATER_SCALAR_LOOP
+#endif
+
 template <bool kFriction>
-inline PairForce evaluatePair(const BodyArrays& p, std::uint32_t a, std::uint32_t b, double gamma,
-                              double& xi, std::uint8_t& touching, const ContactLaw& law, double dt) {
-  PairForce out;
-  const double dx = p.x[b] - p.x[a];
-  const double dy = p.y[b] - p.y[a];
-  const double reach = p.radius[a] + p.radius[b];
-  const double d2 = dx * dx + dy * dy;
-  if (d2 >= reach * reach) {
-    if (touching == kPairLoaded && law.onset_correction) {
-      // First step apart after a contact that ended with the spring loaded (e = 1).
-      const double d = std::sqrt(d2);
-      const double nx = dx / d, ny = dy / d;
-      const double parting = -((p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny);
-      const double since = sinceEdge(d - reach, parting, dt, true);
-      if (since >= 0.0) {
-        const double f = edgeSpringForce(law.kn, since, parting, dt);
-        out.kind = PairForce::kEdge;
-        out.fx = -(f * nx);
-        out.fy = -(f * ny);
-      }
+CRATER_SCALAR_LOOP inline void gatherPairInputs(
+    const BodyArrays& p, const std::uint32_t* __restrict pi, const std::uint32_t* __restrict pj,
+    std::size_t count, PairInputs& in) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t a = pi[k], b = pj[k];
+    in.dx[k] = p.x[b] - p.x[a];
+    in.dy[k] = p.y[b] - p.y[a];
+    in.ra[k] = p.radius[a];
+    in.rb[k] = p.radius[b];
+    in.rvx[k] = p.vx[a] - p.vx[b];
+    in.rvy[k] = p.vy[a] - p.vy[b];
+    in.pvx[k] = p.vx_pred[a] - p.vx_pred[b];
+    in.pvy[k] = p.vy_pred[a] - p.vy_pred[b];
+    if constexpr (kFriction) in.spin[k] = p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
+  }
+}
+
+/// Evaluates pairs [begin, begin + count) (count <= kPairBatch; bodies a < b) into `out`
+/// and updates their history (xi, touching); returns how many of them touch. The law is seed eqs. 1-3 with the contact-edge
+/// corrections of contact_law.hpp, the same operations as normalForce and tangentialForce.
+template <bool kFriction>
+inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
+                              std::size_t count, const ContactLaw& law, double dt,
+                              PairBatch& out) {
+  const double kn = law.kn, kt = law.kt, mu = law.mu;
+  const bool correct = law.onset_correction;
+  const bool elastic_cap = law.cap == FrictionCap::kElastic;
+  const double inv_dt = 1.0 / dt, half_dt = 0.5 * dt, edge_scale = kn / (2.0 * dt);
+  const double inv_kt = kFriction ? 1.0 / kt : 0.0;
+  const std::uint32_t* __restrict pi = q.i + begin;
+  const std::uint32_t* __restrict pj = q.j + begin;
+  const double* __restrict gamma = q.gamma + begin;
+  double* __restrict xi = q.xi + begin;
+  std::uint8_t* __restrict touching = q.touching + begin;
+  std::int64_t contacts = 0;
+  PairInputs in;
+  gatherPairInputs<kFriction>(p, pi, pj, count, in);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double dx = in.dx[k], dy = in.dy[k];
+    const double ra = in.ra[k], rb = in.rb[k];
+    const double reach = ra + rb;
+    const double d2 = dx * dx + dy * dy;
+    const bool contact = d2 < reach * reach;
+    const double d = std::max(std::sqrt(d2), 1e-300);
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;  // from a towards b
+    const double delta = reach - d;                 // overlap; minus the gap when apart
+    const double rvx = in.rvx[k], rvy = in.rvy[k];
+    const double approach = rvx * nx + rvy * ny;    // drift speed along n, > 0 closing
+    const double vn = in.pvx[k] * nx + in.pvy[k] * ny;
+    const std::uint8_t was = touching[k];
+    // Contact edges (contact_law.hpp): a contact that began, or a loaded one that ended,
+    // `since` before this sample, at drift speed |approach|, gets the spring impulse the
+    // sample misses: k_n |v| (since - dt/2)^2 / (2 dt), repulsive in both cases.
+    const bool onset = contact & (was == kPairApart) & correct & (approach > 0.0);
+    const bool edge = !contact & (was == kPairLoaded) & correct & (approach < 0.0);
+    const double speed = std::abs(approach);
+    const double since = std::min(std::abs(delta) / std::max(speed, 1e-300), dt);
+    const double s = since - half_dt;
+    const double edge_force = edge_scale * speed * s * s;
+    const double elastic = kn * delta + (onset ? edge_force : 0.0);
+    const double dashpot_speed = onset ? vn * (0.5 + since * inv_dt) : vn;
+    const double total = elastic + gamma[k] * dashpot_speed;
+    const double fn = contact ? std::max(0.0, total) : 0.0;
+    // apart 0, loaded 1, clipped 2, without a branch
+    touching[k] = static_cast<std::uint8_t>(contact * (kPairClipped - (fn > 0.0)));
+    const double fe = -edge_force;  // the edge impulse of a pair apart, along n
+    double fx = -fn * nx, fy = -fn * ny;
+    out.normal[k] = fn;
+    out.normal_dissipation[k] = contact ? (fn - elastic) * vn * dt : 0.0;
+    out.overlap_ratio[k] = contact ? delta / std::min(ra, rb) : 0.0;
+    if constexpr (kFriction) {
+      // Slip of a's contact point relative to b's, along t = z x n, over the step.
+      const double vt = -rvx * ny + rvy * nx + in.spin[k];
+      const double grown = xi[k] + vt * dt;
+      const double cap = mu * (elastic_cap ? kn * delta : fn);
+      const double magnitude = std::abs(grown);
+      const bool slide = kt * magnitude > cap;
+      const double kept = cap * inv_kt;  // |xi| after sliding
+      const double spring = slide ? std::copysign(kept, grown) : grown;
+      xi[k] = contact ? spring : 0.0;  // a contact over has no history left
+      const double ft = -kt * spring;
+      fx += -ft * ny;
+      fy += ft * nx;
+      out.tangential[k] = contact ? ft : 0.0;
+      out.slip_dissipation[k] = contact & slide ? cap * (magnitude - kept) : 0.0;
+    } else {
+      out.tangential[k] = 0.0;
+      out.slip_dissipation[k] = 0.0;
     }
-    if constexpr (kFriction) xi = 0.0;  // contact over: its history ends
-    touching = kPairApart;
-    return out;
+    out.fx[k] = contact ? fx : (edge ? fe * nx : 0.0);
+    out.fy[k] = contact ? fy : (edge ? fe * ny : 0.0);
+    contacts += contact;
   }
-  const double d = std::max(std::sqrt(d2), 1e-300);
-  const double nx = dx / d, ny = dy / d;  // from a towards b
-  const double delta = reach - d;
-  const double vn = (p.vx_pred[a] - p.vx_pred[b]) * nx + (p.vy_pred[a] - p.vy_pred[b]) * ny;
-  ContactForce f;
-  const double onset_speed =
-      touching == kPairApart ? (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny : 0.0;
-  normalForce(law, gamma, delta, vn, dt, onset_speed, f);
-  touching = f.normal > 0.0 ? kPairLoaded : kPairClipped;
-  out.kind = PairForce::kContact;
-  out.fx = -f.normal * nx;
-  out.fy = -f.normal * ny;
-  if constexpr (kFriction) {
-    // Slip of a's contact point relative to b's, along t = z x n, over the step.
-    const double dvx = p.vx[a] - p.vx[b];
-    const double dvy = p.vy[a] - p.vy[b];
-    const double vt = -dvx * ny + dvy * nx + p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
-    tangentialForce(law, delta, vt, dt, xi, f);
-    out.fx += -f.tangential * ny;
-    out.fy += f.tangential * nx;
-    out.torque_a = p.radius[a] * f.tangential;
-    out.torque_b = p.radius[b] * f.tangential;
-    out.tangential = f.tangential;
-    out.slip_dissipation = f.slip_dissipation;
+  return contacts;
+}
+
+/// Adds the statistics of a batch's pairs (first pair index `begin`) to a block's. The
+/// dissipation is summed in 8 lanes (k mod 8) and then the lanes in order: a fixed order,
+/// the same in the serial and the threaded loop, that does not chain every addition to
+/// the one before it.
+inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
+                          PairBlockStats& s) {
+  constexpr std::size_t kLanes = 8;
+  double normal[kLanes] = {}, slip[kLanes] = {}, top[kLanes] = {};
+  std::size_t k = 0;
+  for (; k + kLanes <= count; k += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      normal[l] += r.normal_dissipation[k + l];
+      slip[l] += r.slip_dissipation[k + l];
+      top[l] = std::max(top[l], r.overlap_ratio[k + l]);
+    }
   }
-  out.normal = f.normal;
-  out.normal_dissipation = f.normal_dissipation;
-  out.overlap_ratio = delta / std::min(p.radius[a], p.radius[b]);
-  return out;
+  for (std::size_t l = 0; k + l < count; ++l) {
+    normal[l] += r.normal_dissipation[k + l];
+    slip[l] += r.slip_dissipation[k + l];
+    top[l] = std::max(top[l], r.overlap_ratio[k + l]);
+  }
+  double batch_top = 0.0;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    s.normal_dissipation += normal[l];
+    s.slip_dissipation += slip[l];
+    batch_top = std::max(batch_top, top[l]);
+  }
+  if (!(batch_top > s.worst)) return;
+  for (k = 0; k < count; ++k) {  // the first pair that has it
+    if (r.overlap_ratio[k] == batch_top) {
+      s.worst = batch_top;
+      s.worst_pair = begin + k;
+      return;
+    }
+  }
 }
 
 }  // namespace crater

@@ -40,29 +40,22 @@ template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
                                   double dt, double worst_so_far, int threads) {
   const BodyArrays p(particles);
+  const PairArrays q(pairs);
   const std::size_t n = pairs.size();
-  const std::uint32_t* __restrict pi = pairs.i.data();
-  const std::uint32_t* __restrict pj = pairs.j.data();
-  const double* __restrict gamma = pairs.gamma.data();
-  double* __restrict xi = pairs.xi.data();
-  std::uint8_t* __restrict touching = pairs.touching.data();
   PairResult* __restrict out = results_.data();
-  BlockStats* __restrict blocks = blocks_.data();
-  forEachChunk(threads, n, kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t c) {
+  PairBlockStats* __restrict blocks = blocks_.data();
+  forEachChunk(threads, n, kPairBlock, [&](std::size_t block, std::size_t block_end, std::size_t c) {
     // The statistics exactly as the serial loop's block gathers them.
-    BlockStats s{0.0, 0.0, worst_so_far, 0, n};
-    for (std::size_t k = begin; k < end; ++k) {
-      const PairForce f =
-          evaluatePair<kFriction>(p, pi[k], pj[k], gamma[k], xi[k], touching[k], law, dt);
-      // What the serial loop skips is stored as +0.0 (see PairResult).
-      out[k] = {f.fx, f.fy, f.tangential, f.normal};
-      if (f.kind != PairForce::kContact) continue;
-      if constexpr (kFriction) s.slip_dissipation += f.slip_dissipation;
-      s.normal_dissipation += f.normal_dissipation;
-      ++s.contacts;
-      if (f.overlap_ratio > s.worst) {
-        s.worst = f.overlap_ratio;
-        s.worst_pair = k;
+    PairBlockStats s;
+    s.worst = worst_so_far;
+    s.worst_pair = n;
+    PairBatch batch;
+    for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
+      const std::size_t count = std::min(kPairBatch, block_end - begin);
+      s.contacts += evaluatePairBatch<kFriction>(p, q, begin, count, law, dt, batch);
+      addBatchStats(batch, begin, count, s);
+      for (std::size_t k = 0; k < count; ++k) {
+        out[begin + k] = {batch.fx[k], batch.fy[k], batch.tangential[k], batch.normal[k]};
       }
     }
     blocks[c] = s;
@@ -122,7 +115,7 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   // The blocks in order, as the serial loop meets them.
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;
   std::size_t worst_pair = n;
-  for (const BlockStats& s : blocks_) {
+  for (const PairBlockStats& s : blocks_) {
     normal_dissipation += s.normal_dissipation;
     slip_dissipation += s.slip_dissipation;
     stats.contacts += s.contacts;

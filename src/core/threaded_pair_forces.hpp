@@ -1,7 +1,7 @@
 // The body-pair force loop on several threads, bit-identical to the serial one
 // (force_loop.cpp) for any number of threads, without atomics or colouring:
-//   pass 1, over blocks of pairs: evaluate every pair (evaluatePair, the kernel the serial
-//           loop uses) and store what it gives each side;
+//   pass 1, over blocks of pairs: evaluate every pair (evaluatePairBatch, the kernel the
+//           serial loop uses) and store what it gives each side;
 //   pass 2, over bodies: add each body's contributions in the order the serial loop adds
 //           them, i.e. by increasing pair index, with the same operations (a += f; b -= f,
 //           which IEEE defines as b + (-f)).
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/contact_law.hpp"
+#include "core/pair_kernel.hpp"
 #include "core/force_loop.hpp"
 #include "core/pair_list.hpp"
 #include "core/particles.hpp"
@@ -28,22 +29,12 @@ class ThreadedPairForces {
                  ForceStats& stats, std::int64_t list_generation, int threads);
 
  private:
-  /// What one pair gives its two bodies (see PairForce), 32 bytes: each body forms its
-  /// torque r F_t itself, the same product the kernel forms. A term the serial loop does not
-  /// add (a pair apart; the torque and normal force of a parting pair's edge impulse) is
-  /// +0.0 here, and adding it changes no bit: a sum that starts at +0.0 is never -0.0 (in
-  /// round-to-nearest x + y is -0.0 only when both are -0.0), and s + 0.0 = s for every
-  /// other s. So pass 2 adds every term, with no branch on the pair's state.
+  /// What one pair gives its two bodies (see PairBatch), 32 bytes: each body forms its
+  /// torque r F_t itself, the same product the serial loop forms. A pair apart gives +0.0,
+  /// which the serial loop adds too, so pass 2 adds every term, with no branch.
   struct PairResult {
     double fx, fy, tangential, normal;
   };
-  /// One block's share of the statistics, combined in block order.
-  struct BlockStats {
-    double normal_dissipation, slip_dissipation, worst;
-    std::int64_t contacts;
-    std::size_t worst_pair;
-  };
-
   template <bool kFriction>
   void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst,
                 int threads);
@@ -52,7 +43,7 @@ class ThreadedPairForces {
   void indexBodies(const PairList& pairs, std::size_t bodies);
 
   std::vector<PairResult> results_;
-  std::vector<BlockStats> blocks_;
+  std::vector<PairBlockStats> blocks_;
   /// entries_[body_start_[k] .. body_start_[k + 1]) are body k's pairs in increasing pair
   /// index, each as (pair << 1) | side, side 1 when k is the pair's second body.
   std::vector<std::uint32_t> body_start_, entries_;
