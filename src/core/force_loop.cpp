@@ -148,7 +148,7 @@ double pairElasticEnergy(const Particles& p, const PairList& pairs, const Contac
     const double dx = p.x[b] - p.x[a];
     const double dy = p.y[b] - p.y[a];
     const double delta = p.radius[a] + p.radius[b] - std::sqrt(dx * dx + dy * dy);
-    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.xi[k]);
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
   }
   return energy;
 }
@@ -159,7 +159,7 @@ double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls&
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const std::uint32_t a = pairs.i[k];
     const double delta = p.radius[a] - walls.distance(static_cast<int>(pairs.j[k]), p.x[a], p.y[a]);
-    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.xi[k]);
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
   }
   return energy;
 }

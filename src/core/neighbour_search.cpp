@@ -30,6 +30,7 @@ void requireFinite(const Particles& p, const std::vector<std::uint32_t>& members
 // lies in `old` (both sorted by key) and merges from there, so each pair finds the same
 // old pair as in the serial merge.
 void takeHistoryThreaded(PairList& fresh, const PairList& old, int threads) {
+  const bool with_xi = !fresh.xi.empty() && !old.xi.empty();
   forEachChunk(threads, fresh.size(), kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
     const std::uint64_t first = PairList::key(fresh.i[begin], fresh.j[begin]);
     std::size_t lo = 0, hi = old.size();
@@ -42,7 +43,7 @@ void takeHistoryThreaded(PairList& fresh, const PairList& old, int threads) {
       const std::uint64_t want = PairList::key(fresh.i[k], fresh.j[k]);
       while (m < old.size() && PairList::key(old.i[m], old.j[m]) < want) ++m;
       if (m < old.size() && PairList::key(old.i[m], old.j[m]) == want) {
-        fresh.xi[k] = old.xi[m];
+        if (with_xi) fresh.xi[k] = old.xi[m];
         fresh.touching[k] = old.touching[m];
       }
     }
@@ -217,7 +218,7 @@ void NeighbourSearch::findSmallPairsThreaded(const Particles& p) {
   scratch_.i.resize(total);
   scratch_.j.resize(total);
   scratch_.gamma.resize(total);
-  scratch_.xi.assign(total, 0.0);
+  scratch_.xi.assign(scratch_.keep_history ? total : 0, 0.0);
   scratch_.touching.assign(total, 0);
   forEachChunk(threads_, chunks, 1, [&](std::size_t c, std::size_t, std::size_t) {
     std::size_t k = chunk_offset_[c];
@@ -234,6 +235,7 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
   grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  scratch_.keep_history = body_law_.mu > 0.0;
   if (threads_ > 1) {
     findSmallPairsThreaded(p);
     takeHistoryThreaded(scratch_, small_pairs_, threads_);
@@ -293,6 +295,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
   }
   std::sort(keys.begin(), keys.end());
   scratch_.clear();
+  scratch_.keep_history = body_law_.mu > 0.0;
   for (std::uint64_t k : keys) {
     const auto a = static_cast<std::uint32_t>(k >> 32);
     const auto b = static_cast<std::uint32_t>(k & 0xffffffffu);
@@ -316,6 +319,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
 void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint32_t>& members,
                                  double skin, PairList& out) const {
   out.clear();
+  out.keep_history = wall_law_.mu > 0.0;
   if (!walls_.any()) return;
   for (std::uint32_t b : members) {
     for (int w = 0; w < 4; ++w) {

@@ -12,7 +12,11 @@ struct PairList {
   std::vector<std::uint32_t> i;   ///< first body, i < j for body pairs
   std::vector<std::uint32_t> j;   ///< second body, or the wall index for wall lists
   std::vector<double> gamma;      ///< dashpot of the pair [kg/s]
-  std::vector<double> xi;         ///< tangential displacement [m]; 0 when not touching
+  std::vector<double> xi;         ///< tangential displacement [m]; 0 when not touching;
+                                  ///< empty when the pairs' law has no friction
+  /// Whether push() and the builds give each pair a tangential history (xi): false for a
+  /// frictionless law, which then keeps 8 bytes a pair less (bench/RESULTS.md).
+  bool keep_history = true;
   /// state at the last evaluation: 0 apart, 1 touching and pushing, 2 touching but clipped
   std::vector<std::uint8_t> touching;
 
@@ -28,9 +32,11 @@ struct PairList {
     i.push_back(a);
     j.push_back(b);
     gamma.push_back(dashpot);
-    xi.push_back(0.0);
+    if (keep_history) xi.push_back(0.0);
     touching.push_back(0);
   }
+  /// The tangential displacement of pair k [m]; 0 for a list without history.
+  double history(std::size_t k) const { return xi.empty() ? 0.0 : xi[k]; }
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
     return (std::uint64_t{a} << 32) | b;
   }
@@ -38,12 +44,13 @@ struct PairList {
   /// Copies xi and touching of every pair present in `old` (both lists sorted by key). A pair missing
   /// from the new list was beyond the cut-off, so it had no history to keep.
   void takeHistoryFrom(const PairList& old) {
+    const bool with_xi = !xi.empty() && !old.xi.empty();
     std::size_t m = 0;
     for (std::size_t k = 0; k < size(); ++k) {
       const std::uint64_t want = key(i[k], j[k]);
       while (m < old.size() && key(old.i[m], old.j[m]) < want) ++m;
       if (m < old.size() && key(old.i[m], old.j[m]) == want) {
-        xi[k] = old.xi[m];
+        if (with_xi) xi[k] = old.xi[m];
         touching[k] = old.touching[m];
       }
     }

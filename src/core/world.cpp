@@ -94,6 +94,8 @@ void World::start() {
   for (std::uint32_t k = 0; k < p.size(); ++k) {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
+  torques_ = config_.body_law.mu > 0.0 || config_.wall_law.mu > 0.0;
+  if (!torques_) std::fill(particles_.torque.begin(), particles_.torque.end(), 0.0);
   neighbours_.setThreads(config_.threads);
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                     config_.neighbours);
@@ -134,7 +136,7 @@ void World::computeForces() {
   } else {
     std::fill(p.fx.begin(), p.fx.end(), 0.0);
     std::fill(p.fy.begin(), p.fy.end(), 0.0);
-    std::fill(p.torque.begin(), p.torque.end(), 0.0);
+    if (torques_) std::fill(p.torque.begin(), p.torque.end(), 0.0);
     std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats);
   }
@@ -227,6 +229,10 @@ void World::kickRange(std::size_t begin, std::size_t end, double h, double predi
     p.vy_pred[k] = p.vy[k] + predict * ay;
     p.vx[k] += h * ax;
     p.vy[k] += h * ay;
+  }
+  // Without torques and drag every spin is constant: nothing to add.
+  if (!torques_ && c == 0.0) return;
+  for (std::size_t k = begin; k < end; ++k) {
     p.omega[k] += h * (p.torque[k] * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
   }
 }
@@ -385,15 +391,18 @@ void World::restore(WorldState s) {
   for (std::size_t k = 0; indices_fit && k < n; ++k) {
     indices_fit = s.index_of_id[k] < n && q.id[s.index_of_id[k]] == k;
   }
-  auto fits = [&](const PairList& list, std::size_t j_limit) {
+  // A frictionless law's lists keep no tangential history (PairList::keep_history).
+  auto fits = [&](const PairList& list, std::size_t j_limit, const ContactLaw& law) {
+    const std::size_t history = law.mu > 0.0 ? list.size() : 0;
     bool ok = list.j.size() == list.size() && list.gamma.size() == list.size() &&
-              list.xi.size() == list.size() && list.touching.size() == list.size();
+              list.xi.size() == history && list.touching.size() == list.size();
     for (std::size_t k = 0; ok && k < list.size(); ++k) ok = list.i[k] < n && list.j[k] < j_limit;
     return ok;
   };
   const NeighbourState& nb = s.neighbours;
-  indices_fit = indices_fit && fits(nb.small_pairs, n) && fits(nb.large_pairs, n) &&
-                fits(nb.small_walls, 4) && fits(nb.large_walls, 4) && nb.is_large.size() == n &&
+  indices_fit = indices_fit && fits(nb.small_pairs, n, config_.body_law) &&
+                fits(nb.large_pairs, n, config_.body_law) &&
+                fits(nb.small_walls, 4, config_.wall_law) && fits(nb.large_walls, 4, config_.wall_law) && nb.is_large.size() == n &&
                 nb.small_ref_x.size() == nb.small.size() && nb.small_ref_y.size() == nb.small.size() &&
                 nb.large_ref_x.size() == nb.large.size() && nb.large_ref_y.size() == nb.large.size();
   for (const std::vector<std::uint32_t>* members : {&nb.small, &nb.large, &std::as_const(s.constrained)}) {
@@ -415,6 +424,7 @@ void World::restore(WorldState s) {
   last_external_work_ = s.last_external_work;
   reference_energy_ = s.reference_energy;
   neighbours_.restore(std::move(s.neighbours), config_.walls, config_.body_law, config_.wall_law);
+  torques_ = config_.body_law.mu > 0.0 || config_.wall_law.mu > 0.0;
   neighbours_.setThreads(config_.threads);
   started_ = true;
 }
@@ -474,7 +484,7 @@ Snapshot World::snapshot(bool with_contacts) const {
       c.i = static_cast<std::int32_t>(a);
       c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);
       c.normal_force = static_cast<float>(f.normal);
-      c.tangential_force = static_cast<float>(-law.kt * list.xi[k]);
+      c.tangential_force = static_cast<float>(-law.kt * list.history(k));
       s.contacts.push_back(c);
     }
   };

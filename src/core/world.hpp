@@ -124,6 +124,9 @@ class World {
   std::vector<std::uint32_t> constrained_;  ///< fixed or driven bodies (external work)
   double dt_ = 0.0;
   double min_radius_ = 0.0;  ///< [m]
+  /// Whether any contact can exert a torque (friction on grains or walls). Without it the
+  /// torques stay zero and the kick leaves the spins alone (bench/RESULTS.md: the saving).
+  bool torques_ = true;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   bool started_ = false;
