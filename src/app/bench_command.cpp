@@ -20,6 +20,7 @@ namespace crater {
 namespace {
 
 constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
+crater bench [SCENE.yaml] --features [--rounds R] [--steps S]
 
 Throughput of the performance reference problem (default scenes/bench/reference.yaml:
 16,000 mono-sized 1.5 mm disks, a 12 mm steel disk at 35 m/s, dt = 7.4e-8 s). Its bed is
@@ -30,7 +31,47 @@ pairs per particle and the memory per particle and per pair.
 
   --sizes    grain counts (default 4000,16000,64000,256000)
   --threads  thread counts (default 1,2)
+
+--features measures what a scene saves by not using a feature: the same prepared bed
+stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
+no tangential history is kept and no torques are formed), the cases interleaved over R
+rounds (default 3) and the best round of each reported, with the ratio to the first.
 )";
+
+/// The scene without friction on grains and walls: what a frictionless scene runs.
+SceneDef frictionless(SceneDef scene) {
+  scene.contact.friction = 0.0;
+  scene.walls.friction = 0.0;
+  return scene;
+}
+
+int featuresBench(const SceneDef& scene, const std::filesystem::path& file, long long steps,
+                  long long rounds) {
+  const BenchBed bed = benchBedOf(scene);
+  struct Case {
+    const char* name;
+    SceneDef scene;
+    BenchFigures best;
+  };
+  std::vector<Case> cases = {{"as given", scene, {}}, {"frictionless", frictionless(scene), {}}};
+  std::printf("crater bench --features: %s, %zu bodies, 1 thread, %lld timed steps per case, best of %lld rounds\n",
+              file.c_str(), bed.grains.size() + bed.others.size(), steps, rounds);
+  for (long long r = 0; r < rounds; ++r) {
+    for (Case& c : cases) {
+      const BenchFigures f = runBenchCase(c.scene, bed, 1, steps, 200);
+      if (f.particle_steps_per_s > c.best.particle_steps_per_s) c.best = f;
+    }
+  }
+  std::printf("%-14s %16s %12s %10s %12s %10s\n", "case", "particle-steps/s", "ns/p-step", "B/pair",
+              "contacts/p", "speed-up");
+  for (const Case& c : cases) {
+    std::printf("%-14s %16.4g %12.2f %10.1f %12.2f %10.3f\n", c.name, c.best.particle_steps_per_s,
+                1e9 / c.best.particle_steps_per_s, c.best.bytes_per_pair, c.best.contacts_per_particle,
+                c.best.particle_steps_per_s / cases.front().best.particle_steps_per_s);
+  }
+  return 0;
+}
+
 
 std::vector<long long> numberList(const std::string& option, const std::string& text) {
   std::vector<long long> out;
@@ -62,7 +103,8 @@ std::filesystem::path referenceScene() {
 }  // namespace
 
 int benchCommand(int argc, char** argv) {
-  const CommandLine line = parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps"}, {"--help"});
+  const CommandLine line =
+      parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps", "--rounds"}, {"--help", "--features"});
   if (line.has("--help")) {
     std::fputs(kBenchHelp, stdout);
     return 0;
@@ -74,6 +116,10 @@ int benchCommand(int argc, char** argv) {
   const auto sizes = numberList("--sizes", line.value("--sizes").value_or("4000,16000,64000,256000"));
   const auto threads = numberList("--threads", line.value("--threads").value_or("1,2"));
   const auto steps = numberList("--steps", line.value("--steps").value_or("2000")).front();
+  if (line.has("--features")) {
+    const auto rounds = numberList("--rounds", line.value("--rounds").value_or("3")).front();
+    return featuresBench(scene, scene_file, steps, rounds);
+  }
 
   const BenchBed base = benchBedOf(scene);
   std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case\n",
