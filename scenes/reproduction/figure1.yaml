@@ -7,19 +7,19 @@ name: figure1
 thickness: 1.5e-3
 gravity: [0, -9.81]
 contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
-domain: {width: 0.096, height: 0.2}
+domain: {width: 0.144, height: 0.25}
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
   size: {kind: mono, diameter: 1.5e-3}
   density: 2500
-  count: 3475
+  count: 8030
   seed: 1
 projectile:
   diameter: 12.0e-3
   density: 2500
   velocity: [0, -40]
   end_at_stop: false              # show the collapse after the stop too
-time: {end: 0.015, dt_fraction: 0.05}
+time: {end: 0.015, dt_fraction: 0.1}
 output:
   interval: 2.5e-4                # s: states for the sheet, movie frames
   movie:
@@ -28,4 +28,4 @@ output:
     height: 540
     interval: 2.5e-4              # 60 frames: 2 s of movie for 15 ms
     colour: force
-    camera: {mode: window, window: [0.0, 0.0, 0.096, 0.1]}
+    camera: {mode: window, window: [0.024, 0.0, 0.12, 0.14]}

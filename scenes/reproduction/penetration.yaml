@@ -10,12 +10,12 @@ contact:
   kt_ratio: 0.2857                # k_t / k_n
   restitution: 0.5
   friction: 0.5
-domain: {width: 0.096, height: 0.2}    # 8 projectile diameters wide (12 mm)
+domain: {width: 0.144, height: 0.25}   # 12 projectile diameters wide (12 mm)
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
   size: {kind: mono, diameter: 1.5e-3}
   density: 2500                   # kg/m^3 (glass)
-  count: 3475                     # 6.5 projectile diameters deep (12 mm)
+  count: 8030                     # 10 projectile diameters deep (12 mm)
   seed: 1
 projectile:
   diameter: 12.0e-3               # m
@@ -24,8 +24,9 @@ projectile:
   omega: 0
   end_at_stop: true               # the run ends 2 ms after the speed falls below 5 cm/s ...
 time:
-  end: 0.015                      # s ... or here (the slow creep after the fast stop)
-  dt_fraction: 0.05               # dt = t_c / 20
+  end: 0.06                       # s ... or here (the slowest stop seen was 41 ms)
+  dt_fraction: 0.1                # dt = t_c / 10: its depth error is below the bed-to-bed
+                                  # spread (docs/accuracy.md), limit 0.19 t_c
 output:
   interval: 2.5e-4                # s
   states: false                   # 195 runs: no stored states (render one run by hand)

@@ -1,6 +1,6 @@
 # The seed's figure 2: depth against impact speed, three diameters, five beds each.
 #   crater sweep scenes/reproduction/penetration_sweep.yaml --out runs/penetration
-# The box width and grain count follow the diameter (8 D wide, 6.5 D deep), so that each
+# The box width and grain count follow the diameter (12 D wide, 10 D deep), so that each
 # projectile sees the same walls and floor in its own units at the least cost.
 name: penetration
 scene: penetration.yaml
@@ -8,9 +8,9 @@ vary:
   - keys: [projectile.diameter, domain.width, bed.count]
     column: diameter
     values:
-      - [6.0e-3, 0.048, 870]
-      - [9.0e-3, 0.072, 1955]
-      - [12.0e-3, 0.096, 3475]
+      - [6.0e-3, 0.072, 2008]
+      - [9.0e-3, 0.108, 4517]
+      - [12.0e-3, 0.144, 8030]
   - {key: projectile.velocity, column: speed, range: {from: 5, to: 65, step: 5}, template: "[0, -{}]"}
   - {key: bed.seed, column: seed, range: {from: 1, to: 5, step: 1}}
 plot: {kind: penetration, x: speed, group: diameter, ensemble: seed}

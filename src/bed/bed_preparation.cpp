@@ -53,7 +53,7 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
   k.precision(17);
   const SizeDistributionDef& s = bed.size;
-  k << "crater-bed-v4 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
+  k << "crater-bed-v5 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
     << s.mean << ' ' << s.sigma;
   for (double d : s.diameters) k << " d" << d;
   for (double f : s.fractions) k << " f" << f;
