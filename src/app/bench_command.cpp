@@ -20,7 +20,7 @@ namespace crater {
 namespace {
 
 constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
-crater bench [SCENE.yaml] --features [--rounds R] [--steps S]
+crater bench [SCENE.yaml] --features [--rounds R] [--steps S]   (R default 1)
 
 Throughput of the performance reference problem (default scenes/bench/reference.yaml:
 16,000 mono-sized 1.5 mm disks, a 12 mm steel disk at 35 m/s, dt = 7.4e-8 s). Its bed is
@@ -31,11 +31,12 @@ pairs per particle and the memory per particle and per pair.
 
   --sizes    grain counts (default 4000,16000,64000,256000)
   --threads  thread counts (default 1,2)
+  --rounds   run every case R times, round after round, and print the best (default 1)
 
 --features measures what a scene saves by not using a feature: the same prepared bed
 stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
 no tangential history is kept and no torques are formed), the cases interleaved over R
-rounds (default 3) and the best round of each reported, with the ratio to the first.
+rounds and the best round of each reported, with the ratio to the first.
 )";
 
 /// The scene without friction on grains and walls: what a frictionless scene runs.
@@ -116,26 +117,34 @@ int benchCommand(int argc, char** argv) {
   const auto sizes = numberList("--sizes", line.value("--sizes").value_or("4000,16000,64000,256000"));
   const auto threads = numberList("--threads", line.value("--threads").value_or("1,2"));
   const auto steps = numberList("--steps", line.value("--steps").value_or("2000")).front();
-  if (line.has("--features")) {
-    const auto rounds = numberList("--rounds", line.value("--rounds").value_or("3")).front();
-    return featuresBench(scene, scene_file, steps, rounds);
-  }
+
+  const auto rounds = numberList("--rounds", line.value("--rounds").value_or("1")).front();
+  if (line.has("--features")) return featuresBench(scene, scene_file, steps, rounds);
 
   const BenchBed base = benchBedOf(scene);
-  std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case\n",
-              scene_file.c_str(), base.grains.size(), steps);
+  std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case, best of %lld round(s)\n",
+              scene_file.c_str(), base.grains.size(), steps, rounds);
+  std::vector<BenchBed> beds;
+  for (long long size : sizes) beds.push_back(resizedBed(base, static_cast<std::size_t>(size)));
+  // Every case once per round, the rounds one after the other: a slow spell of a shared
+  // machine then costs one round of every case, not all rounds of one.
+  std::vector<BenchFigures> best(beds.size() * threads.size());
+  for (long long r = 0; r < rounds; ++r) {
+    for (std::size_t b = 0; b < beds.size(); ++b) {
+      for (std::size_t t = 0; t < threads.size(); ++t) {
+        const BenchFigures f = runBenchCase(scene, beds[b], static_cast<int>(threads[t]), steps, 200);
+        BenchFigures& keep = best[b * threads.size() + t];
+        if (f.particle_steps_per_s > keep.particle_steps_per_s) keep = f;
+      }
+    }
+  }
   std::printf("%10s %7s %16s %12s %10s %10s %12s %10s %12s\n", "particles", "threads",
               "particle-steps/s", "ns/p-step", "contacts/p", "pairs/p", "state B/p", "B/pair", "RSS B/p");
-  for (long long size : sizes) {
-    const BenchBed bed = resizedBed(base, static_cast<std::size_t>(size));
-    for (long long t : threads) {
-      const BenchFigures f = runBenchCase(scene, bed, static_cast<int>(t), steps, 200);
-      std::printf("%10zu %7d %16.4g %12.2f %10.2f %10.2f %12.0f %10.1f %12.0f\n", f.particles, f.threads,
-                  f.particle_steps_per_s, 1e9 / f.particle_steps_per_s, f.contacts_per_particle,
-                  f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
-                  f.rss_bytes_per_particle);
-      std::fflush(stdout);
-    }
+  for (const BenchFigures& f : best) {
+    std::printf("%10zu %7d %16.4g %12.2f %10.2f %10.2f %12.0f %10.1f %12.0f\n", f.particles, f.threads,
+                f.particle_steps_per_s, 1e9 / f.particle_steps_per_s, f.contacts_per_particle,
+                f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
+                f.rss_bytes_per_particle);
   }
   return 0;
 }

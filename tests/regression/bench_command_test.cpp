@@ -1,0 +1,95 @@
+// crater bench on a small bed: every size and thread count gets a row of positive figures,
+// the bed is cut and tiled to the sizes asked, and --features shows the frictionless lists
+// keeping 8 bytes a pair less (no tangential history). Speeds are not asserted: they are
+// benchmarks (bench/RESULTS.md), not tests.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdio>
+#include <sstream>
+
+#include "support/test_support.hpp"
+
+namespace crater {
+namespace {
+
+struct Row {
+  std::vector<std::string> words;
+  double number(std::size_t k) const { return std::stod(words.at(k)); }
+};
+
+// The output's table rows: lines whose first word is a number (sizes mode) or a case name
+// followed by numbers (features mode).
+std::vector<Row> rowsOf(const std::string& output, bool named) {
+  std::vector<Row> rows;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    Row row;
+    for (std::string w; words >> w;) row.words.push_back(w);
+    if (row.words.size() < 4) continue;
+    const std::string& probe = row.words[named ? row.words.size() - 1 : 0];
+    if (probe.find_first_not_of("0123456789.e+-") == std::string::npos && std::isdigit(static_cast<unsigned char>(probe[0]))) {
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::string benchCommand(const std::filesystem::path& dir, const std::string& args) {
+  const std::string command = "cd '" + dir.string() + "' && CRATER_CACHE_DIR='" + (dir / "cache").string() +
+                              "' OMP_WAIT_POLICY=passive '" + CRATER_BINARY + "' bench small.yaml " + args;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  EXPECT_EQ(status, 0) << out;
+  return out;
+}
+
+const char* kSmallScene = R"(name: small-bench
+domain: {width: 0.03, height: 0.1}
+bed: {count: 300, size: {kind: mono, diameter: 1.5e-3}, seed: 2}
+projectile: {diameter: 6.0e-3, velocity: [0, -10]}
+time: {end: 0.01}
+)";
+
+TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
+  const auto dir = test::freshDirectory("bench-sizes");
+  test::writeFile(dir / "small.yaml", kSmallScene);
+  const std::string out = benchCommand(dir, "--sizes 150,600 --threads 1,2 --steps 30 --rounds 2");
+  const std::vector<Row> rows = rowsOf(out, false);
+  ASSERT_EQ(rows.size(), 4u) << out;
+  EXPECT_NE(out.find("best of 2 round(s)"), std::string::npos) << out;
+  for (const Row& row : rows) {
+    EXPECT_GT(row.number(2), 0.0) << "particle-steps/s";
+    EXPECT_GT(row.number(5), 1.0) << "neighbour pairs per particle";
+  }
+  // The cut bed holds about half the grains, the tiled one about twice (plus the projectile).
+  EXPECT_LT(rows[0].number(0), 200);
+  EXPECT_GT(rows[0].number(0), 100);
+  EXPECT_GT(rows[2].number(0), 550);
+  EXPECT_EQ(rows[0].number(1), 1);
+  EXPECT_EQ(rows[1].number(1), 2);
+  EXPECT_EQ(rows[0].number(0), rows[1].number(0)) << "both thread counts step the same bodies";
+}
+
+TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
+  const auto dir = test::freshDirectory("bench-features");
+  test::writeFile(dir / "small.yaml", kSmallScene);
+  const std::string out = benchCommand(dir, "--features --steps 30 --rounds 2");
+  const std::vector<Row> rows = rowsOf(out, true);
+  ASSERT_EQ(rows.size(), 2u) << out;
+  EXPECT_EQ(rows[0].words[0], "as");
+  EXPECT_EQ(rows[1].words[0], "frictionless");
+  // case, particle-steps/s, ns/p-step, B/pair, contacts/p, speed-up ("as given" is 2 words)
+  const double with_history = rows[0].number(4), without = rows[1].number(3);
+  EXPECT_NEAR(with_history - without, 8.0, 1e-9) << out;
+  EXPECT_EQ(rows[0].number(6), 1.0) << "the first case is the reference of the ratios";
+  EXPECT_GT(rows[1].number(5), 0.0);
+}
+
+}  // namespace
+}  // namespace crater
