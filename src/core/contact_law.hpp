@@ -25,6 +25,10 @@ struct ContactLaw {
   FrictionCap cap = FrictionCap::kElastic;
   bool onset_correction = true;
 
+  /// Whether the law has a tangential force at all: the one test that decides the
+  /// friction instance of the force loops, the lists' tangential history and the torques.
+  bool frictional() const { return mu > 0.0; }
+
   /// gamma = 2 zeta sqrt(m* k_n) [kg/s] for a pair of effective mass m* [kg].
   double dashpot(double effective_mass) const {
     return 2.0 * zeta * std::sqrt(effective_mass * kn);

@@ -125,7 +125,7 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
 
 void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                    ForceStats& stats) {
-  if (law.mu > 0.0) {
+  if (law.frictional()) {
     pairLoop<true>(p, pairs, law, dt, stats);
   } else {
     pairLoop<false>(p, pairs, law, dt, stats);
@@ -134,7 +134,7 @@ void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double 
 
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                    double dt, ForceStats& stats) {
-  if (law.mu > 0.0) {
+  if (law.frictional()) {
     wallLoop<true>(p, pairs, walls, law, dt, stats);
   } else {
     wallLoop<false>(p, pairs, walls, law, dt, stats);

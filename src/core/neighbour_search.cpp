@@ -235,7 +235,7 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
   grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
-  scratch_.keep_history = body_law_.mu > 0.0;
+  scratch_.keep_history = body_law_.frictional();
   if (threads_ > 1) {
     findSmallPairsThreaded(p);
     takeHistoryThreaded(scratch_, small_pairs_, threads_);
@@ -295,7 +295,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
   }
   std::sort(keys.begin(), keys.end());
   scratch_.clear();
-  scratch_.keep_history = body_law_.mu > 0.0;
+  scratch_.keep_history = body_law_.frictional();
   for (std::uint64_t k : keys) {
     const auto a = static_cast<std::uint32_t>(k >> 32);
     const auto b = static_cast<std::uint32_t>(k & 0xffffffffu);
@@ -319,7 +319,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
 void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint32_t>& members,
                                  double skin, PairList& out) const {
   out.clear();
-  out.keep_history = wall_law_.mu > 0.0;
+  out.keep_history = wall_law_.frictional();
   if (!walls_.any()) return;
   for (std::uint32_t b : members) {
     for (int w = 0; w < 4; ++w) {

@@ -105,7 +105,7 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   results_.resize(n);
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;
-  if (law.mu > 0.0) {
+  if (law.frictional()) {
     evaluate<true>(p, pairs, law, dt, worst_so_far, threads);
     gather<true>(p, threads);
   } else {

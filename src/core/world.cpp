@@ -94,7 +94,7 @@ void World::start() {
   for (std::uint32_t k = 0; k < p.size(); ++k) {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
-  torques_ = config_.body_law.mu > 0.0 || config_.wall_law.mu > 0.0;
+  torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
   if (!torques_) std::fill(particles_.torque.begin(), particles_.torque.end(), 0.0);
   neighbours_.setThreads(config_.threads);
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
@@ -393,7 +393,7 @@ void World::restore(WorldState s) {
   }
   // A frictionless law's lists keep no tangential history (PairList::keep_history).
   auto fits = [&](const PairList& list, std::size_t j_limit, const ContactLaw& law) {
-    const std::size_t history = law.mu > 0.0 ? list.size() : 0;
+    const std::size_t history = law.frictional() ? list.size() : 0;
     bool ok = list.j.size() == list.size() && list.gamma.size() == list.size() &&
               list.xi.size() == history && list.touching.size() == list.size();
     for (std::size_t k = 0; ok && k < list.size(); ++k) ok = list.i[k] < n && list.j[k] < j_limit;
@@ -424,7 +424,7 @@ void World::restore(WorldState s) {
   last_external_work_ = s.last_external_work;
   reference_energy_ = s.reference_energy;
   neighbours_.restore(std::move(s.neighbours), config_.walls, config_.body_law, config_.wall_law);
-  torques_ = config_.body_law.mu > 0.0 || config_.wall_law.mu > 0.0;
+  torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
   neighbours_.setThreads(config_.threads);
   started_ = true;
 }
