@@ -1,6 +1,7 @@
 #include "core/world.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -206,65 +207,201 @@ void World::checkOverlap() const {
   throw NumericalFailure(msg.str());
 }
 
-void World::kick(double h, double predict) {
+namespace {
+
+// The closing half-kick of one body, v += h a, with the dashpot's velocity v + h a formed
+// too: the operations kickRange and World::motion both do, so that they give the same bits.
+struct ClosingKick {
+  double vx, vy, vx_pred, vy_pred;
+};
+inline ClosingKick closingKick(const Particles& p, std::size_t k, double h, double gx, double gy,
+                               double c) {
+  const double drag = c * p.gravity_scale[k];
+  const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
+  const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
+  return {p.vx[k] + h * ax, p.vy[k] + h * ay, p.vx[k] + h * ax, p.vy[k] + h * ay};
+}
+inline double closingSpin(const Particles& p, std::size_t k, double h, double c) {
+  return p.omega[k] + h * (p.torque[k] * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
+}
+
+// Raw views of the arrays the integration passes touch; restrict-qualified so that the
+// loops vectorise (GCC 12 did not vectorise them through the vectors' data()).
+struct MotionArrays {
+  const double* __restrict fx;
+  const double* __restrict fy;
+  const double* __restrict torque;
+  const double* __restrict inv_mass;
+  const double* __restrict inv_inertia;
+  const double* __restrict gravity_scale;
+  double* __restrict x;
+  double* __restrict y;
+  double* __restrict vx;
+  double* __restrict vy;
+  double* __restrict vx_pred;
+  double* __restrict vy_pred;
+  double* __restrict omega;
+  double* __restrict angle;
+
+  explicit MotionArrays(Particles& p)
+      : fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()), inv_mass(p.inv_mass.data()),
+        inv_inertia(p.inv_inertia.data()), gravity_scale(p.gravity_scale.data()), x(p.x.data()),
+        y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), vx_pred(p.vx_pred.data()),
+        vy_pred(p.vy_pred.data()), omega(p.omega.data()), angle(p.angle.data()) {}
+};
+
+/// World::kickAndDriftRange: bodies [begin, end); returns their largest v^2 [m^2/s^2].
+template <bool kPending, bool kSpin>
+double kickAndDriftBodies(const MotionArrays a, std::size_t begin, std::size_t end, double h,
+                          double predict, double dt, double gx, double gy, double c) {
+  const double* __restrict fx = a.fx;
+  const double* __restrict fy = a.fy;
+  const double* __restrict torque = a.torque;
+  const double* __restrict inv_mass = a.inv_mass;
+  const double* __restrict inv_inertia = a.inv_inertia;
+  const double* __restrict gravity_scale = a.gravity_scale;
+  double* __restrict x = a.x;
+  double* __restrict y = a.y;
+  double* __restrict vx = a.vx;
+  double* __restrict vy = a.vy;
+  double* __restrict vx_pred = a.vx_pred;
+  double* __restrict vy_pred = a.vy_pred;
+  double* __restrict omega = a.omega;
+  double* __restrict angle = a.angle;
+  // The largest v^2 as the largest bit pattern: v^2 = u u + w w is +0 or more (never -0),
+  // and for those doubles the unsigned order of the bits is the order of the values, with
+  // a NaN above every number (so it stops the run). An integer maximum vectorises; a
+  // floating-point one does not without -ffinite-math-only.
+  std::uint64_t fastest = 0;
+  // Per body, the operations of the closing kick (closingKick), then those of the opening
+  // kick and the drift, in the order the separate passes did them.
+  for (std::size_t k = begin; k < end; ++k) {
+    const double drag = c * gravity_scale[k];
+    const double force_x = fx[k] * inv_mass[k] + gx * gravity_scale[k];
+    const double force_y = fy[k] * inv_mass[k] + gy * gravity_scale[k];
+    double u = vx[k], w = vy[k];
+    if constexpr (kPending) {
+      const double ax = force_x - drag * u, ay = force_y - drag * w;
+      u = u + h * ax;
+      w = w + h * ay;
+    }
+    const double ax = force_x - drag * u, ay = force_y - drag * w;
+    vx_pred[k] = u + predict * ax;
+    vy_pred[k] = w + predict * ay;
+    u = u + h * ax;
+    w = w + h * ay;
+    vx[k] = u;
+    vy[k] = w;
+    double o = omega[k];
+    if constexpr (kSpin) {
+      const double spin_drag = inv_inertia[k] > 0 ? c : 0.0;
+      if constexpr (kPending) o = o + h * (torque[k] * inv_inertia[k] - spin_drag * o);
+      o = o + h * (torque[k] * inv_inertia[k] - spin_drag * o);
+      omega[k] = o;
+    }
+    x[k] += dt * u;
+    y[k] += dt * w;
+    angle[k] += dt * o;
+    fastest = std::max(fastest, std::bit_cast<std::uint64_t>(u * u + w * w));
+  }
+  return std::bit_cast<double>(fastest);
+}
+
+}  // namespace
+
+void World::settle() const {
+  if (!kick_pending_) return;
+  // Logically const: the state becomes the one step() would have left. A World that has
+  // stepped was not defined const, so the cast is defined.
+  World& self = const_cast<World&>(*this);
+  self.kick_pending_ = false;
+  self.kick(0.5 * dt_);
+}
+
+World::Motion World::motion(std::uint32_t k) const {
+  const Particles& p = particles_;
+  Motion m{p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.contact_force[k]};
+  if (kick_pending_) {
+    const double c = config_.background_damping;
+    const ClosingKick v = closingKick(p, k, 0.5 * dt_, config_.gravity.x(), config_.gravity.y(), c);
+    m.vx = v.vx;
+    m.vy = v.vy;
+    if (torques_ || c != 0.0) m.omega = closingSpin(p, k, 0.5 * dt_, c);
+  }
+  return m;
+}
+
+void World::kick(double h) {
   const std::size_t n = particles_.size();
+  const bool spin = torques_ || config_.background_damping != 0.0;
+  auto range = [&](std::size_t begin, std::size_t end) {
+    if (spin) {
+      kickRange<true>(begin, end, h);
+    } else {
+      kickRange<false>(begin, end, h);
+    }
+  };
   if (config_.threads > 1) {
     forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-      kickRange(begin, end, h, predict);
+      range(begin, end);
     });
   } else {
-    kickRange(0, n, h, predict);
+    range(0, n);
   }
 }
 
-void World::kickRange(std::size_t begin, std::size_t end, double h, double predict) {
+template <bool kSpin>
+void World::kickRange(std::size_t begin, std::size_t end, double h) {
   Particles& p = particles_;
   const double gx = config_.gravity.x(), gy = config_.gravity.y();
   const double c = config_.background_damping;  // 0 outside bed preparation
   for (std::size_t k = begin; k < end; ++k) {
-    const double drag = c * p.gravity_scale[k];
-    const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
-    const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
-    p.vx_pred[k] = p.vx[k] + predict * ax;
-    p.vy_pred[k] = p.vy[k] + predict * ay;
-    p.vx[k] += h * ax;
-    p.vy[k] += h * ay;
+    const ClosingKick v = closingKick(p, k, h, gx, gy, c);
+    p.vx_pred[k] = v.vx_pred;
+    p.vy_pred[k] = v.vy_pred;
+    p.vx[k] = v.vx;
+    p.vy[k] = v.vy;
   }
   // Without torques and drag every spin is constant: nothing to add.
-  if (!torques_ && c == 0.0) return;
-  for (std::size_t k = begin; k < end; ++k) {
-    p.omega[k] += h * (p.torque[k] * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
+  if constexpr (kSpin) {
+    for (std::size_t k = begin; k < end; ++k) p.omega[k] = closingSpin(p, k, h, c);
   }
 }
 
-void World::drift(double h) {
+void World::kickAndDrift(bool pending, double h, double predict) {
   const std::size_t n = particles_.size();
+  const bool spin = torques_ || config_.background_damping != 0.0;
+  auto range = [&](std::size_t begin, std::size_t end) {
+    if (pending) {
+      return spin ? kickAndDriftRange<true, true>(begin, end, h, predict)
+                  : kickAndDriftRange<true, false>(begin, end, h, predict);
+    }
+    return spin ? kickAndDriftRange<false, true>(begin, end, h, predict)
+                : kickAndDriftRange<false, false>(begin, end, h, predict);
+  };
   double fastest = 0.0;
   if (config_.threads > 1) {
     // A maximum is exact in any order: the chunks' maxima give the serial one.
     chunk_max_.assign(chunkCount(n, kBodyChunk), 0.0);
     forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
-      chunk_max_[c] = driftRange(begin, end, h);
+      chunk_max_[c] = range(begin, end);
     });
-    for (double v2 : chunk_max_) fastest = std::max(fastest, v2);
+    for (double v2 : chunk_max_) {
+      if (!(v2 <= fastest)) fastest = v2;  // a NaN is kept
+    }
   } else {
-    fastest = driftRange(0, n, h);
+    fastest = range(0, n);
   }
   // A body that moves more than half the smallest radius in one step can pass through
   // another between two force evaluations: stop rather than tunnel silently.
-  if (!(std::sqrt(fastest) * h <= kMaxStepTravel * min_radius_)) checkTravel(h);
+  if (!(std::sqrt(fastest) * dt_ <= kMaxStepTravel * min_radius_)) checkTravel(dt_);
 }
 
-double World::driftRange(std::size_t begin, std::size_t end, double h) {
-  Particles& p = particles_;
-  double fastest = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
-    p.x[k] += h * p.vx[k];
-    p.y[k] += h * p.vy[k];
-    p.angle[k] += h * p.omega[k];
-    fastest = std::max(fastest, p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
-  }
-  return fastest;
+template <bool kPending, bool kSpin>
+double World::kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict) {
+  return kickAndDriftBodies<kPending, kSpin>(MotionArrays(particles_), begin, end, h, predict, dt_,
+                                             config_.gravity.x(), config_.gravity.y(),
+                                             config_.background_damping);
 }
 
 void World::checkTravel(double h) const {
@@ -289,23 +426,28 @@ void World::checkTravel(double h) const {
 }
 
 void World::step() {
+  advance();
+  settle();
+}
+
+void World::advance() {
   if (!started_) throw std::logic_error("World::step before start()");
   if (config_.integrator == Integrator::kVelocityVerlet) {
     // Kick-drift-kick. The forces at x(t+dt) use the half-step velocity for the slip
     // increment (it is the displacement over the step) and the predicted full-step
-    // velocity v(t) + dt a(t) in the dashpot.
-    kick(0.5 * dt_, dt_);
-    drift(dt_);
+    // velocity v(t) + dt a(t) in the dashpot. The closing half-kick is left pending.
+    const bool pending = kick_pending_;
+    kick_pending_ = false;
+    kickAndDrift(pending, 0.5 * dt_, dt_);
     neighbours_.update(particles_);
     time_ += dt_;
     ++steps_;
     computeForces();
-    kick(0.5 * dt_, 0.5 * dt_);
+    kick_pending_ = true;
   } else {
     // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt. Forces at
     // the start of the step were evaluated at the end of the previous one.
-    kick(dt_, dt_);
-    drift(dt_);
+    kickAndDrift(false, dt_, dt_);
     neighbours_.update(particles_);
     time_ += dt_;
     ++steps_;
@@ -317,6 +459,7 @@ void World::step() {
 }
 
 EnergyReport World::energy() const {
+  settle();
   const Particles& p = particles_;
   EnergyReport e;
   const double gx = config_.gravity.x(), gy = config_.gravity.y();
@@ -345,6 +488,7 @@ EnergyReport World::energy() const {
 }
 
 void World::scaleStiffness(double factor) {
+  settle();  // the pending half-kick belongs to the old step
   for (ContactLaw* law : {&config_.body_law, &config_.wall_law}) {
     law->kn *= factor;
     law->kt *= factor;
@@ -369,6 +513,7 @@ void World::scaleStiffness(double factor) {
 
 WorldState World::exportState() const {
   if (!started_) throw std::logic_error("World::exportState before start()");
+  settle();
   return {particles_,         index_of_id_,         constrained_,   dt_,
           min_radius_,        time_,                steps_,         last_stats_,
           max_overlap_seen_,  dissipated_normal_,   dissipated_friction_,
@@ -439,6 +584,7 @@ void World::resetEnergyAccounts() {
 }
 
 Snapshot World::snapshot(bool with_contacts) const {
+  settle();
   const Particles& p = particles_;
   Snapshot s;
   s.time = time_;
@@ -504,6 +650,7 @@ std::uint64_t World::stateHash() const {
       h *= 1099511628211ull;
     }
   };
+  settle();
   const Particles& p = particles_;
   mix(&steps_, sizeof steps_);
   for (std::uint32_t id = 0; id < index_of_id_.size(); ++id) {

@@ -71,12 +71,33 @@ class World {
   void start();
   /// Advances one step of dt. Throws NumericalFailure on a blow-up.
   void step();
+  /// step() without its closing half-kick (velocity Verlet): that kick is done by the
+  /// next step's first pass over the bodies, in the same operations, so a run of advance()
+  /// calls gives the same bits as one of step() calls with one pass over the bodies a step
+  /// fewer (bench/RESULTS.md). Every read of the whole state (particles(), energy(),
+  /// snapshot(), exportState(), stateHash()) does the pending kick first; motion() reads
+  /// one body without it. A reference to particles() held across advance() sees half-step
+  /// velocities: the run loop, which calls advance(), reads the projectile through motion().
+  void advance();
+
+  /// Position, full-step velocity and contact force sum of the body at `index`, as
+  /// particles() would give them, without doing a pending half-kick on every body.
+  struct Motion {
+    double x, y;         ///< [m]
+    double vx, vy;       ///< [m/s]
+    double omega;        ///< [rad/s]
+    double contact_force;  ///< sum of |F_n| [N]
+  };
+  Motion motion(std::uint32_t index) const;
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return dt_; }
   const WorldConfig& config() const { return config_; }
-  const Particles& particles() const { return particles_; }
+  const Particles& particles() const {
+    settle();
+    return particles_;
+  }
   /// Index of the body with this id (ids never change; indices may).
   std::uint32_t indexOf(std::uint32_t id) const { return index_of_id_[id]; }
   const NeighbourSearch& neighbours() const { return neighbours_; }
@@ -93,7 +114,10 @@ class World {
   /// automatic dt as 1/sqrt(factor)), keeping the tangential forces (xi / factor). For bed
   /// preparation's stiffening ramp.
   void scaleStiffness(double factor);
-  void setBackgroundDamping(double per_second) { config_.background_damping = per_second; }
+  void setBackgroundDamping(double per_second) {
+    settle();  // the pending half-kick belongs to the old damping
+    config_.background_damping = per_second;
+  }
   /// The whole state the next step depends on (checkpoints). A World built from the same
   /// configuration and given it by restore() instead of bodies and start() steps on bit
   /// for bit as this one would.
@@ -109,12 +133,20 @@ class World {
   void computeForces();
   void sortSpatially();
   void checkOverlap() const;
-  /// v += h a; the dashpot's velocity becomes v + predict a (before the kick).
-  void kick(double h, double predict);
-  void kickRange(std::size_t begin, std::size_t end, double h, double predict);
-  void drift(double h);
-  /// Moves bodies [begin, end); returns their largest v^2 [m^2/s^2].
-  double driftRange(std::size_t begin, std::size_t end, double h);
+  /// The half-kick advance() left pending, if any: logically const (the state it gives is
+  /// the one step() would have left), so the const readers call it.
+  void settle() const;
+  /// v += h a for every body (the closing half-kick).
+  void kick(double h);
+  /// One pass over the bodies: the pending half-kick (h) if `pending`, then v += h a, with
+  /// the dashpot's velocity v + predict a formed before it, then x += dt v. Stops if a body
+  /// would tunnel.
+  void kickAndDrift(bool pending, double h, double predict);
+  /// kickAndDrift on bodies [begin, end); returns their largest v^2 [m^2/s^2].
+  template <bool kPending, bool kSpin>
+  double kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict);
+  template <bool kSpin>
+  void kickRange(std::size_t begin, std::size_t end, double h);
   [[noreturn]] void checkTravel(double h) const;
 
   WorldConfig config_;
@@ -130,6 +162,7 @@ class World {
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   bool started_ = false;
+  bool kick_pending_ = false;  ///< advance() left the closing half-kick to do
   ForceStats last_stats_;
   double max_overlap_seen_ = 0.0;
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;

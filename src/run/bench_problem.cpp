@@ -101,9 +101,11 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   for (const BodySpec& g : bed.grains) world.add(g);
   for (const BodySpec& b : bed.others) world.add(b);
   world.start();
-  for (std::int64_t k = 0; k < warmup; ++k) world.step();
+  // advance(), as the run loop steps: the closing half-kick rides on the next step's pass.
+  for (std::int64_t k = 0; k < warmup; ++k) world.advance();
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < steps; ++k) world.step();
+  for (std::int64_t k = 0; k < steps; ++k) world.advance();
+  world.particles();  // the last pending half-kick belongs to the timed steps
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rss_after = residentBytes();
 

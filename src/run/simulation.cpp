@@ -108,9 +108,9 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   };
   auto observe = [&] {
     if (!tracker) return;
-    const Particles& p = world.particles();
-    const std::uint32_t k = world.indexOf(*projectile);
-    tracker->observe(world.time(), p.x[k], p.y[k], p.vx[k], p.vy[k], p.contact_force[k] > 0.0);
+    // motion(), not particles(): the latter would do advance()'s pending half-kick at once.
+    const World::Motion m = world.motion(world.indexOf(*projectile));
+    tracker->observe(world.time(), m.x, m.y, m.vx, m.vy, m.contact_force > 0.0);
   };
   auto feedSinks = [&] {
     std::optional<Snapshot> shot;
@@ -181,7 +181,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
     }
     // Step until the end time (to within a part of a step), or the projectile's rest.
     while (world.time() < t_end - 0.5 * world.dt()) {
-      world.step();
+      world.advance();
       observe();
       if (world.time() >= static_cast<double>(loop.next_output) * interval - 0.5 * world.dt()) {
         record();
