@@ -4,45 +4,12 @@
 #include <cmath>
 
 #include "core/pair_kernel.hpp"
+#include "core/pair_scatter.hpp"
 
 namespace crater {
 namespace {
 
 constexpr std::uint8_t kApart = kPairApart, kLoaded = kPairLoaded, kClipped = kPairClipped;
-
-// Adds a batch's results to its bodies: a gets +f, b gets -f (b + (-f) in IEEE terms), in
-// pair order. Every entry is added, apart pairs' +0.0 included (see PairBatch): no branch.
-// The list is sorted by (i, j), so a run of pairs shares body a: its sums stay in registers
-// for the run (a store and a reload of the same address per pair would chain each addition
-// to the last through store forwarding). A body's contributions as j come from pairs with a
-// smaller i, all before its own run, so the order of the additions is unchanged.
-template <bool kFriction>
-void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin, std::size_t count,
-                  const PairBatch& batch) {
-  std::size_t k = 0;
-  while (k < count) {
-    const std::uint32_t a = q.i[begin + k];
-    const double ra = p.radius[a];
-    double fx = p.fx[a], fy = p.fy[a], torque = p.torque[a], contact = p.contact_force[a];
-    for (; k < count && q.i[begin + k] == a; ++k) {
-      const std::uint32_t b = q.j[begin + k];
-      fx += batch.fx[k];
-      fy += batch.fy[k];
-      p.fx[b] -= batch.fx[k];
-      p.fy[b] -= batch.fy[k];
-      if constexpr (kFriction) {
-        torque += ra * batch.tangential[k];
-        p.torque[b] += p.radius[b] * batch.tangential[k];
-      }
-      contact += batch.normal[k];
-      p.contact_force[b] += batch.normal[k];
-    }
-    p.fx[a] = fx;
-    p.fy[a] = fy;
-    if constexpr (kFriction) p.torque[a] = torque;
-    p.contact_force[a] = contact;
-  }
-}
 
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>

@@ -1,116 +1,109 @@
 #include "core/threaded_pair_forces.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
-#include "core/pair_kernel.hpp"
 #include "core/parallel_chunks.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace crater {
-namespace {
 
-// Bodies per chunk of the gather: a few microseconds of work, many chunks per thread.
-constexpr std::size_t kBodyChunk = 1024;
-
-}  // namespace
-
-void ThreadedPairForces::indexBodies(const PairList& pairs, std::size_t bodies) {
+void ThreadedPairForces::split(const PairList& pairs, int team) {
   const std::size_t n = pairs.size();
-  if (n >= (std::size_t{1} << 31)) throw std::length_error("ThreadedPairForces: over 2^31 pairs");
-  // Counting sort of both ends of every pair by body; filling in pair order leaves each
-  // body's entries in increasing pair index, the order the serial loop adds them in.
-  body_start_.assign(bodies + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    ++body_start_[pairs.i[k] + 1];
-    ++body_start_[pairs.j[k] + 1];
+  const std::size_t blocks = chunkCount(n, kPairBlock);
+  first_block_.resize(static_cast<std::size_t>(team) + 1);
+  shared_limit_.assign(static_cast<std::size_t>(team), -1);
+  // Equal shares of blocks, so of pairs: the branch-free kernel costs the same per pair.
+  for (int t = 0; t <= team; ++t) first_block_[t] = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+  std::int64_t largest = -1;
+  std::size_t k = 0;
+  for (int t = 1; t < team; ++t) {
+    const std::size_t end = std::min(n, first_block_[t] * kPairBlock);
+    for (; k < end; ++k) largest = std::max<std::int64_t>(largest, pairs.j[k]);
+    shared_limit_[t] = largest;
   }
-  for (std::size_t b = 0; b < bodies; ++b) body_start_[b + 1] += body_start_[b];
-  entries_.resize(2 * n);
-  std::vector<std::uint32_t> fill(body_start_.begin(), body_start_.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto pair = static_cast<std::uint32_t>(k << 1);
-    entries_[fill[pairs.i[k]]++] = pair;
-    entries_[fill[pairs.j[k]]++] = pair | 1u;
-  }
-  indexed_pairs_ = n;
-  indexed_bodies_ = bodies;
+  deferred_.resize(static_cast<std::size_t>(team));
+  team_ = team;
+  split_pairs_ = n;
 }
 
 template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
-                                  double dt, double worst_so_far, int threads) {
+                                  double dt, double worst_so_far, bool clear_torque) {
   const BodyArrays p(particles);
   const PairArrays q(pairs);
-  const std::size_t n = pairs.size();
-  PairResult* __restrict out = results_.data();
-  PairBlockStats* __restrict blocks = blocks_.data();
-  forEachChunk(threads, n, kPairBlock, [&](std::size_t block, std::size_t block_end, std::size_t c) {
-    // The statistics exactly as the serial loop's block gathers them.
-    PairBlockStats s;
-    s.worst = worst_so_far;
-    s.worst_pair = n;
+  const std::size_t n = pairs.size(), bodies = particles.size();
+  const int team = team_;
+  auto zeroShare = [&](int t) {
+    const auto share = [&](std::size_t total, int u) {
+      return total * static_cast<std::size_t>(u) / static_cast<std::size_t>(team);
+    };
+    // The zero the serial path fills the arrays with, a share of the bodies per thread.
+    std::fill(p.fx + share(bodies, t), p.fx + share(bodies, t + 1), 0.0);
+    std::fill(p.fy + share(bodies, t), p.fy + share(bodies, t + 1), 0.0);
+    std::fill(p.contact_force + share(bodies, t), p.contact_force + share(bodies, t + 1), 0.0);
+    if (clear_torque) std::fill(p.torque + share(bodies, t), p.torque + share(bodies, t + 1), 0.0);
+  };
+  auto pairsOf = [&](int t) {
+    std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
+    deferred.clear();
+    const std::int64_t limit = shared_limit_[static_cast<std::size_t>(t)];
     PairBatch batch;
-    for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
-      const std::size_t count = std::min(kPairBatch, block_end - begin);
-      s.contacts += evaluatePairBatch<kFriction>(p, q, begin, count, law, dt, batch);
-      addBatchStats(batch, begin, count, s);
-      for (std::size_t k = 0; k < count; ++k) {
-        out[begin + k] = {batch.fx[k], batch.fy[k], batch.tangential[k], batch.normal[k]};
+    for (std::size_t c = first_block_[t]; c < first_block_[t + 1]; ++c) {
+      const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
+      // The statistics exactly as the serial loop's block gathers them.
+      PairBlockStats s;
+      s.worst = worst_so_far;
+      s.worst_pair = n;
+      for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
+        const std::size_t count = std::min(kPairBatch, block_end - begin);
+        s.contacts += evaluatePairBatch<kFriction>(p, q, begin, count, law, dt, batch);
+        addBatchStats(batch, begin, count, s);
+        // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
+        if (static_cast<std::int64_t>(q.i[begin]) > limit) {
+          scatterBatch<kFriction>(p, q, begin, count, batch);
+        } else {
+          scatterBatchDeferring<kFriction>(p, q, begin, count, batch,
+                                           static_cast<std::uint32_t>(limit), deferred);
+        }
       }
+      blocks_[c] = s;
     }
-    blocks[c] = s;
-  });
-}
-
-template <bool kFriction>
-void ThreadedPairForces::gather(Particles& particles, int threads) const {
-  const std::uint32_t* __restrict start = body_start_.data();
-  const std::uint32_t* __restrict entries = entries_.data();
-  const PairResult* __restrict results = results_.data();
-  const double* __restrict radius = particles.radius.data();
-  double* __restrict fx = particles.fx.data();
-  double* __restrict fy = particles.fy.data();
-  double* __restrict torque = particles.torque.data();
-  double* __restrict contact_force = particles.contact_force.data();
-  forEachChunk(threads, indexed_bodies_, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t b = begin; b < end; ++b) {
-      // Starts from the zero the serial path fills the arrays with.
-      double sx = 0.0, sy = 0.0, st = 0.0, sc = 0.0;
-      for (std::uint32_t q = start[b]; q < start[b + 1]; ++q) {
-        const std::uint32_t e = entries[q];
-        const PairResult& r = results[e >> 1];
-        const std::uint32_t second = e & 1u;
-        // b -= f is b + (-f) in IEEE arithmetic, and -1 * f = -f exactly.
-        const double sign = second ? -1.0 : 1.0;
-        sx += sign * r.fx;
-        sy += sign * r.fy;
-        if constexpr (kFriction) st += radius[b] * r.tangential;
-        sc += r.normal;
-      }
-      fx[b] = sx;
-      fy[b] = sy;
-      torque[b] = st;
-      contact_force[b] = sc;
-    }
-  });
+  };
+#ifdef _OPENMP
+#pragma omp parallel num_threads(team)
+  {
+    const int t = omp_get_thread_num();
+    zeroShare(t);
+#pragma omp barrier
+    pairsOf(t);
+  }
+#else
+  for (int t = 0; t < team; ++t) zeroShare(t);
+  for (int t = 0; t < team; ++t) pairsOf(t);
+#endif
+  // What each range kept comes after every earlier range's additions: range by range.
+  for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);
 }
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                                   ForceStats& stats, std::int64_t list_generation, int threads) {
+                                   ForceStats& stats, std::int64_t list_generation, int threads,
+                                   bool clear_torque) {
   const std::size_t n = pairs.size();
-  if (list_generation != generation_ || n != indexed_pairs_ || p.size() != indexed_bodies_) {
-    indexBodies(pairs, p.size());
+  const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
+                                                             static_cast<std::size_t>(std::max(threads, 1))));
+  if (list_generation != generation_ || n != split_pairs_ || team != team_) {
+    split(pairs, team);
     generation_ = list_generation;
   }
-  results_.resize(n);
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;
   if (law.frictional()) {
-    evaluate<true>(p, pairs, law, dt, worst_so_far, threads);
-    gather<true>(p, threads);
+    evaluate<true>(p, pairs, law, dt, worst_so_far, clear_torque);
   } else {
-    evaluate<false>(p, pairs, law, dt, worst_so_far, threads);
-    gather<false>(p, threads);
+    evaluate<false>(p, pairs, law, dt, worst_so_far, clear_torque);
   }
   // The blocks in order, as the serial loop meets them.
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;

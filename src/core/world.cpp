@@ -133,7 +133,7 @@ void World::computeForces() {
   if (config_.threads > 1) {
     // Sets the arrays, zero fill included, to what the serial lines below would give.
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().small_builds, config_.threads);
+                              neighbours_.stats().small_builds, config_.threads, torques_);
   } else {
     std::fill(p.fx.begin(), p.fx.end(), 0.0);
     std::fill(p.fy.begin(), p.fy.end(), 0.0);

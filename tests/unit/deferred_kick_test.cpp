@@ -89,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{0.5, Integrator::kVelocityVerlet, 1, 30.0},
                     Case{0.0, Integrator::kVelocityVerlet, 2, 30.0},
                     Case{0.5, Integrator::kSymplecticEuler, 1, 0.0}),
-    [](const testing::TestParamInfo<Case>& info) {
-      const Case& c = info.param;
+    [](const testing::TestParamInfo<Case>& param_info) {
+      const Case& c = param_info.param;
       return std::string(c.friction > 0 ? "Friction" : "Frictionless") +
              (c.integrator == Integrator::kVelocityVerlet ? "Verlet" : "Euler") +
              std::to_string(c.threads) + "Threads" + (c.damping > 0 ? "Damped" : "");
