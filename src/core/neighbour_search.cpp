@@ -85,9 +85,15 @@ void NeighbourSearch::start(const Particles& p, const Walls& walls, const Contac
 }
 
 NeighbourState NeighbourSearch::exportState() const {
-  return {skin_,        large_skin_,  cell_size_,   small_,       large_,
-          is_large_,    small_pairs_, large_pairs_, small_walls_, large_walls_,
-          small_ref_x_, small_ref_y_, large_ref_x_, large_ref_y_, small_drift_at_large_build_,
+  // The stored state keeps the small bodies' reference positions in small_ order.
+  std::vector<double> small_ref_x(small_.size()), small_ref_y(small_.size());
+  for (std::size_t k = 0; k < small_.size(); ++k) {
+    small_ref_x[k] = ref_x_[small_[k]];
+    small_ref_y[k] = ref_y_[small_[k]];
+  }
+  return {skin_,       large_skin_,  cell_size_,   small_,       large_,
+          is_large_,   small_pairs_, large_pairs_, small_walls_, large_walls_,
+          small_ref_x, small_ref_y,  large_ref_x_, large_ref_y_, small_drift_at_large_build_,
           stats_};
 }
 
@@ -106,8 +112,12 @@ void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const Contac
   large_pairs_ = std::move(s.large_pairs);
   small_walls_ = std::move(s.small_walls);
   large_walls_ = std::move(s.large_walls);
-  small_ref_x_ = std::move(s.small_ref_x);
-  small_ref_y_ = std::move(s.small_ref_y);
+  ref_x_.assign(is_large_.size(), 0.0);
+  ref_y_.assign(is_large_.size(), 0.0);
+  for (std::size_t k = 0; k < small_.size(); ++k) {
+    ref_x_[small_[k]] = s.small_ref_x[k];
+    ref_y_[small_[k]] = s.small_ref_y[k];
+  }
   large_ref_x_ = std::move(s.large_ref_x);
   large_ref_y_ = std::move(s.large_ref_y);
   small_drift_at_large_build_ = s.small_drift_at_large_build;
@@ -142,18 +152,36 @@ double NeighbourSearch::maxDisplacement(const Particles& p,
   return std::sqrt(worst);
 }
 
-void NeighbourSearch::update(const Particles& p) {
-  double small_drift = 0.0;
+double NeighbourSearch::smallDrift(const Particles& p) {
+  // By body index, as a pass over the bodies measures it; large bodies count zero.
+  auto worst = [&](std::size_t begin, std::size_t end) {
+    double d2_max = 0.0;
+    for (std::size_t b = begin; b < end; ++b) {
+      const double dx = p.x[b] - ref_x_[b];
+      const double dy = p.y[b] - ref_y_[b];
+      const double d2 = is_large_[b] ? 0.0 : dx * dx + dy * dy;
+      // A NaN must force a rebuild (which reports it), so compare with !(<=).
+      if (!(d2 <= d2_max)) d2_max = std::isnan(d2) ? INFINITY : d2;
+    }
+    return d2_max;
+  };
+  double d2_max = 0.0;
   if (threads_ > 1) {
     // A maximum is exact in any order: the chunks' maxima give the serial one.
-    chunk_max_.assign(chunkCount(small_.size(), kBodyChunk), 0.0);
-    forEachChunk(threads_, small_.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
-      chunk_max_[c] = maxDisplacement(p, small_, small_ref_x_, small_ref_y_, begin, end);
+    chunk_max_.assign(chunkCount(p.size(), kBodyChunk), 0.0);
+    forEachChunk(threads_, p.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
+      chunk_max_[c] = worst(begin, end);
     });
-    for (double d : chunk_max_) small_drift = std::max(small_drift, d);
+    for (double d2 : chunk_max_) d2_max = std::max(d2_max, d2);
   } else {
-    small_drift = maxDisplacement(p, small_, small_ref_x_, small_ref_y_, 0, small_.size());
+    d2_max = worst(0, p.size());
   }
+  return std::sqrt(d2_max);
+}
+
+void NeighbourSearch::update(const Particles& p) { update(p, smallDrift(p)); }
+
+void NeighbourSearch::update(const Particles& p, double small_drift) {
   if (!(2.0 * small_drift < skin_)) {
     rebuildAll(p);
     return;
@@ -249,11 +277,11 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   scratch_.takeHistoryFrom(small_walls_);
   std::swap(scratch_, small_walls_);
 
-  small_ref_x_.resize(small_.size());
-  small_ref_y_.resize(small_.size());
-  for (std::size_t k = 0; k < small_.size(); ++k) {
-    small_ref_x_[k] = p.x[small_[k]];
-    small_ref_y_[k] = p.y[small_[k]];
+  ref_x_.resize(p.size());
+  ref_y_.resize(p.size());
+  for (std::uint32_t b : small_) {
+    ref_x_[b] = p.x[b];
+    ref_y_[b] = p.y[b];
   }
   small_drift_at_large_build_ = 0.0;
 }

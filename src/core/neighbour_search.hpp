@@ -42,6 +42,19 @@ class NeighbourSearch {
              const ContactLaw& wall_law, const NeighbourSettings& settings);
   /// Rebuilds the lists that motion since their build has made stale; keeps history.
   void update(const Particles& p);
+  /// update() given the small bodies' largest displacement since the last build [m], as
+  /// a pass over the bodies measured it from driftReference() (World's drift does).
+  void update(const Particles& p, double small_drift);
+
+  /// What a pass over the bodies needs to measure the small bodies' displacement since the
+  /// last build: their positions then, by body index (a large body's entries are unused),
+  /// and which bodies are large.
+  struct DriftReference {
+    const double* x;
+    const double* y;
+    const char* is_large;
+  };
+  DriftReference driftReference() const { return {ref_x_.data(), ref_y_.data(), is_large_.data()}; }
   /// Threads of the displacement check and the small-body build; the lists are the same
   /// for any number (1: the serial code).
   void setThreads(int threads) { threads_ = threads; }
@@ -82,6 +95,8 @@ class NeighbourSearch {
   double maxDisplacement(const Particles& p, const std::vector<std::uint32_t>& members,
                          const std::vector<double>& rx, const std::vector<double>& ry,
                          std::size_t begin, std::size_t end) const;
+  /// The small bodies' largest displacement since the last build [m].
+  double smallDrift(const Particles& p);
 
   Walls walls_;
   ContactLaw body_law_, wall_law_;
@@ -90,7 +105,9 @@ class NeighbourSearch {
   std::vector<char> is_large_;
   CellGrid grid_;
   PairList small_pairs_, large_pairs_, small_walls_, large_walls_, scratch_;
-  std::vector<double> small_ref_x_, small_ref_y_, large_ref_x_, large_ref_y_;
+  /// Positions at the last small build by body index (ref_x_[k] for body k), and of the large
+  /// bodies at theirs, in large_ order.
+  std::vector<double> ref_x_, ref_y_, large_ref_x_, large_ref_y_;
   double small_drift_at_large_build_ = 0.0;
   NeighbourStats stats_;
   int threads_ = 1;

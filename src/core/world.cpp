@@ -250,10 +250,14 @@ struct MotionArrays {
         vy_pred(p.vy_pred.data()), omega(p.omega.data()), angle(p.angle.data()) {}
 };
 
-/// World::kickAndDriftRange: bodies [begin, end); returns their largest v^2 [m^2/s^2].
+/// World::kickAndDriftRange: bodies [begin, end).
 template <bool kPending, bool kSpin>
-double kickAndDriftBodies(const MotionArrays a, std::size_t begin, std::size_t end, double h,
-                          double predict, double dt, double gx, double gy, double c) {
+PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::DriftReference ref,
+                              std::size_t begin, std::size_t end, double h, double predict,
+                              double dt, double gx, double gy, double c) {
+  const double* __restrict ref_x = ref.x;
+  const double* __restrict ref_y = ref.y;
+  const char* __restrict is_large = ref.is_large;
   const double* __restrict fx = a.fx;
   const double* __restrict fy = a.fy;
   const double* __restrict torque = a.torque;
@@ -268,11 +272,12 @@ double kickAndDriftBodies(const MotionArrays a, std::size_t begin, std::size_t e
   double* __restrict vy_pred = a.vy_pred;
   double* __restrict omega = a.omega;
   double* __restrict angle = a.angle;
-  // The largest v^2 as the largest bit pattern: v^2 = u u + w w is +0 or more (never -0),
-  // and for those doubles the unsigned order of the bits is the order of the values, with
-  // a NaN above every number (so it stops the run). An integer maximum vectorises; a
-  // floating-point one does not without -ffinite-math-only.
-  std::uint64_t fastest = 0;
+  // The largest v^2 and d^2 as the largest bit patterns: u u + w w is +0 or more (never -0),
+  // and for those doubles the unsigned order of the bits is the order of the values, with a
+  // NaN above every number, so a NaN stops the run (checkTravel). An integer maximum
+  // vectorises; a floating-point one does not without -ffinite-math-only, and neither does
+  // one fed by a select (GCC 12), hence the weight 1 - is_large.
+  std::uint64_t fastest = 0, farthest = 0;
   // Per body, the operations of the closing kick (closingKick), then those of the opening
   // kick and the drift, in the order the separate passes did them.
   for (std::size_t k = begin; k < end; ++k) {
@@ -303,8 +308,12 @@ double kickAndDriftBodies(const MotionArrays a, std::size_t begin, std::size_t e
     y[k] += dt * w;
     angle[k] += dt * o;
     fastest = std::max(fastest, std::bit_cast<std::uint64_t>(u * u + w * w));
+    // Displacement since the last small-list build (NeighbourSearch::update); 1 d^2 = d^2.
+    const double ex = x[k] - ref_x[k], ey = y[k] - ref_y[k];
+    const double d2 = (1.0 - is_large[k]) * (ex * ex + ey * ey);
+    farthest = std::max(farthest, std::bit_cast<std::uint64_t>(d2));
   }
-  return std::bit_cast<double>(fastest);
+  return {std::bit_cast<double>(fastest), std::bit_cast<double>(farthest)};
 }
 
 }  // namespace
@@ -368,7 +377,7 @@ void World::kickRange(std::size_t begin, std::size_t end, double h) {
   }
 }
 
-void World::kickAndDrift(bool pending, double h, double predict) {
+double World::kickAndDrift(bool pending, double h, double predict) {
   const std::size_t n = particles_.size();
   const bool spin = torques_ || config_.background_damping != 0.0;
   auto range = [&](std::size_t begin, std::size_t end) {
@@ -379,29 +388,31 @@ void World::kickAndDrift(bool pending, double h, double predict) {
     return spin ? kickAndDriftRange<false, true>(begin, end, h, predict)
                 : kickAndDriftRange<false, false>(begin, end, h, predict);
   };
-  double fastest = 0.0;
+  PassMaxima found;
   if (config_.threads > 1) {
     // A maximum is exact in any order: the chunks' maxima give the serial one.
-    chunk_max_.assign(chunkCount(n, kBodyChunk), 0.0);
+    chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
     forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
-      chunk_max_[c] = range(begin, end);
+      chunk_maxima_[c] = range(begin, end);
     });
-    for (double v2 : chunk_max_) {
-      if (!(v2 <= fastest)) fastest = v2;  // a NaN is kept
+    for (const PassMaxima& m : chunk_maxima_) {  // a NaN is kept
+      if (!(m.v2 <= found.v2)) found.v2 = m.v2;
+      if (!(m.d2 <= found.d2)) found.d2 = m.d2;
     }
   } else {
-    fastest = range(0, n);
+    found = range(0, n);
   }
   // A body that moves more than half the smallest radius in one step can pass through
   // another between two force evaluations: stop rather than tunnel silently.
-  if (!(std::sqrt(fastest) * dt_ <= kMaxStepTravel * min_radius_)) checkTravel(dt_);
+  if (!(std::sqrt(found.v2) * dt_ <= kMaxStepTravel * min_radius_)) checkTravel(dt_);
+  return std::sqrt(found.d2);
 }
 
 template <bool kPending, bool kSpin>
-double World::kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict) {
-  return kickAndDriftBodies<kPending, kSpin>(MotionArrays(particles_), begin, end, h, predict, dt_,
-                                             config_.gravity.x(), config_.gravity.y(),
-                                             config_.background_damping);
+PassMaxima World::kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict) {
+  return kickAndDriftBodies<kPending, kSpin>(MotionArrays(particles_), neighbours_.driftReference(),
+                                             begin, end, h, predict, dt_, config_.gravity.x(),
+                                             config_.gravity.y(), config_.background_damping);
 }
 
 void World::checkTravel(double h) const {
@@ -417,8 +428,12 @@ void World::checkTravel(double h) const {
     }
   }
   std::ostringstream msg;
-  msg << "at t = " << time_ << " s (step " << steps_ << ") body " << p.id[worst] << " moves "
-      << speed * h << " m in one step (speed " << speed << " m/s), more than " << kMaxStepTravel
+  msg << "at t = " << time_ << " s (step " << steps_ << ") body " << p.id[worst];
+  if (std::isnan(speed)) {
+    msg << " has a non-finite velocity (NaN): the run blew up";
+    throw NumericalFailure(msg.str());
+  }
+  msg << " moves " << speed * h << " m in one step (speed " << speed << " m/s), more than " << kMaxStepTravel
       << " of the smallest radius " << min_radius_
       << " m: contacts could be missed (tunnelling). Use dt <= "
       << kMaxStepTravel * min_radius_ / speed << " s, or stiffer contacts (contact.kn)";
@@ -438,8 +453,8 @@ void World::advance() {
     // velocity v(t) + dt a(t) in the dashpot. The closing half-kick is left pending.
     const bool pending = kick_pending_;
     kick_pending_ = false;
-    kickAndDrift(pending, 0.5 * dt_, dt_);
-    neighbours_.update(particles_);
+    const double small_drift = kickAndDrift(pending, 0.5 * dt_, dt_);
+    neighbours_.update(particles_, small_drift);
     time_ += dt_;
     ++steps_;
     computeForces();
@@ -447,8 +462,8 @@ void World::advance() {
   } else {
     // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt. Forces at
     // the start of the step were evaluated at the end of the previous one.
-    kickAndDrift(false, dt_, dt_);
-    neighbours_.update(particles_);
+    const double small_drift = kickAndDrift(false, dt_, dt_);
+    neighbours_.update(particles_, small_drift);
     time_ += dt_;
     ++steps_;
     computeForces();

@@ -58,6 +58,12 @@ struct EnergyReport {
   double mechanical() const { return kinetic + rotational + elastic + gravitational; }
 };
 
+/// What the pass over the bodies finds: the largest v^2 [m^2/s^2] and the largest square of
+/// a small body's displacement since the last list build [m^2].
+struct PassMaxima {
+  double v2 = 0.0, d2 = 0.0;
+};
+
 class World {
  public:
   explicit World(const WorldConfig& config);
@@ -140,11 +146,12 @@ class World {
   void kick(double h);
   /// One pass over the bodies: the pending half-kick (h) if `pending`, then v += h a, with
   /// the dashpot's velocity v + predict a formed before it, then x += dt v. Stops if a body
-  /// would tunnel.
-  void kickAndDrift(bool pending, double h, double predict);
-  /// kickAndDrift on bodies [begin, end); returns their largest v^2 [m^2/s^2].
+  /// would tunnel. Returns the small bodies' largest displacement since the last list build
+  /// [m], which the neighbour search needs next.
+  double kickAndDrift(bool pending, double h, double predict);
+  /// kickAndDrift on bodies [begin, end).
   template <bool kPending, bool kSpin>
-  double kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict);
+  PassMaxima kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict);
   template <bool kSpin>
   void kickRange(std::size_t begin, std::size_t end, double h);
   [[noreturn]] void checkTravel(double h) const;
@@ -169,7 +176,7 @@ class World {
   double last_external_work_ = 0.0;  ///< of the latest step [J]
   double reference_energy_ = 0.0;
   ThreadedPairForces threaded_pairs_;  ///< scratch of threads > 1, rebuilt from the lists
-  std::vector<double> chunk_max_;      ///< scratch of threaded reductions
+  std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the threaded pass over the bodies
 };
 
 }  // namespace crater
