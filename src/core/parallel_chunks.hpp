@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace crater {
 
@@ -32,6 +33,26 @@ void forEachChunk(int threads, std::size_t n, std::size_t chunk, const Body& bod
 #pragma omp parallel for num_threads(team) schedule(static)
 #endif
   for (std::size_t c = 0; c < chunks; ++c) body(c * chunk, std::min(n, (c + 1) * chunk), c);
+}
+
+/// Calls body(borders[t], borders[t + 1], t) for every range t of `borders` (ascending,
+/// borders.size() - 1 ranges), range t on thread t: a split chosen by the caller (the
+/// threaded pair forces place theirs by the threads' speeds, and the pass over the bodies
+/// follows it, so that each thread meets the bodies of its own pairs). `body` must not throw.
+template <class Body>
+void forEachRange(const std::vector<std::size_t>& borders, const Body& body) {
+  const int team = static_cast<int>(borders.size()) - 1;
+  if (team <= 1) {
+    for (int t = 0; t < team; ++t) body(borders[0], borders[1], std::size_t{0});
+    return;
+  }
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+#endif
+  for (int t = 0; t < team; ++t) {
+    const auto u = static_cast<std::size_t>(t);
+    body(borders[u], borders[u + 1], u);
+  }
 }
 
 }  // namespace crater

@@ -1,6 +1,7 @@
 #include "core/threaded_pair_forces.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/parallel_chunks.hpp"
 
@@ -10,23 +11,74 @@
 
 namespace crater {
 
-void ThreadedPairForces::split(const PairList& pairs, int team) {
+void ThreadedPairForces::indexBlocks(const PairList& pairs, int team, std::size_t bodies) {
   const std::size_t n = pairs.size();
-  const std::size_t blocks = chunkCount(n, kPairBlock);
-  first_block_.resize(static_cast<std::size_t>(team) + 1);
-  shared_limit_.assign(static_cast<std::size_t>(team), -1);
-  // Equal shares of blocks, so of pairs: the branch-free kernel costs the same per pair.
-  for (int t = 0; t <= team; ++t) first_block_[t] = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
-  std::int64_t largest = -1;
-  std::size_t k = 0;
-  for (int t = 1; t < team; ++t) {
-    const std::size_t end = std::min(n, first_block_[t] * kPairBlock);
-    for (; k < end; ++k) largest = std::max<std::int64_t>(largest, pairs.j[k]);
-    shared_limit_[t] = largest;
+  block_max_j_.assign(chunkCount(n, kPairBlock), 0);
+  block_first_i_.resize(block_max_j_.size());
+  for (std::size_t c = 0; c < block_first_i_.size(); ++c) block_first_i_[c] = pairs.i[c * kPairBlock];
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t& top = block_max_j_[k / kPairBlock];
+    top = std::max(top, pairs.j[k]);
   }
+  if (weight_.size() != static_cast<std::size_t>(team)) weight_.assign(static_cast<std::size_t>(team), 1.0 / team);
+  seconds_.assign(static_cast<std::size_t>(team), 0.0);
   deferred_.resize(static_cast<std::size_t>(team));
   team_ = team;
   split_pairs_ = n;
+  placeBorders(bodies);
+}
+
+void ThreadedPairForces::setShares(std::vector<double> shares) {
+  double total = 0.0;
+  for (double w : shares) total += w;
+  for (double& w : shares) w /= total;
+  weight_ = std::move(shares);
+  generation_ = -1;  // place the borders anew at the next call
+}
+
+void ThreadedPairForces::placeBorders(std::size_t bodies) {
+  const std::size_t blocks = block_max_j_.size();
+  const auto team = static_cast<std::size_t>(team_);
+  first_block_.assign(team + 1, blocks);
+  first_block_[0] = 0;
+  double cumulative = 0.0;
+  for (std::size_t t = 1; t < team; ++t) {
+    cumulative += weight_[t - 1];
+    // At least one block a range (the team has no more threads than blocks).
+    const auto border = static_cast<std::size_t>(cumulative * static_cast<double>(blocks) + 0.5);
+    first_block_[t] = std::clamp(border, first_block_[t - 1] + 1, blocks - (team - t));
+  }
+  shared_limit_.assign(team, -1);
+  std::int64_t largest = -1;
+  std::size_t c = 0;
+  for (std::size_t t = 1; t < team; ++t) {
+    for (; c < first_block_[t]; ++c) largest = std::max<std::int64_t>(largest, block_max_j_[c]);
+    shared_limit_[t] = largest;
+  }
+  body_border_.assign(team + 1, bodies);
+  body_border_[0] = 0;
+  for (std::size_t t = 1; t < team; ++t) {
+    body_border_[t] = first_block_[t] < blocks ? block_first_i_[first_block_[t]] : bodies;
+  }
+}
+
+void ThreadedPairForces::rebalance(std::size_t bodies) {
+  // Speed of thread t = its pairs / its time; the new weights are the speeds' shares,
+  // mixed with the old ones so that one slow step (a time slice lost) moves little.
+  const std::size_t blocks = block_max_j_.size();
+  std::vector<double> speed(weight_.size());
+  double total = 0.0;
+  for (std::size_t t = 0; t < weight_.size(); ++t) {
+    const double share = static_cast<double>(first_block_[t + 1] - first_block_[t]) / static_cast<double>(blocks);
+    if (!(seconds_[t] > 0.0)) return;
+    speed[t] = share / seconds_[t];
+    total += speed[t];
+  }
+  constexpr double kMix = 0.2;
+  for (std::size_t t = 0; t < weight_.size(); ++t) {
+    weight_[t] = (1.0 - kMix) * weight_[t] + kMix * speed[t] / total;
+  }
+  placeBorders(bodies);
 }
 
 template <bool kFriction>
@@ -34,17 +86,16 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
                                   double dt, double worst_so_far, bool clear_torque) {
   const BodyArrays p(particles);
   const PairArrays q(pairs);
-  const std::size_t n = pairs.size(), bodies = particles.size();
+  const std::size_t n = pairs.size();
   const int team = team_;
   auto zeroShare = [&](int t) {
-    const auto share = [&](std::size_t total, int u) {
-      return total * static_cast<std::size_t>(u) / static_cast<std::size_t>(team);
-    };
-    // The zero the serial path fills the arrays with, a share of the bodies per thread.
-    std::fill(p.fx + share(bodies, t), p.fx + share(bodies, t + 1), 0.0);
-    std::fill(p.fy + share(bodies, t), p.fy + share(bodies, t + 1), 0.0);
-    std::fill(p.contact_force + share(bodies, t), p.contact_force + share(bodies, t + 1), 0.0);
-    if (clear_torque) std::fill(p.torque + share(bodies, t), p.torque + share(bodies, t + 1), 0.0);
+    // The zero the serial path fills the arrays with, on the thread's own bodies.
+    const std::size_t from = body_border_[static_cast<std::size_t>(t)];
+    const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
+    std::fill(p.fx + from, p.fx + to, 0.0);
+    std::fill(p.fy + from, p.fy + to, 0.0);
+    std::fill(p.contact_force + from, p.contact_force + to, 0.0);
+    if (clear_torque) std::fill(p.torque + from, p.torque + to, 0.0);
   };
   auto pairsOf = [&](int t) {
     std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
@@ -78,7 +129,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const int t = omp_get_thread_num();
     zeroShare(t);
 #pragma omp barrier
+    const double start = omp_get_wtime();
     pairsOf(t);
+    seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - start;
   }
 #else
   for (int t = 0; t < team; ++t) zeroShare(t);
@@ -95,8 +148,10 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
                                                              static_cast<std::size_t>(std::max(threads, 1))));
   if (list_generation != generation_ || n != split_pairs_ || team != team_) {
-    split(pairs, team);
+    indexBlocks(pairs, team, p.size());
     generation_ = list_generation;
+  } else if (team > 1) {
+    rebalance(p.size());
   }
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;

@@ -7,6 +7,11 @@
 // pair order (pair_scatter.hpp). Pairs are sorted by (i, j), and an earlier range touches
 // only bodies up to its largest j, so the kept contributions are the few of the bodies near
 // the ranges' borders.
+//
+// The split follows the threads' speeds: on a shared machine one core may run slower than
+// the other, and an equal split would keep the faster one waiting. Each call times every
+// range and moves the borders towards equal times. Where the borders lie changes nothing in
+// the results (the kept contributions restore the serial order for any split).
 #pragma once
 
 #include <cstdint>
@@ -29,13 +34,25 @@ class ThreadedPairForces {
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                  ForceStats& stats, std::int64_t list_generation, int threads, bool clear_torque);
+  /// Where each thread's bodies begin (and, last, the number of bodies) at the latest call:
+  /// the bodies of its pairs, so that a pass over the bodies split the same way finds them
+  /// in the thread's cache. Empty before the first call.
+  const std::vector<std::size_t>& bodyBorders() const { return body_border_; }
+  /// Sets the threads' shares of the pairs (one per thread, normalised here) for the next
+  /// call, which the measured speeds then move: any shares give the same bits (the tests
+  /// check skewed ones).
+  void setShares(std::vector<double> shares);
 
  private:
   template <bool kFriction>
   void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst,
                 bool clear_torque);
-  /// The ranges of `team` threads over the list's blocks and what each must keep.
-  void split(const PairList& pairs, int team);
+  /// The largest j of every block of the list (a new list, or a new team).
+  void indexBlocks(const PairList& pairs, int team, std::size_t bodies);
+  /// Borders of the ranges from the threads' weights, and what each range must keep.
+  void placeBorders(std::size_t bodies);
+  /// Moves the weights towards the speeds the last call measured.
+  void rebalance(std::size_t bodies);
 
   std::vector<PairBlockStats> blocks_;
   /// Range t is blocks [first_block_[t], first_block_[t + 1]).
@@ -44,6 +61,11 @@ class ThreadedPairForces {
   /// contributions to bodies up to it.
   std::vector<std::int64_t> shared_limit_;
   std::vector<std::vector<DeferredForce>> deferred_;
+  std::vector<std::uint32_t> block_max_j_;    ///< largest j of each block
+  std::vector<std::uint32_t> block_first_i_;  ///< i of each block's first pair
+  std::vector<std::size_t> body_border_;
+  std::vector<double> weight_;   ///< share of the pairs each thread gets, summing to 1
+  std::vector<double> seconds_;  ///< each range's time at the last call [s]
   std::int64_t generation_ = -1;
   std::size_t split_pairs_ = 0;
   int team_ = 0;

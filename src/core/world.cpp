@@ -390,11 +390,17 @@ double World::kickAndDrift(bool pending, double h, double predict) {
   };
   PassMaxima found;
   if (config_.threads > 1) {
-    // A maximum is exact in any order: the chunks' maxima give the serial one.
-    chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
-    forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
-      chunk_maxima_[c] = range(begin, end);
-    });
+    // A maximum is exact in any order: the chunks' maxima give the serial one. Each thread
+    // takes the bodies of its own pairs when the pair forces have placed their split.
+    const std::vector<std::size_t>& borders = threaded_pairs_.bodyBorders();
+    auto measure = [&](std::size_t begin, std::size_t end, std::size_t c) { chunk_maxima_[c] = range(begin, end); };
+    if (borders.size() > 2 && borders.back() == n) {
+      chunk_maxima_.assign(borders.size() - 1, PassMaxima{});
+      forEachRange(borders, measure);
+    } else {
+      chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
+      forEachChunk(config_.threads, n, kBodyChunk, measure);
+    }
     for (const PassMaxima& m : chunk_maxima_) {  // a NaN is kept
       if (!(m.v2 <= found.v2)) found.v2 = m.v2;
       if (!(m.d2 <= found.d2)) found.d2 = m.d2;
