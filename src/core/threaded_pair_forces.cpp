@@ -126,12 +126,16 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
 #ifdef _OPENMP
 #pragma omp parallel num_threads(team)
   {
-    const int t = omp_get_thread_num();
-    zeroShare(t);
+    // Range t on thread t; should OpenMP give fewer threads (a thread limit), each takes
+    // every got-th range, so that every range is done whatever the team.
+    const int got = omp_get_num_threads();
+    for (int t = omp_get_thread_num(); t < team; t += got) zeroShare(t);
 #pragma omp barrier
-    const double start = omp_get_wtime();
-    pairsOf(t);
-    seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - start;
+    for (int t = omp_get_thread_num(); t < team; t += got) {
+      const double start = omp_get_wtime();
+      pairsOf(t);
+      seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - start;
+    }
   }
 #else
   for (int t = 0; t < team; ++t) zeroShare(t);
