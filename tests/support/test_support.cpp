@@ -98,4 +98,20 @@ std::string readFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+void addJitteredGrid(World& world, const JitteredGrid& grid) {
+  std::uint64_t state = grid.seed;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      const double vx = grid.speed * (uniform() - 0.5), vy = grid.speed * (uniform() - 0.5);
+      const double omega = grid.spin * (uniform() - 0.5), radius = 0.45e-3 + 0.1e-3 * uniform();
+      world.add({.x = 1.0e-3 + col * grid.spacing, .y = 1.0e-3 + row * grid.spacing, .vx = vx,
+                 .vy = vy, .omega = omega, .radius = radius});
+    }
+  }
+}
+
 }  // namespace crater::test

@@ -1,6 +1,7 @@
 // Shared set-ups for the tests: small worlds built by hand, and running the crater binary.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,5 +54,16 @@ std::filesystem::path freshDirectory(const std::string& name);
 /// Writes text to a file, creating parents.
 void writeFile(const std::filesystem::path& path, const std::string& text);
 std::string readFile(const std::filesystem::path& path);
+
+/// A packed polydisperse bed: rows x cols grains on a square grid of `spacing` [m] from
+/// (1 mm, 1 mm), radii 0.45-0.55 mm (overlapping where the spacing is 1 mm), velocity
+/// components within +-speed/2 [m/s] and spins within +-spin/2 [rad/s], drawn per grain in
+/// the order vx, vy, omega, radius from a fixed 64-bit LCG seeded with `seed`.
+struct JitteredGrid {
+  int rows = 0, cols = 0;
+  std::uint64_t seed = 1;
+  double spacing = 1.0e-3, speed = 2.0, spin = 2000.0;
+};
+void addJitteredGrid(World& world, const JitteredGrid& grid);
 
 }  // namespace crater::test

@@ -19,18 +19,7 @@ std::unique_ptr<World> makeBed() {
   WorldConfig config = test::makeConfig(test::makeLaw(0.5, 0.5), 0.02, /*gravity=*/true);
   config.walls = test::boxWalls(0.066, 0.09, true, true, true, true);
   auto world = std::make_unique<World>(config);
-  std::uint64_t state = 99;
-  auto uniform = [&state] {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
-  };
-  for (int row = 0; row < 60; ++row) {
-    for (int col = 0; col < 60; ++col) {
-      world->add({.x = 1.0e-3 + col * 1.0e-3, .y = 1.0e-3 + row * 1.0e-3,
-                  .vx = 2.0 * (uniform() - 0.5), .vy = 2.0 * (uniform() - 0.5),
-                  .omega = 2000.0 * (uniform() - 0.5), .radius = 0.45e-3 + 0.1e-3 * uniform()});
-    }
-  }
+  test::addJitteredGrid(*world, {.rows = 60, .cols = 60, .seed = 99});
   world->start();
   for (int k = 0; k < 40; ++k) world->step();
   return world;

@@ -24,18 +24,7 @@ WorldConfig bedConfig(double friction, Integrator integrator, int threads) {
 
 std::unique_ptr<World> makeBed(double friction, Integrator integrator, int threads) {
   auto world = std::make_unique<World>(bedConfig(friction, integrator, threads));
-  std::uint64_t state = 2024;
-  auto uniform = [&state] {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
-  };
-  for (int row = 0; row < 50; ++row) {
-    for (int col = 0; col < 60; ++col) {
-      world->add({.x = 1.0e-3 + col * 1.0e-3, .y = 1.0e-3 + row * 1.0e-3,
-                  .vx = 2.0 * (uniform() - 0.5), .vy = 2.0 * (uniform() - 0.5),
-                  .omega = 2000.0 * (uniform() - 0.5), .radius = 0.45e-3 + 0.1e-3 * uniform()});
-    }
-  }
+  test::addJitteredGrid(*world, {.rows = 50, .cols = 60, .seed = 2024});
   world->add({.x = 0.033, .y = 0.0562, .vy = -20.0, .radius = 5e-3, .density = 7800,
               .kind = BodyKind::kProjectile});
   world->start();

@@ -19,18 +19,7 @@ WorldConfig gasConfig() {
 }
 
 void addGas(World& world) {
-  std::uint64_t state = 12345;
-  auto uniform = [&state] {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
-  };
-  for (int row = 0; row < 12; ++row) {
-    for (int col = 0; col < 14; ++col) {
-      world.add({.x = 1.0e-3 + col * 1.05e-3, .y = 1.0e-3 + row * 1.05e-3,
-                 .vx = uniform() - 0.5, .vy = uniform() - 0.5, .omega = 100.0 * (uniform() - 0.5),
-                 .radius = 0.45e-3 + 0.1e-3 * uniform()});
-    }
-  }
+  test::addJitteredGrid(world, {.rows = 12, .cols = 14, .seed = 12345, .spacing = 1.05e-3, .speed = 1.0, .spin = 100.0});
   world.add({.x = 0.01, .y = 0.024, .vy = -2.0, .radius = 2.5e-3, .density = 7800,
              .kind = BodyKind::kProjectile});
 }
