@@ -65,18 +65,20 @@ void ThreadedPairForces::placeBorders(std::size_t bodies) {
 void ThreadedPairForces::rebalance(std::size_t bodies) {
   // Speed of thread t = its pairs / its time; the new weights are the speeds' shares,
   // mixed with the old ones so that one slow step (a time slice lost) moves little.
+  // The speeds replace the times in seconds_ (the next call times anew): no allocation a step.
   const std::size_t blocks = block_max_j_.size();
-  std::vector<double> speed(weight_.size());
+  for (double s : seconds_) {
+    if (!(s > 0.0)) return;
+  }
   double total = 0.0;
   for (std::size_t t = 0; t < weight_.size(); ++t) {
     const double share = static_cast<double>(first_block_[t + 1] - first_block_[t]) / static_cast<double>(blocks);
-    if (!(seconds_[t] > 0.0)) return;
-    speed[t] = share / seconds_[t];
-    total += speed[t];
+    seconds_[t] = share / seconds_[t];
+    total += seconds_[t];
   }
   constexpr double kMix = 0.2;
   for (std::size_t t = 0; t < weight_.size(); ++t) {
-    weight_[t] = (1.0 - kMix) * weight_[t] + kMix * speed[t] / total;
+    weight_[t] = (1.0 - kMix) * weight_[t] + kMix * seconds_[t] / total;
   }
   placeBorders(bodies);
 }
