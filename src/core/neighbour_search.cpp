@@ -196,21 +196,35 @@ void NeighbourSearch::update(const Particles& p, double small_drift) {
 
 void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
                                    std::vector<std::uint32_t>& out) const {
+  // Without a branch per candidate: which half of a cell's bodies have b > a, and which of
+  // those are within reach, changes from one candidate to the next, and the two branches
+  // this loop had were mispredicted often (bench/RESULTS.md). Every candidate is written
+  // at the end of `out` and kept by advancing the end.
   const std::size_t first = out.size();
   const int cx = grid_.columnOf(p.x[a]);
   const int cy = grid_.rowOf(p.y[a]);
-  for (int gy = std::max(0, cy - 1); gy <= std::min(grid_.rows() - 1, cy + 1); ++gy) {
-    for (int gx = std::max(0, cx - 1); gx <= std::min(grid_.columns() - 1, cx + 1); ++gx) {
-      for (const std::uint32_t* it = grid_.begin(gx, gy); it != grid_.end(gx, gy); ++it) {
-        const std::uint32_t b = *it;
-        if (b <= a) continue;
-        const double dx = p.x[b] - p.x[a];
-        const double dy = p.y[b] - p.y[a];
-        const double reach = p.radius[a] + p.radius[b] + skin_;
-        if (dx * dx + dy * dy < reach * reach) out.push_back(b);
-      }
+  const int x_lo = std::max(0, cx - 1), x_hi = std::min(grid_.columns() - 1, cx + 1);
+  const int y_lo = std::max(0, cy - 1), y_hi = std::min(grid_.rows() - 1, cy + 1);
+  std::size_t candidates = 0;
+  for (int gy = y_lo; gy <= y_hi; ++gy) {
+    candidates += static_cast<std::size_t>(grid_.end(x_hi, gy) - grid_.begin(x_lo, gy));
+  }
+  out.resize(first + candidates);
+  std::uint32_t* const kept = out.data() + first;
+  std::size_t n = 0;
+  const double xa = p.x[a], ya = p.y[a], ra = p.radius[a];
+  for (int gy = y_lo; gy <= y_hi; ++gy) {
+    // The cells of a row are contiguous in the grid: one run of bodies from x_lo to x_hi.
+    for (const std::uint32_t* it = grid_.begin(x_lo, gy); it != grid_.end(x_hi, gy); ++it) {
+      const std::uint32_t b = *it;
+      const double dx = p.x[b] - xa;
+      const double dy = p.y[b] - ya;
+      const double reach = ra + p.radius[b] + skin_;
+      kept[n] = b;
+      n += (b > a) & (dx * dx + dy * dy < reach * reach);
     }
   }
+  out.resize(first + n);
   std::sort(out.begin() + static_cast<long>(first), out.end());
 }
 
