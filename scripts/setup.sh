@@ -3,6 +3,17 @@
 # a Release tree in build/. Safe to run again: it does nothing that is already done.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${CRATER_BUILD_DIR:-$here/build}
+# One set-up at a time per build tree: two makes in one tree overwrite each other's
+# binaries ("Text file busy"). The lock is held until this script and every make it
+# started are done (they inherit the descriptor), so a second run waits, then finds the
+# tree built.
+mkdir -p "$build_dir"
+exec 9>"$build_dir/.setup.lock"
+if ! flock -n 9; then
+  echo "setup: another set-up is building $build_dir; waiting for it" >&2
+  flock 9
+fi
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
@@ -24,6 +35,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-build_dir=${CRATER_BUILD_DIR:-$here/build}
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" -j "$(nproc)"
