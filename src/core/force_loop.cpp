@@ -14,8 +14,9 @@ constexpr std::uint8_t kApart = kPairApart, kLoaded = kPairLoaded, kClipped = kP
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
 void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
-              ForceStats& stats) {
-  const BodyArrays p(particles);
+              ForceStats& stats, BodyRecordWindow* window) {
+  if (window != nullptr) window->invalidate();  // the bodies have moved
+  const BodyArrays p(particles, window);
   const PairArrays q(pairs);
   const std::size_t n = pairs.size();
   PairBatch batch;
@@ -91,11 +92,11 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
 }  // namespace
 
 void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                   ForceStats& stats) {
+                   ForceStats& stats, BodyRecordWindow* window) {
   if (law.frictional()) {
-    pairLoop<true>(p, pairs, law, dt, stats);
+    pairLoop<true>(p, pairs, law, dt, stats, window);
   } else {
-    pairLoop<false>(p, pairs, law, dt, stats);
+    pairLoop<false>(p, pairs, law, dt, stats, window);
   }
 }
 

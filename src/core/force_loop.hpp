@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "core/body_record_window.hpp"
 #include "core/contact_law.hpp"
 #include "core/pair_list.hpp"
 #include "core/particles.hpp"
@@ -30,9 +31,11 @@ struct ForceStats {
 };
 
 /// Adds the forces of every touching pair of `pairs` to p.fx, p.fy, p.torque and
-/// p.contact_force; erases the history of pairs that are apart.
+/// p.contact_force; erases the history of pairs that are apart. With a `window`, the
+/// bodies are read through their records (the same bits, faster where pairs join bodies
+/// close in index: a list of grains sorted in space).
 void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                   ForceStats& stats);
+                   ForceStats& stats, BodyRecordWindow* window = nullptr);
 
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,

@@ -15,9 +15,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/body_record_window.hpp"
 #include "core/contact_law.hpp"
 #include "core/pair_list.hpp"
 #include "core/particles.hpp"
+#include "core/simd_transpose.hpp"
 
 namespace crater {
 
@@ -50,12 +52,15 @@ struct BodyArrays {
   double* __restrict fy;
   double* __restrict torque;
   double* __restrict contact_force;
+  /// Where the gather may copy the bodies' records (null: it reads the arrays).
+  BodyRecordWindow* window = nullptr;
 
-  explicit BodyArrays(Particles& p)
+  explicit BodyArrays(Particles& p, BodyRecordWindow* records = nullptr)
       : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
         vx_pred(p.vx_pred.data()), vy_pred(p.vy_pred.data()), omega(p.omega.data()),
         radius(p.radius.data()), fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()),
-        contact_force(p.contact_force.data()) {}
+        contact_force(p.contact_force.data()), window(records) {}
+  RecordSources sources() const { return {x, y, vx, vy, vx_pred, vy_pred, radius, omega}; }
 };
 
 /// Raw views of a pair list: the pairs, their dashpots and the history the kernel updates.
@@ -93,9 +98,10 @@ struct PairBlockStats {
   std::size_t worst_pair = 0;  ///< pair index of `worst`; only meaningful if it rose
 };
 
-/// The body data of a batch's pairs, gathered into lanes: loaded one pair at a time by
-/// scalar loads (faster here than vector gathers, see bench/RESULTS.md), so that the force
-/// loop reads contiguous arrays only.
+/// The body data of a batch's pairs, gathered into lanes, so that the force loop reads
+/// contiguous arrays only: from the bodies' records where a window is given and the machine
+/// has AVX-512 (two vector loads a pair), else one pair at a time by scalar loads (faster
+/// here than vector gathers, see bench/RESULTS.md). The same numbers either way.
 struct PairInputs {
   alignas(64) double dx[kPairBatch];   ///< x_b - x_a [m]
   alignas(64) double dy[kPairBatch];
@@ -119,7 +125,40 @@ template <bool kFriction>
 CRATER_SCALAR_LOOP inline void gatherPairInputs(
     const BodyArrays& p, const std::uint32_t* __restrict pi, const std::uint32_t* __restrict pj,
     std::size_t count, PairInputs& in) {
-  for (std::size_t k = 0; k < count; ++k) {
+  std::size_t k = 0;
+#if defined(__AVX512F__)
+  if (p.window != nullptr && count >= 8) {
+    std::uint32_t last = 0;  // the largest j (and so the largest body) of the batch
+    for (std::size_t m = 0; m < count; ++m) last = std::max(last, pj[m]);
+    if (p.window->cover(p.sources(), pi[0], last)) {
+      const double* __restrict rec = p.window->data();
+      const std::uint32_t mask = p.window->mask();
+      for (; k + 8 <= count; k += 8) {
+        __m512d lanes[8];
+        for (std::size_t l = 0; l < 8; ++l) {
+          const std::uint32_t a = pi[k + l], b = pj[k + l];
+          const __m512d ra = _mm512_load_pd(rec + kRecordDoubles * (a & mask));
+          const __m512d rb = _mm512_load_pd(rec + kRecordDoubles * (b & mask));
+          // b - a: dx, dy, v_a - v_b, predicted v_a - v_b (the velocities are negated);
+          // then r_a in the radius lane and omega_a r_a + omega_b r_b in the spin lane.
+          const __m512d d = _mm512_mask_add_pd(_mm512_sub_pd(rb, ra), 1u << kLaneSpin, ra, rb);
+          lanes[l] = _mm512_mask_mov_pd(d, 1u << kLaneRadius, ra);
+          in.rb[k + l] = rec[kRecordDoubles * (b & mask) + kLaneRadius];
+        }
+        transpose8x8(lanes);
+        _mm512_store_pd(in.dx + k, lanes[kLaneX]);
+        _mm512_store_pd(in.dy + k, lanes[kLaneY]);
+        _mm512_store_pd(in.rvx + k, lanes[kLaneVx]);
+        _mm512_store_pd(in.rvy + k, lanes[kLaneVy]);
+        _mm512_store_pd(in.pvx + k, lanes[kLanePvx]);
+        _mm512_store_pd(in.pvy + k, lanes[kLanePvy]);
+        _mm512_store_pd(in.ra + k, lanes[kLaneRadius]);
+        if constexpr (kFriction) _mm512_store_pd(in.spin + k, lanes[kLaneSpin]);
+      }
+    }
+  }
+#endif
+  for (; k < count; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
     in.dx[k] = p.x[b] - p.x[a];
     in.dy[k] = p.y[b] - p.y[a];

@@ -23,9 +23,16 @@ void ThreadedPairForces::indexBlocks(const PairList& pairs, int team, std::size_
   if (weight_.size() != static_cast<std::size_t>(team)) weight_.assign(static_cast<std::size_t>(team), 1.0 / team);
   seconds_.assign(static_cast<std::size_t>(team), 0.0);
   deferred_.resize(static_cast<std::size_t>(team));
+  windows_.resize(static_cast<std::size_t>(team));
   team_ = team;
   split_pairs_ = n;
   placeBorders(bodies);
+}
+
+std::size_t ThreadedPairForces::windowBytes() const {
+  std::size_t bytes = 0;
+  for (const BodyRecordWindow& w : windows_) bytes += w.bytes();
+  return bytes;
 }
 
 void ThreadedPairForces::setShares(std::vector<double> shares) {
@@ -102,6 +109,10 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
   auto pairsOf = [&](int t) {
     std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
     deferred.clear();
+    BodyRecordWindow& window = windows_[static_cast<std::size_t>(t)];
+    window.invalidate();  // the bodies have moved
+    BodyArrays mine = p;
+    mine.window = &window;
     const std::int64_t limit = shared_limit_[static_cast<std::size_t>(t)];
     PairBatch batch;
     for (std::size_t c = first_block_[t]; c < first_block_[t + 1]; ++c) {
@@ -112,7 +123,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       s.worst_pair = n;
       for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
         const std::size_t count = std::min(kPairBatch, block_end - begin);
-        s.contacts += evaluatePairBatch<kFriction>(p, q, begin, count, law, dt, batch);
+        s.contacts += evaluatePairBatch<kFriction>(mine, q, begin, count, law, dt, batch);
         addBatchStats(batch, begin, count, s);
         // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
         if (static_cast<std::int64_t>(q.i[begin]) > limit) {

@@ -42,6 +42,8 @@ class ThreadedPairForces {
   /// call, which the measured speeds then move: any shares give the same bits (the tests
   /// check skewed ones).
   void setShares(std::vector<double> shares);
+  /// Bytes the threads' record windows hold.
+  std::size_t windowBytes() const;
 
  private:
   template <bool kFriction>
@@ -61,6 +63,7 @@ class ThreadedPairForces {
   /// contributions to bodies up to it.
   std::vector<std::int64_t> shared_limit_;
   std::vector<std::vector<DeferredForce>> deferred_;
+  std::vector<BodyRecordWindow> windows_;  ///< each range's records (pair_kernel.hpp)
   std::vector<std::uint32_t> block_max_j_;    ///< largest j of each block
   std::vector<std::uint32_t> block_first_i_;  ///< i of each block's first pair
   std::vector<std::size_t> body_border_;

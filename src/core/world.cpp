@@ -133,7 +133,7 @@ void World::computeForces() {
     std::fill(p.fy.begin(), p.fy.end(), 0.0);
     if (torques_) std::fill(p.torque.begin(), p.torque.end(), 0.0);
     std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
-    addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats);
+    addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);

@@ -107,6 +107,8 @@ class World {
   /// Index of the body with this id (ids never change; indices may).
   std::uint32_t indexOf(std::uint32_t id) const { return index_of_id_[id]; }
   const NeighbourSearch& neighbours() const { return neighbours_; }
+  /// Bytes of the pair loops' record windows (scratch, a few rows of bodies).
+  std::size_t recordWindowBytes() const { return pair_window_.bytes() + threaded_pairs_.windowBytes(); }
   const ForceStats& lastForces() const { return last_stats_; }
   double maxOverlapRatio() const { return max_overlap_seen_; }
 
@@ -175,7 +177,8 @@ class World {
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
   double last_external_work_ = 0.0;  ///< of the latest step [J]
   double reference_energy_ = 0.0;
-  ThreadedPairForces threaded_pairs_;  ///< scratch of threads > 1, rebuilt from the lists
+  ThreadedPairForces threaded_pairs_;
+  BodyRecordWindow pair_window_;  ///< scratch of the serial pair loop's gather  ///< scratch of threads > 1, rebuilt from the lists
   std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the threaded pass over the bodies
 };
 

@@ -127,6 +127,7 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
                                        &p.inv_mass, &p.inv_inertia, &p.gravity_scale, &p.contact_force}) {
     body_bytes += bytesOf(*v);
   }
+  body_bytes += static_cast<double>(world.recordWindowBytes());  // scratch, but kept
   const NeighbourState& nb = state.neighbours;
   body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.is_large) + bytesOf(nb.small_ref_x) +
                 bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
