@@ -42,7 +42,9 @@ struct RecordSources {
   const double* omega;
 };
 
-class BodyRecordWindow {
+// A cache line of its own: the threads' windows lie side by side in a vector, and each
+// thread writes its own window's bounds at every batch.
+class alignas(64) BodyRecordWindow {
  public:
   /// The most slots a window grows to (4 MiB). A batch whose bodies span more is gathered
   /// from the arrays instead (the same numbers, only slower).
