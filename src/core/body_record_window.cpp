@@ -22,7 +22,7 @@ bool BodyRecordWindow::cover(const RecordSources& src, std::uint32_t first, std:
   const std::size_t need = std::size_t{last} - first + 1;
   if (need > slots_) {
     if (need > kMaxSlots) return false;
-    reserve(std::max<std::size_t>(1024, std::bit_ceil(need)));
+    reserve(std::max<std::size_t>(64, std::bit_ceil(need)));
   }
   if (first < lo_ || first >= hi_) lo_ = hi_ = first;  // nothing kept is of use
   if (last >= hi_) {
