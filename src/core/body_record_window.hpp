@@ -10,7 +10,8 @@
 // bodies [i of its first pair, largest j]: a span of about two rows of grains. The window
 // keeps the records of the latest span in a ring of 2^k slots (body b in slot b mod 2^k),
 // filled just before the pairs that need them, while the bodies' arrays are still in the
-// cache. It costs a few kilobytes, not 64 bytes per body, and no pass over memory.
+// cache. It costs about 16 kB at 4k bodies and 1 MB at 256k, not 64 bytes per body, and no
+// pass over memory.
 //
 // The records hold the same numbers the scalar gather reads, and the kernel gets the same
 // bits from them (tests/unit/body_record_window_test.cpp).
@@ -55,7 +56,8 @@ class alignas(64) BodyRecordWindow {
 
   /// Makes the records of bodies [first, last] present, copying from `src` those that are
   /// not; grows the ring if the span needs it. False if the span is wider than kMaxSlots.
-  /// A later call must not ask for a first body below this one's (the pairs' order).
+  /// Fastest when `first` never decreases (the pairs' order); a call below what the window
+  /// holds copies its span anew.
   bool cover(const RecordSources& src, std::uint32_t first, std::uint32_t last);
 
   /// The record of body b (covered by the last cover()).
