@@ -128,8 +128,15 @@ CRATER_SCALAR_LOOP inline void gatherPairInputs(
   std::size_t k = 0;
 #if defined(__AVX512F__)
   if (p.window != nullptr && count >= 8) {
-    std::uint32_t last = 0;  // the largest j (and so the largest body) of the batch
-    for (std::size_t m = 0; m < count; ++m) last = std::max(last, pj[m]);
+    // The largest j (and so the largest body) of the batch, 16 at a time.
+    __m512i top = _mm512_setzero_si512();
+    std::size_t m = 0;
+    for (; m + 16 <= count; m += 16) top = maxU32(top, _mm512_loadu_si512(pj + m));
+    alignas(64) std::uint32_t tops[16];
+    _mm512_store_si512(tops, top);
+    std::uint32_t last = 0;
+    for (const std::uint32_t t : tops) last = std::max(last, t);
+    for (; m < count; ++m) last = std::max(last, pj[m]);
     if (p.window->cover(p.sources(), pi[0], last)) {
       const double* __restrict rec = p.window->data();
       const std::uint32_t mask = p.window->mask();

@@ -41,6 +41,9 @@ inline void transpose8x8(__m512d (&rows)[8]) {
   rows[7] = joinHalves<0xEE>(s3, s7);
 }
 
+/// The lane-wise maximum of 16 unsigned 32-bit integers (masked form: GCC bug 105593).
+inline __m512i maxU32(__m512i a, __m512i b) { return _mm512_mask_max_epu32(a, 0xFFFF, a, b); }
+
 /// -v for every lane: the sign bit flipped, as the scalar -v (0 - v would give +0 for +0).
 inline __m512d negate(__m512d v) {
   return _mm512_castsi512_pd(
