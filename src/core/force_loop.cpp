@@ -60,8 +60,8 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
       const double since = sinceEdge(-delta, parting, dt, law.onset_correction);
       if (pairs.touching[k] == kLoaded && since >= 0.0) {
         const double f = edgeSpringForce(law.kn, since, parting, dt);
-        p.fx[a] -= f * nx;
-        p.fy[a] -= f * ny;
+        p.sums[a].fx -= f * nx;
+        p.sums[a].fy -= f * ny;
       }
       if constexpr (kFriction) pairs.xi[k] = 0.0;
       pairs.touching[k] = kApart;
@@ -77,12 +77,12 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
       tangentialForce(law, delta, vt, dt, pairs.xi[k], f);
       fxa += -f.tangential * ny;
       fya += f.tangential * nx;
-      p.torque[a] += p.radius[a] * f.tangential;
+      p.sums[a].torque += p.radius[a] * f.tangential;
       stats.slip_dissipation += f.slip_dissipation;
     }
-    p.fx[a] += fxa;
-    p.fy[a] += fya;
-    p.contact_force[a] += f.normal;
+    p.sums[a].fx += fxa;
+    p.sums[a].fy += fya;
+    p.sums[a].contact_force += f.normal;
     stats.normal_dissipation += f.normal_dissipation;
     ++stats.contacts;
     stats.note(delta / p.radius[a], a, -1 - w);

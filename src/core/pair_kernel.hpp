@@ -31,7 +31,7 @@ constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
 /// depends on its order, and this order does not depend on the number of threads.
 constexpr std::size_t kPairBlock = 1024;
 
-/// Pairs per batch of the kernel: its results (7 doubles a pair) stay in the L1 cache
+/// Pairs per batch of the kernel: its results (8 doubles a pair) stay in the L1 cache
 /// between the loop that makes them and the one that adds them to the bodies.
 constexpr std::size_t kPairBatch = 128;
 static_assert(kPairBlock % kPairBatch == 0, "a block is whole batches");
@@ -48,18 +48,14 @@ struct BodyArrays {
   const double* __restrict vy_pred;
   const double* __restrict omega;
   const double* __restrict radius;
-  double* __restrict fx;
-  double* __restrict fy;
-  double* __restrict torque;
-  double* __restrict contact_force;
+  ContactSums* __restrict sums;
   /// Where the gather may copy the bodies' records (null: it reads the arrays).
   BodyRecordWindow* window = nullptr;
 
   explicit BodyArrays(Particles& p, BodyRecordWindow* records = nullptr)
       : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
         vx_pred(p.vx_pred.data()), vy_pred(p.vy_pred.data()), omega(p.omega.data()),
-        radius(p.radius.data()), fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()),
-        contact_force(p.contact_force.data()), window(records) {}
+        radius(p.radius.data()), sums(p.sums.data()), window(records) {}
   RecordSources sources() const { return {x, y, vx, vy, vx_pred, vy_pred, radius, omega}; }
 };
 
@@ -77,14 +73,15 @@ struct PairArrays {
 };
 
 /// What the pairs of one batch give, struct of arrays: body a of pair k gets (fx, fy) and
-/// torque r_a F_t, body b gets (-fx, -fy) and r_b F_t. A pair apart gives +0.0 everywhere;
+/// torque r_a F_t, body b gets (-fx, -fy) and r_b F_t, both |F_n|. A pair apart gives +0.0 everywhere;
 /// the first step apart after a loaded contact (e = 1) gives its last spring impulse as
 /// (fx, fy) only. Adding a +0.0 changes no sum (s + 0.0 = s unless s = -0.0, and a sum that
 /// starts at +0.0 is never -0.0), so the loops add every entry without looking at the state.
 struct PairBatch {
   alignas(64) double fx[kPairBatch];
   alignas(64) double fy[kPairBatch];
-  alignas(64) double tangential[kPairBatch];          ///< F_t [N]
+  alignas(64) double torque_a[kPairBatch];            ///< r_a F_t [N m]
+  alignas(64) double torque_b[kPairBatch];            ///< r_b F_t [N m]
   alignas(64) double normal[kPairBatch];              ///< |F_n| [N]
   alignas(64) double normal_dissipation[kPairBatch];  ///< [J]
   alignas(64) double slip_dissipation[kPairBatch];    ///< [J]
@@ -246,10 +243,13 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
       const double ft = -kt * spring;
       fx += -ft * ny;
       fy += ft * nx;
-      out.tangential[k] = contact ? ft : 0.0;
+      const double tangential = contact ? ft : 0.0;
+      out.torque_a[k] = ra * tangential;
+      out.torque_b[k] = rb * tangential;
       out.slip_dissipation[k] = contact & slide ? cap * (magnitude - kept) : 0.0;
     } else {
-      out.tangential[k] = 0.0;
+      out.torque_a[k] = 0.0;
+      out.torque_b[k] = 0.0;
       out.slip_dissipation[k] = 0.0;
     }
     out.fx[k] = contact ? fx : (edge ? fe * nx : 0.0);

@@ -32,28 +32,58 @@ struct DeferredForce {
 template <bool kFriction>
 inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                          std::size_t count, const PairBatch& batch) {
+  const std::uint32_t* __restrict pi = q.i + begin;
+  const std::uint32_t* __restrict pj = q.j + begin;
+  ContactSums* __restrict sums = p.sums;
   std::size_t k = 0;
-  while (k < count) {
-    const std::uint32_t a = q.i[begin + k];
-    const double ra = p.radius[a];
-    double fx = p.fx[a], fy = p.fy[a], torque = p.torque[a], contact = p.contact_force[a];
-    for (; k < count && q.i[begin + k] == a; ++k) {
-      const std::uint32_t b = q.j[begin + k];
-      fx += batch.fx[k];
-      fy += batch.fy[k];
-      p.fx[b] -= batch.fx[k];
-      p.fy[b] -= batch.fy[k];
-      if constexpr (kFriction) {
-        torque += ra * batch.tangential[k];
-        p.torque[b] += p.radius[b] * batch.tangential[k];
+#if defined(__AVX512F__)
+  if (count >= 8) {
+    // Eight pairs at a time, transposed so that one register holds pair k's whole
+    // contribution: (fx, fy, r_a F_t, |F_n|) to a in its low half, (-fx, -fy, r_b F_t, |F_n|)
+    // to b in its high half. b's sums take it in one 32-byte read, add and write. The
+    // same additions as the scalar loop: b - f is b + (-f) in IEEE arithmetic, and without
+    // friction the torque lanes add +0.0 to +0.0.
+    auto at = [sums](std::uint32_t body) { return reinterpret_cast<double*>(sums + body); };
+    std::uint32_t run = pi[0];
+    __m256d run_sums = _mm256_load_pd(at(run));
+    for (; k + 8 <= count; k += 8) {
+      const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
+      const __m512d normal = _mm512_load_pd(batch.normal + k);
+      __m512d rows[8] = {fx, fy, _mm512_load_pd(batch.torque_a + k), normal,
+                         negate(fx), negate(fy), _mm512_load_pd(batch.torque_b + k), normal};
+      transpose8x8(rows);
+      for (std::size_t l = 0; l < 8; ++l) {
+        const std::uint32_t a = pi[k + l];
+        if (a != run) {
+          _mm256_store_pd(at(run), run_sums);
+          run = a;
+          run_sums = _mm256_load_pd(at(run));
+        }
+        run_sums = _mm256_add_pd(run_sums, lowerHalf(rows[l]));
+        double* b = at(pj[k + l]);
+        _mm256_store_pd(b, _mm256_add_pd(_mm256_load_pd(b), upperHalf(rows[l])));
       }
-      contact += batch.normal[k];
-      p.contact_force[b] += batch.normal[k];
     }
-    p.fx[a] = fx;
-    p.fy[a] = fy;
-    if constexpr (kFriction) p.torque[a] = torque;
-    p.contact_force[a] = contact;
+    _mm256_store_pd(at(run), run_sums);
+  }
+#endif
+  while (k < count) {
+    const std::uint32_t a = pi[k];
+    ContactSums run = sums[a];
+    for (; k < count && pi[k] == a; ++k) {
+      ContactSums& b = sums[pj[k]];
+      run.fx += batch.fx[k];
+      run.fy += batch.fy[k];
+      b.fx -= batch.fx[k];
+      b.fy -= batch.fy[k];
+      if constexpr (kFriction) {
+        run.torque += batch.torque_a[k];
+        b.torque += batch.torque_b[k];
+      }
+      run.contact_force += batch.normal[k];
+      b.contact_force += batch.normal[k];
+    }
+    sums[a] = run;
   }
 }
 
@@ -66,23 +96,25 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
                                   std::uint32_t shared_limit, std::vector<DeferredForce>& deferred) {
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t a = q.i[begin + k], b = q.j[begin + k];
-    const double ta = kFriction ? p.radius[a] * batch.tangential[k] : 0.0;
-    const double tb = kFriction ? p.radius[b] * batch.tangential[k] : 0.0;
+    const double ta = kFriction ? batch.torque_a[k] : 0.0;
+    const double tb = kFriction ? batch.torque_b[k] : 0.0;
     if (a <= shared_limit) {
       deferred.push_back({a, batch.fx[k], batch.fy[k], ta, batch.normal[k]});
     } else {
-      p.fx[a] += batch.fx[k];
-      p.fy[a] += batch.fy[k];
-      if constexpr (kFriction) p.torque[a] += ta;
-      p.contact_force[a] += batch.normal[k];
+      ContactSums& s = p.sums[a];
+      s.fx += batch.fx[k];
+      s.fy += batch.fy[k];
+      if constexpr (kFriction) s.torque += ta;
+      s.contact_force += batch.normal[k];
     }
     if (b <= shared_limit) {
       deferred.push_back({b, -batch.fx[k], -batch.fy[k], tb, batch.normal[k]});
     } else {
-      p.fx[b] -= batch.fx[k];
-      p.fy[b] -= batch.fy[k];
-      if constexpr (kFriction) p.torque[b] += tb;
-      p.contact_force[b] += batch.normal[k];
+      ContactSums& s = p.sums[b];
+      s.fx -= batch.fx[k];
+      s.fy -= batch.fy[k];
+      if constexpr (kFriction) s.torque += tb;
+      s.contact_force += batch.normal[k];
     }
   }
 }
@@ -91,10 +123,11 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
 template <bool kFriction>
 inline void addDeferred(const BodyArrays& p, const std::vector<DeferredForce>& deferred) {
   for (const DeferredForce& d : deferred) {
-    p.fx[d.body] += d.fx;
-    p.fy[d.body] += d.fy;
-    if constexpr (kFriction) p.torque[d.body] += d.torque;
-    p.contact_force[d.body] += d.normal;
+    ContactSums& s = p.sums[d.body];
+    s.fx += d.fx;
+    s.fy += d.fy;
+    if constexpr (kFriction) s.torque += d.torque;
+    s.contact_force += d.normal;
   }
 }
 

@@ -19,16 +19,13 @@ std::uint32_t Particles::add(const BodySpec& spec, double thickness) {
   vy_pred.push_back(spec.vy);
   omega.push_back(spec.rotation == RotationMode::kLocked ? 0.0 : spec.omega);
   angle.push_back(0.0);
-  fx.push_back(0.0);
-  fy.push_back(0.0);
-  torque.push_back(0.0);
+  sums.emplace_back();
   radius.push_back(spec.radius);
   mass.push_back(m);
   inv_mass.push_back(spec.fixed ? 0.0 : 1.0 / m);
   const bool spins = !spec.fixed && spec.rotation == RotationMode::kFree;
   inv_inertia.push_back(spins ? 1.0 / inertia : 0.0);
   gravity_scale.push_back(spec.fixed ? 0.0 : 1.0);
-  contact_force.push_back(0.0);
   return index;
 }
 
@@ -53,15 +50,23 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   permuteArray(vy_pred, order);
   permuteArray(omega, order);
   permuteArray(angle, order);
-  permuteArray(fx, order);
-  permuteArray(fy, order);
-  permuteArray(torque, order);
+  permuteArray(sums, order);
   permuteArray(radius, order);
   permuteArray(mass, order);
   permuteArray(inv_mass, order);
   permuteArray(inv_inertia, order);
   permuteArray(gravity_scale, order);
-  permuteArray(contact_force, order);
+}
+
+std::vector<double> Particles::sumColumn(double ContactSums::*field) const {
+  std::vector<double> out(sums.size());
+  for (std::size_t k = 0; k < sums.size(); ++k) out[k] = sums[k].*field;
+  return out;
+}
+
+void Particles::setSumColumn(double ContactSums::*field, const std::vector<double>& values) {
+  sums.resize(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) sums[k].*field = values[k];
 }
 
 BodySpec Particles::spec(std::size_t k, double thickness) const {

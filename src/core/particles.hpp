@@ -28,6 +28,17 @@ struct BodySpec {
   bool fixed = false;           ///< moves at constant velocity, feels no force or gravity
 };
 
+/// What a body's contacts add up to in a step, side by side: a pair adds its contribution
+/// to a body with one 32-byte read, add and write (pair_scatter.hpp), not four scalar ones
+/// in four arrays (measured: bench/RESULTS.md, session 7).
+struct alignas(32) ContactSums {
+  double fx = 0.0, fy = 0.0;      ///< contact force [N]
+  double torque = 0.0;            ///< contact torque [N m]
+  double contact_force = 0.0;     ///< sum of |F_n| over contacts, for rendering [N]
+  bool operator==(const ContactSums&) const = default;
+};
+static_assert(sizeof(ContactSums) == 32, "one AVX register");
+
 struct Particles {
   std::vector<std::uint32_t> id;
   std::vector<BodyKind> kind;
@@ -40,14 +51,12 @@ struct Particles {
   std::vector<double> vx_pred, vy_pred;
   std::vector<double> omega;            ///< angular velocity [rad/s]
   std::vector<double> angle;            ///< rotation since start [rad]
-  std::vector<double> fx, fy;           ///< contact force [N]
-  std::vector<double> torque;           ///< contact torque [N m]
+  std::vector<ContactSums> sums;        ///< contact force, torque and |F_n| sum
   std::vector<double> radius;           ///< [m]
   std::vector<double> mass;             ///< m = rho pi r^2 t [kg]
   std::vector<double> inv_mass;         ///< 1/m, 0 for fixed bodies [1/kg]
   std::vector<double> inv_inertia;      ///< 1/I, I = m r^2 / 2; 0 unless rotation is free [1/(kg m^2)]
   std::vector<double> gravity_scale;    ///< 1 for mobile bodies, 0 for fixed ones [-]
-  std::vector<double> contact_force;    ///< sum of |F_n| over contacts, for rendering [N]
 
   std::size_t size() const { return x.size(); }
 
@@ -56,6 +65,9 @@ struct Particles {
 
   /// Reorders every array so that new index k holds old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
+  /// One field of every body's sums, as an array (the state files keep them as arrays).
+  std::vector<double> sumColumn(double ContactSums::*field) const;
+  void setSumColumn(double ContactSums::*field, const std::vector<double>& values);
   /// What add() would take to make body k again (its density from m = rho pi r^2 t).
   BodySpec spec(std::size_t k, double thickness) const;
 };

@@ -92,7 +92,7 @@ void ThreadedPairForces::rebalance(std::size_t bodies) {
 
 template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
-                                  double dt, double worst_so_far, bool clear_torque) {
+                                  double dt, double worst_so_far) {
   const BodyArrays p(particles);
   const PairArrays q(pairs);
   const std::size_t n = pairs.size();
@@ -101,10 +101,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     // The zero the serial path fills the arrays with, on the thread's own bodies.
     const std::size_t from = body_border_[static_cast<std::size_t>(t)];
     const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
-    std::fill(p.fx + from, p.fx + to, 0.0);
-    std::fill(p.fy + from, p.fy + to, 0.0);
-    std::fill(p.contact_force + from, p.contact_force + to, 0.0);
-    if (clear_torque) std::fill(p.torque + from, p.torque + to, 0.0);
+    std::fill(p.sums + from, p.sums + to, ContactSums{});
   };
   auto pairsOf = [&](int t) {
     std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
@@ -159,8 +156,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
 }
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                                   ForceStats& stats, std::int64_t list_generation, int threads,
-                                   bool clear_torque) {
+                                   ForceStats& stats, std::int64_t list_generation, int threads) {
   const std::size_t n = pairs.size();
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
                                                              static_cast<std::size_t>(std::max(threads, 1))));
@@ -173,9 +169,9 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;
   if (law.frictional()) {
-    evaluate<true>(p, pairs, law, dt, worst_so_far, clear_torque);
+    evaluate<true>(p, pairs, law, dt, worst_so_far);
   } else {
-    evaluate<false>(p, pairs, law, dt, worst_so_far, clear_torque);
+    evaluate<false>(p, pairs, law, dt, worst_so_far);
   }
   // The blocks in order, as the serial loop meets them.
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;

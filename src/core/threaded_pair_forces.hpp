@@ -28,12 +28,11 @@ namespace crater {
 
 class ThreadedPairForces {
  public:
-  /// Sets p.fx, p.fy, p.contact_force (and p.torque if `clear_torque`) of every body to
-  /// what filling them with zero and calling addPairForces(p, pairs, ...) would give, bit for
+  /// Sets p.sums of every body to what filling them with zero and calling addPairForces(p, pairs, ...) would give, bit for
   /// bit, and adds to `stats` what that call would add. `list_generation` changes whenever
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                 ForceStats& stats, std::int64_t list_generation, int threads, bool clear_torque);
+                 ForceStats& stats, std::int64_t list_generation, int threads);
   /// Where each thread's bodies begin (and, last, the number of bodies) at the latest call:
   /// the bodies of its pairs, so that a pass over the bodies split the same way finds them
   /// in the thread's cache. Empty before the first call.
@@ -47,8 +46,7 @@ class ThreadedPairForces {
 
  private:
   template <bool kFriction>
-  void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst,
-                bool clear_torque);
+  void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst);
   /// The largest j of every block of the list (a new list, or a new team).
   void indexBlocks(const PairList& pairs, int team, std::size_t bodies);
   /// Borders of the ranges from the threads' weights, and what each range must keep.

@@ -90,7 +90,9 @@ void World::start() {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
   torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
-  if (!torques_) std::fill(particles_.torque.begin(), particles_.torque.end(), 0.0);
+  if (!torques_) {
+    for (ContactSums& s : particles_.sums) s.torque = 0.0;
+  }
   neighbours_.setThreads(config_.threads);
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                     config_.neighbours);
@@ -127,12 +129,10 @@ void World::computeForces() {
   if (config_.threads > 1) {
     // Sets the arrays, zero fill included, to what the serial lines below would give.
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().small_builds, config_.threads, torques_);
+                              neighbours_.stats().small_builds, config_.threads);
   } else {
-    std::fill(p.fx.begin(), p.fx.end(), 0.0);
-    std::fill(p.fy.begin(), p.fy.end(), 0.0);
-    if (torques_) std::fill(p.torque.begin(), p.torque.end(), 0.0);
-    std::fill(p.contact_force.begin(), p.contact_force.end(), 0.0);
+    // Without torques every torque is +0.0 already (start()), and stays so: the same fill.
+    std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
@@ -145,8 +145,8 @@ void World::computeForces() {
   // work on it: W = -(F.v + tau omega) dt.
   last_external_work_ = 0.0;
   for (std::uint32_t k : constrained_) {
-    const double f_work = p.inv_mass[k] == 0.0 ? p.fx[k] * p.vx[k] + p.fy[k] * p.vy[k] : 0.0;
-    last_external_work_ -= (f_work + p.torque[k] * p.omega[k]) * dt_;
+    const double f_work = p.inv_mass[k] == 0.0 ? p.sums[k].fx * p.vx[k] + p.sums[k].fy * p.vy[k] : 0.0;
+    last_external_work_ -= (f_work + p.sums[k].torque * p.omega[k]) * dt_;
   }
   checkOverlap();
 }
@@ -271,10 +271,10 @@ void World::restore(WorldState s) {
   const bool sizes_agree =
       s.index_of_id.size() == n && q.id.size() == n && q.kind.size() == n &&
       q.rotation.size() == n && q.vx.size() == n && q.vy.size() == n && q.vx_pred.size() == n &&
-      q.vy_pred.size() == n && q.omega.size() == n && q.angle.size() == n && q.fx.size() == n &&
-      q.fy.size() == n && q.torque.size() == n && q.radius.size() == n && q.mass.size() == n &&
+      q.vy_pred.size() == n && q.omega.size() == n && q.angle.size() == n && q.sums.size() == n &&
+      q.radius.size() == n && q.mass.size() == n &&
       q.inv_mass.size() == n && q.inv_inertia.size() == n && q.gravity_scale.size() == n &&
-      q.contact_force.size() == n && q.y.size() == n;
+      q.y.size() == n;
   bool indices_fit = sizes_agree;
   for (std::size_t k = 0; indices_fit && k < n; ++k) {
     indices_fit = s.index_of_id[k] < n && q.id[s.index_of_id[k]] == k;
@@ -350,7 +350,7 @@ Snapshot World::snapshot(bool with_contacts) const {
   s.omega = to_float(p.omega);
   s.angle = to_float(p.angle);
   s.radius = to_float(p.radius);
-  s.contact_force = to_float(p.contact_force);
+  s.contact_force = to_float(p.sumColumn(&ContactSums::contact_force));
   if (!with_contacts || !started_) return s;
   auto add_pairs = [&](const PairList& list, const ContactLaw& law, bool walls) {
     for (std::size_t k = 0; k < list.size(); ++k) {

@@ -28,20 +28,18 @@ struct Velocity {
 inline Velocity closingKick(const Particles& p, std::size_t k, double h, double gx, double gy,
                             double c) {
   const double drag = c * p.gravity_scale[k];
-  const double ax = p.fx[k] * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
-  const double ay = p.fy[k] * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
+  const double ax = p.sums[k].fx * p.inv_mass[k] + gx * p.gravity_scale[k] - drag * p.vx[k];
+  const double ay = p.sums[k].fy * p.inv_mass[k] + gy * p.gravity_scale[k] - drag * p.vy[k];
   return {p.vx[k] + h * ax, p.vy[k] + h * ay};
 }
 inline double closingSpin(const Particles& p, std::size_t k, double h, double c) {
-  return p.omega[k] + h * (p.torque[k] * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
+  return p.omega[k] + h * (p.sums[k].torque * p.inv_inertia[k] - (p.inv_inertia[k] > 0 ? c : 0.0) * p.omega[k]);
 }
 
 // Raw views of the arrays the integration passes touch; restrict-qualified so that the
 // loops vectorise (GCC 12 did not vectorise them through the vectors' data()).
 struct MotionArrays {
-  const double* __restrict fx;
-  const double* __restrict fy;
-  const double* __restrict torque;
+  const ContactSums* __restrict sums;
   const double* __restrict inv_mass;
   const double* __restrict inv_inertia;
   const double* __restrict gravity_scale;
@@ -55,7 +53,7 @@ struct MotionArrays {
   double* __restrict angle;
 
   explicit MotionArrays(Particles& p)
-      : fx(p.fx.data()), fy(p.fy.data()), torque(p.torque.data()), inv_mass(p.inv_mass.data()),
+      : sums(p.sums.data()), inv_mass(p.inv_mass.data()),
         inv_inertia(p.inv_inertia.data()), gravity_scale(p.gravity_scale.data()), x(p.x.data()),
         y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()), vx_pred(p.vx_pred.data()),
         vy_pred(p.vy_pred.data()), omega(p.omega.data()), angle(p.angle.data()) {}
@@ -69,9 +67,7 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
   const double* __restrict ref_x = ref.x;
   const double* __restrict ref_y = ref.y;
   const char* __restrict is_large = ref.is_large;
-  const double* __restrict fx = a.fx;
-  const double* __restrict fy = a.fy;
-  const double* __restrict torque = a.torque;
+  const ContactSums* __restrict sums = a.sums;
   const double* __restrict inv_mass = a.inv_mass;
   const double* __restrict inv_inertia = a.inv_inertia;
   const double* __restrict gravity_scale = a.gravity_scale;
@@ -93,8 +89,8 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
   // kick and the drift, in the order the separate passes did them.
   for (std::size_t k = begin; k < end; ++k) {
     const double drag = c * gravity_scale[k];
-    const double force_x = fx[k] * inv_mass[k] + gx * gravity_scale[k];
-    const double force_y = fy[k] * inv_mass[k] + gy * gravity_scale[k];
+    const double force_x = sums[k].fx * inv_mass[k] + gx * gravity_scale[k];
+    const double force_y = sums[k].fy * inv_mass[k] + gy * gravity_scale[k];
     double u = vx[k], w = vy[k];
     if constexpr (kPending) {
       const double ax = force_x - drag * u, ay = force_y - drag * w;
@@ -111,8 +107,8 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
     double o = omega[k];
     if constexpr (kSpin) {
       const double spin_drag = inv_inertia[k] > 0 ? c : 0.0;
-      if constexpr (kPending) o = o + h * (torque[k] * inv_inertia[k] - spin_drag * o);
-      o = o + h * (torque[k] * inv_inertia[k] - spin_drag * o);
+      if constexpr (kPending) o = o + h * (sums[k].torque * inv_inertia[k] - spin_drag * o);
+      o = o + h * (sums[k].torque * inv_inertia[k] - spin_drag * o);
       omega[k] = o;
     }
     x[k] += dt * u;
@@ -140,7 +136,7 @@ void World::settle() const {
 
 World::Motion World::motion(std::uint32_t k) const {
   const Particles& p = particles_;
-  Motion m{p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.contact_force[k]};
+  Motion m{p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.sums[k].contact_force};
   if (kick_pending_) {
     const double c = config_.background_damping;
     const Velocity v = closingKick(p, k, 0.5 * dt_, config_.gravity.x(), config_.gravity.y(), c);

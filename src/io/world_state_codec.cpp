@@ -1,5 +1,7 @@
 #include "io/world_state_codec.hpp"
 
+#include <stdexcept>
+
 namespace crater {
 namespace {
 
@@ -28,22 +30,27 @@ PairList decodePairs(BinaryReader& in) {
 }
 
 // The arrays of Particles, one list for writing and reading alike, so the two cannot drift.
-template <class P, class Visit>
-void eachParticleArray(P& p, Visit&& visit) {
+// The contact sums are kept as four arrays, in the places they had before ContactSums packed
+// them: fx, fy and torque after the angle, contact_force last. `sum` gets each field.
+template <class P, class Visit, class VisitSum>
+void eachParticleArray(P& p, Visit&& visit, VisitSum&& sum) {
   visit(p.id);
   visit(p.kind);
   visit(p.rotation);
-  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega,
-                                 &p.angle, &p.fx, &p.fy, &p.torque, &p.radius, &p.mass,
-                                 &p.inv_mass, &p.inv_inertia, &p.gravity_scale, &p.contact_force}) {
-    visit(*v);
+  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega, &p.angle}) visit(*v);
+  for (double ContactSums::*field : {&ContactSums::fx, &ContactSums::fy, &ContactSums::torque}) {
+    sum(field);
   }
+  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.gravity_scale}) visit(*v);
+  sum(&ContactSums::contact_force);
 }
 
 }  // namespace
 
 void encodeWorldState(BinaryWriter& out, const WorldState& s) {
-  eachParticleArray(s.particles, [&](const auto& v) { out.putArray(v); });
+  eachParticleArray(
+      s.particles, [&](const auto& v) { out.putArray(v); },
+      [&](double ContactSums::*field) { out.putArray(s.particles.sumColumn(field)); });
   out.putArray(s.index_of_id);
   out.putArray(s.constrained);
   for (double v : {s.dt, s.min_radius, s.time}) out.put(v);
@@ -75,9 +82,17 @@ void encodeWorldState(BinaryWriter& out, const WorldState& s) {
 
 WorldState decodeWorldState(BinaryReader& in) {
   WorldState s;
-  eachParticleArray(s.particles, [&](auto& v) {
-    v = getVector<typename std::decay_t<decltype(v)>::value_type>(in);
-  });
+  eachParticleArray(
+      s.particles,
+      [&](auto& v) { v = getVector<typename std::decay_t<decltype(v)>::value_type>(in); },
+      [&](double ContactSums::*field) {
+        const std::vector<double> column = getVector<double>(in);
+        // Four arrays of different lengths cannot be one array of sums.
+        if (field != &ContactSums::fx && column.size() != s.particles.sums.size()) {
+          throw std::out_of_range("contact sum arrays of different lengths");
+        }
+        s.particles.setSumColumn(field, column);
+      });
   s.index_of_id = getVector<std::uint32_t>(in);
   s.constrained = getVector<std::uint32_t>(in);
   s.dt = in.get<double>();

@@ -123,10 +123,11 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   const Particles& p = state.particles;
   double body_bytes = bytesOf(p.id) + bytesOf(p.kind) + bytesOf(p.rotation) + bytesOf(state.index_of_id);
   for (const std::vector<double>* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega,
-                                       &p.angle, &p.fx, &p.fy, &p.torque, &p.radius, &p.mass,
-                                       &p.inv_mass, &p.inv_inertia, &p.gravity_scale, &p.contact_force}) {
+                                       &p.angle, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia,
+                                       &p.gravity_scale}) {
     body_bytes += bytesOf(*v);
   }
+  body_bytes += bytesOf(p.sums);
   body_bytes += static_cast<double>(world.recordWindowBytes());  // scratch, but kept
   const NeighbourState& nb = state.neighbours;
   body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.is_large) + bytesOf(nb.small_ref_x) +

@@ -63,7 +63,7 @@ void RunOutputs::record(const World& world, const EnergyReport& e, double relati
   if (trajectory_) {
     const Particles& p = world.particles();
     const std::uint32_t k = world.indexOf(*projectile_);
-    appendRow(line, {t, p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.fx[k], p.fy[k], p.torque[k]});
+    appendRow(line, {t, p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.sums[k].fx, p.sums[k].fy, p.sums[k].torque});
     trajectory_->write(line);
     line.clear();
   }

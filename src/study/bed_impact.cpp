@@ -35,7 +35,7 @@ BedImpactResult runBedImpact(const SceneDef& scene, const SceneWorld& bed) {
   const Particles& p = world.particles();
   auto observe = [&] {
     const std::uint32_t k = world.indexOf(id);
-    tracker.observe(world.time(), p.x[k], p.y[k], p.vx[k], p.vy[k], p.contact_force[k] > 0.0);
+    tracker.observe(world.time(), p.x[k], p.y[k], p.vx[k], p.vy[k], p.sums[k].contact_force > 0.0);
   };
   BedImpactResult out;
   out.dt = world.dt();

@@ -115,7 +115,8 @@ void compareGathers(const ContactLaw& law, std::uint64_t seed) {
     for (std::size_t k = 0; k < count; ++k) {
       ASSERT_EQ(bits(b1.fx[k]), bits(b2.fx[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.fy[k]), bits(b2.fy[k])) << "pair " << begin + k;
-      ASSERT_EQ(bits(b1.tangential[k]), bits(b2.tangential[k])) << "pair " << begin + k;
+      ASSERT_EQ(bits(b1.torque_a[k]), bits(b2.torque_a[k])) << "pair " << begin + k;
+      ASSERT_EQ(bits(b1.torque_b[k]), bits(b2.torque_b[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.normal[k]), bits(b2.normal[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.normal_dissipation[k]), bits(b2.normal_dissipation[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.slip_dissipation[k]), bits(b2.slip_dissipation[k])) << "pair " << begin + k;

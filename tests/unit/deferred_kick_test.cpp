@@ -101,7 +101,7 @@ TEST(DeferredKickReads, MotionIsTheSettledBodyWithoutSettling) {
         EXPECT_EQ(m.vx, p.vx[body]);
         EXPECT_EQ(m.vy, p.vy[body]);
         EXPECT_EQ(m.omega, p.omega[body]);
-        EXPECT_EQ(m.contact_force, p.contact_force[body]);
+        EXPECT_EQ(m.contact_force, p.sums[body].contact_force);
       }
     }
     // motion() left the kick pending: the bodies' stored velocities are still half-step ones.

@@ -125,7 +125,8 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
       expectClose(batch.fx[q], want.fx, scale, "fx", k);
       expectClose(batch.fy[q], want.fy, scale, "fy", k);
       expectClose(batch.normal[q], want.normal, scale, "normal", k);
-      expectClose(batch.tangential[q], want.tangential, scale, "tangential", k);
+      expectClose(batch.torque_a[q], p.radius[list.i[k]] * want.tangential, scale * r, "torque on a", k);
+      expectClose(batch.torque_b[q], p.radius[list.j[k]] * want.tangential, scale * r, "torque on b", k);
       expectClose(batch.normal_dissipation[q], want.normal_dissipation, scale * r, "normal dissipation", k);
       expectClose(batch.slip_dissipation[q], want.slip_dissipation, scale * r, "slip dissipation", k);
       if (law.mu > 0) expectClose(list.xi[k], want.xi, r, "xi", k);
@@ -179,7 +180,7 @@ TEST(PairKernel, FrictionlessWorldKeepsNoHistoryAndFormsNoTorque) {
   }
   const Particles& p = world.particles();
   for (std::size_t k = 0; k < p.size(); ++k) {
-    EXPECT_EQ(p.torque[k], 0.0);
+    EXPECT_EQ(p.sums[k].torque, 0.0);
     EXPECT_EQ(p.omega[k], spins[p.id[k]]) << "a spin changes only by a torque";
   }
   const EnergyReport e = world.energy();  // the balance holds without the friction terms

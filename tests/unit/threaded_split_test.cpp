@@ -35,9 +35,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
   Particles serial = world->particles();
   PairList serial_pairs = list;
   ForceStats serial_stats;
-  for (auto* v : {&serial.fx, &serial.fy, &serial.torque, &serial.contact_force}) {
-    std::fill(v->begin(), v->end(), 0.0);
-  }
+  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
   addPairForces(serial, serial_pairs, law, dt, serial_stats);
 
   const std::vector<std::vector<double>> splits = {
@@ -50,16 +48,13 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     ThreadedPairForces forces;
     forces.setShares(shares);
     forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1,
-                     static_cast<int>(shares.size()), /*clear_torque=*/true);
+                     static_cast<int>(shares.size()));
     // The split asked for is the split made: skewed shares give skewed body ranges.
     const std::vector<std::size_t>& borders = forces.bodyBorders();
     ASSERT_EQ(borders.size(), shares.size() + 1);
     const double first = static_cast<double>(borders[1]) / static_cast<double>(threaded.size());
     EXPECT_NEAR(first, shares[0], 0.1);
-    EXPECT_EQ(threaded.fx, serial.fx);
-    EXPECT_EQ(threaded.fy, serial.fy);
-    EXPECT_EQ(threaded.torque, serial.torque);
-    EXPECT_EQ(threaded.contact_force, serial.contact_force);
+    EXPECT_EQ(threaded.sums, serial.sums);  // forces, torques and contact forces
     EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
     EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
     EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);

@@ -53,9 +53,7 @@ void expectSameBits(const World& serial, const World& threaded, int threads) {
   EXPECT_EQ(fb.slip_dissipation, fa.slip_dissipation);
   const Particles& p = serial.particles();
   const Particles& q = threaded.particles();
-  EXPECT_EQ(q.fx, p.fx);
-  EXPECT_EQ(q.torque, p.torque);
-  EXPECT_EQ(q.contact_force, p.contact_force);
+  EXPECT_EQ(q.sums, p.sums);  // forces, torques and contact forces
   EXPECT_EQ(q.vx_pred, p.vx_pred);
 }
 
