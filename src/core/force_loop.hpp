@@ -30,9 +30,9 @@ struct ForceStats {
   }
 };
 
-/// Adds the forces of every touching pair of `pairs` to p.sums; erases the history of pairs that are apart. With a `window`, the
-/// bodies are read through their records (the same bits, faster where pairs join bodies
-/// close in index: a list of grains sorted in space).
+/// Adds the forces of every touching pair of `pairs` to p.sums; erases the history of pairs
+/// that are apart. With a `window`, the bodies are read through their records (the same
+/// bits, faster where pairs join bodies close in index: a list of grains sorted in space).
 void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                    ForceStats& stats, BodyRecordWindow* window = nullptr);
 

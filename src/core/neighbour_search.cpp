@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "core/errors.hpp"
 #include "core/pair_kernel.hpp"
@@ -13,6 +16,8 @@ namespace {
 
 // Bodies per chunk of the threaded displacement check and pair search.
 constexpr std::size_t kBodyChunk = 1024;
+/// Room past a body's candidates for the vector search's whole-register stores.
+constexpr std::size_t kVectorSlack = 8;
 
 // Grid budget: a few cells per small body, so memory stays O(N).
 std::size_t cellBudget(std::size_t bodies) { return std::max<std::size_t>(1024, 4 * bodies); }
@@ -130,9 +135,19 @@ void NeighbourSearch::rebuildAll(const Particles& p) {
 }
 
 double NeighbourSearch::pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b) const {
+  LastDashpot none;
+  return pairDashpot(p, a, b, none);
+}
+
+double NeighbourSearch::pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b,
+                                    LastDashpot& last) const {
   // m* = 1 / (1/m_a + 1/m_b); a fixed body has 1/m = 0 and acts as infinitely heavy.
   const double inv = p.inv_mass[a] + p.inv_mass[b];
-  return inv > 0.0 ? body_law_.dashpot(1.0 / inv) : 0.0;
+  if (inv != last.inv_mass_sum) {
+    last.inv_mass_sum = inv;
+    last.gamma = inv > 0.0 ? body_law_.dashpot(1.0 / inv) : 0.0;
+  }
+  return last.gamma;
 }
 
 double NeighbourSearch::maxDisplacement(const Particles& p,
@@ -209,10 +224,41 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
   for (int gy = y_lo; gy <= y_hi; ++gy) {
     candidates += static_cast<std::size_t>(grid_.end(x_hi, gy) - grid_.begin(x_lo, gy));
   }
-  out.resize(first + candidates);
+  out.resize(first + candidates + kVectorSlack);
   std::uint32_t* const kept = out.data() + first;
   std::size_t n = 0;
   const double xa = p.x[a], ya = p.y[a], ra = p.radius[a];
+#if defined(__AVX512F__)
+  if (grid_.packed()) {
+    // Eight candidates at a time from the grid's packed copy: the same test in the same
+    // operations (reach = (r_a + r_b) + skin, d^2 = dx dx + dy dy, strictly below reach^2),
+    // so the same partners; the kept indices are packed into a register and stored whole
+    // (a compress straight to memory is slow on this machine's cores).
+    const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
+    const __m512d vra = _mm512_set1_pd(ra), vskin = _mm512_set1_pd(skin_);
+    const __m256i va = _mm256_set1_epi32(static_cast<int>(a));
+    const std::uint32_t* const items = grid_.items();
+    for (int gy = y_lo; gy <= y_hi; ++gy) {
+      const std::size_t end = grid_.last(x_hi, gy);
+      for (std::size_t k = grid_.first(x_lo, gy); k < end; k += 8) {
+        const auto lanes = static_cast<__mmask8>(end - k >= 8 ? 0xFF : (1u << (end - k)) - 1);
+        const __m256i b = _mm256_maskz_loadu_epi32(lanes, items + k);
+        const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, grid_.packedX() + k), vxa);
+        const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, grid_.packedY() + k), vya);
+        const __m512d reach =
+            _mm512_add_pd(_mm512_add_pd(vra, _mm512_maskz_loadu_pd(lanes, grid_.packedRadius() + k)), vskin);
+        const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+        const __mmask8 keep = lanes & _mm256_cmpgt_epu32_mask(b, va) &
+                              _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(kept + n), _mm256_maskz_compress_epi32(keep, b));
+        n += static_cast<std::size_t>(__builtin_popcount(keep));
+      }
+    }
+    out.resize(first + n);
+    std::sort(out.begin() + static_cast<long>(first), out.end());
+    return;
+  }
+#endif
   for (int gy = y_lo; gy <= y_hi; ++gy) {
     // The cells of a row are contiguous in the grid: one run of bodies from x_lo to x_hi.
     for (const std::uint32_t* it = grid_.begin(x_lo, gy); it != grid_.end(x_hi, gy); ++it) {
@@ -231,10 +277,11 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
 void NeighbourSearch::findSmallPairs(const Particles& p) {
   scratch_.clear();
   std::vector<std::uint32_t> found;
+  LastDashpot last;
   for (std::uint32_t a : small_) {
     found.clear();
     findPartners(p, a, found);
-    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b));
+    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b, last));
   }
 }
 
@@ -264,11 +311,12 @@ void NeighbourSearch::findSmallPairsThreaded(const Particles& p) {
   scratch_.touching.assign(total, 0);
   forEachChunk(threads_, chunks, 1, [&](std::size_t c, std::size_t, std::size_t) {
     std::size_t k = chunk_offset_[c];
+    LastDashpot last;
     for (std::size_t q = 0; q < chunk_partners_[c].size(); ++q, ++k) {
       const std::uint32_t a = chunk_owners_[c][q], b = chunk_partners_[c][q];
       scratch_.i[k] = a;
       scratch_.j[k] = b;
-      scratch_.gamma[k] = pairDashpot(p, a, b);
+      scratch_.gamma[k] = pairDashpot(p, a, b, last);
     }
   });
 }
@@ -277,6 +325,7 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
   grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  grid_.pack(p.x, p.y, p.radius);
   scratch_.keep_history = body_law_.frictional();
   if (threads_ > 1) {
     findSmallPairsThreaded(p);

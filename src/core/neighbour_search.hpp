@@ -92,6 +92,14 @@ class NeighbourSearch {
   void buildWalls(const Particles& p, const std::vector<std::uint32_t>& members, double skin,
                   PairList& out) const;
   double pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b) const;
+  /// The last dashpot pairDashpot gave and the 1/m_a + 1/m_b it came from.
+  struct LastDashpot {
+    double inv_mass_sum = -1.0;  ///< never a sum of inverse masses, which are >= 0
+    double gamma = 0.0;
+  };
+  /// pairDashpot, reusing `last` when the pair's 1/m_a + 1/m_b is the same: the same
+  /// number, without a division and a square root (in a mono-sized bed every pair's).
+  double pairDashpot(const Particles& p, std::uint32_t a, std::uint32_t b, LastDashpot& last) const;
   double maxDisplacement(const Particles& p, const std::vector<std::uint32_t>& members,
                          const std::vector<double>& rx, const std::vector<double>& ry,
                          std::size_t begin, std::size_t end) const;
