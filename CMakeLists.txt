@@ -21,6 +21,11 @@ option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)
 # keeps a*b+c two roundings on machines with FMA, so a run gives the same bits with and
 # without -march=native (bench/RESULTS.md has the speed each flag buys).
 add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
+# Every function starts on a 64-byte line, so where a hot loop falls against the cache lines
+# depends on its own function only, not on the size of the code linked before it: without
+# this, an unrelated change elsewhere moved the threaded pair loop and made two threads 25 %
+# slower at 64k bodies (bench/RESULTS.md, session 7). Changes no result.
+add_compile_options(-falign-functions=64)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
 endif()
