@@ -52,7 +52,11 @@ class DocumentMarks : public YAML::EventHandler {
 /// The character at `mark`, for a message ("','").
 std::string tokenAt(const std::string& text, const YAML::Mark& mark) {
   if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text.size()) return "end of text";
-  return "'" + text.substr(static_cast<std::size_t>(mark.pos), 1) + "'";
+  // Appended, not "'" + substr(...): GCC 12 warns -Wrestrict, falsely, on that operator+.
+  std::string token(1, '\'');
+  token += text[static_cast<std::size_t>(mark.pos)];
+  token += '\'';
+  return token;
 }
 
 }  // namespace
