@@ -43,21 +43,6 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   items_.resize(members.size());
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < members.size(); ++k) items_[fill[cell_of_[k]]++] = members[k];
-  packed_x_.clear();  // stale until pack()
-}
-
-void CellGrid::pack(const std::vector<double>& x, const std::vector<double>& y,
-                    const std::vector<double>& radius) {
-  const std::size_t n = items_.size();
-  packed_x_.resize(n);
-  packed_y_.resize(n);
-  packed_r_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t b = items_[k];
-    packed_x_[k] = x[b];
-    packed_y_[k] = y[b];
-    packed_r_[k] = radius[b];
-  }
 }
 
 int CellGrid::columnOf(double x) const {

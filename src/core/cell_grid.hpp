@@ -23,19 +23,10 @@ class CellGrid {
   /// Bodies in cell (cx, cy), in increasing index order.
   const std::uint32_t* begin(int cx, int cy) const { return &items_[start_[cellIndex(cx, cy)]]; }
   const std::uint32_t* end(int cx, int cy) const { return &items_[start_[cellIndex(cx, cy) + 1]]; }
-  /// Where cell (cx, cy) begins among the binned bodies, and (cx + 1, cy) after it.
-  std::size_t first(int cx, int cy) const { return start_[cellIndex(cx, cy)]; }
-  std::size_t last(int cx, int cy) const { return start_[cellIndex(cx, cy) + 1]; }
-  const std::uint32_t* items() const { return items_.data(); }
-
-  /// Copies x, y and radius of the binned bodies in bin order, so that a search reads each
-  /// cell's bodies contiguously (NeighbourSearch::findPartners). Valid until the next build.
-  void pack(const std::vector<double>& x, const std::vector<double>& y,
-            const std::vector<double>& radius);
-  bool packed() const { return packed_x_.size() == items_.size(); }
-  const double* packedX() const { return packed_x_.data(); }
-  const double* packedY() const { return packed_y_.data(); }
-  const double* packedRadius() const { return packed_r_.data(); }
+  /// Bytes the grid holds between builds: cell starts, binned bodies and scratch.
+  std::size_t bytes() const {
+    return (start_.capacity() + items_.capacity() + cell_of_.capacity()) * sizeof(std::uint32_t);
+  }
 
  private:
   std::size_t cellIndex(int cx, int cy) const {
@@ -46,7 +37,6 @@ class CellGrid {
   std::vector<std::uint32_t> start_;   ///< size cells + 1
   std::vector<std::uint32_t> items_;
   std::vector<std::uint32_t> cell_of_;  ///< scratch
-  std::vector<double> packed_x_, packed_y_, packed_r_;  ///< by bin order, see pack()
 };
 
 }  // namespace crater

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
 #include "core/errors.hpp"
 #include "core/pair_kernel.hpp"
@@ -16,8 +13,6 @@ namespace {
 
 // Bodies per chunk of the threaded displacement check and pair search.
 constexpr std::size_t kBodyChunk = 1024;
-/// Room past a body's candidates for the vector search's whole-register stores.
-constexpr std::size_t kVectorSlack = 8;
 
 // Grid budget: a few cells per small body, so memory stays O(N).
 std::size_t cellBudget(std::size_t bodies) { return std::max<std::size_t>(1024, 4 * bodies); }
@@ -224,41 +219,10 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
   for (int gy = y_lo; gy <= y_hi; ++gy) {
     candidates += static_cast<std::size_t>(grid_.end(x_hi, gy) - grid_.begin(x_lo, gy));
   }
-  out.resize(first + candidates + kVectorSlack);
+  out.resize(first + candidates);
   std::uint32_t* const kept = out.data() + first;
   std::size_t n = 0;
   const double xa = p.x[a], ya = p.y[a], ra = p.radius[a];
-#if defined(__AVX512F__)
-  if (grid_.packed()) {
-    // Eight candidates at a time from the grid's packed copy: the same test in the same
-    // operations (reach = (r_a + r_b) + skin, d^2 = dx dx + dy dy, strictly below reach^2),
-    // so the same partners; the kept indices are packed into a register and stored whole
-    // (a compress straight to memory is slow on this machine's cores).
-    const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
-    const __m512d vra = _mm512_set1_pd(ra), vskin = _mm512_set1_pd(skin_);
-    const __m256i va = _mm256_set1_epi32(static_cast<int>(a));
-    const std::uint32_t* const items = grid_.items();
-    for (int gy = y_lo; gy <= y_hi; ++gy) {
-      const std::size_t end = grid_.last(x_hi, gy);
-      for (std::size_t k = grid_.first(x_lo, gy); k < end; k += 8) {
-        const auto lanes = static_cast<__mmask8>(end - k >= 8 ? 0xFF : (1u << (end - k)) - 1);
-        const __m256i b = _mm256_maskz_loadu_epi32(lanes, items + k);
-        const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, grid_.packedX() + k), vxa);
-        const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, grid_.packedY() + k), vya);
-        const __m512d reach =
-            _mm512_add_pd(_mm512_add_pd(vra, _mm512_maskz_loadu_pd(lanes, grid_.packedRadius() + k)), vskin);
-        const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-        const __mmask8 keep = lanes & _mm256_cmpgt_epu32_mask(b, va) &
-                              _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(kept + n), _mm256_maskz_compress_epi32(keep, b));
-        n += static_cast<std::size_t>(__builtin_popcount(keep));
-      }
-    }
-    out.resize(first + n);
-    std::sort(out.begin() + static_cast<long>(first), out.end());
-    return;
-  }
-#endif
   for (int gy = y_lo; gy <= y_hi; ++gy) {
     // The cells of a row are contiguous in the grid: one run of bodies from x_lo to x_hi.
     for (const std::uint32_t* it = grid_.begin(x_lo, gy); it != grid_.end(x_hi, gy); ++it) {
@@ -325,7 +289,6 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
   grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
-  grid_.pack(p.x, p.y, p.radius);
   scratch_.keep_history = body_law_.frictional();
   if (threads_ > 1) {
     findSmallPairsThreaded(p);

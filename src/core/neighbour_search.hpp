@@ -64,6 +64,8 @@ class NeighbourSearch {
   PairList& smallWallPairs() { return small_walls_; }
   PairList& largeWallPairs() { return large_walls_; }
   const PairList& bodyPairs() const { return small_pairs_; }
+  /// Bytes the cell grid keeps between builds (CellGrid::bytes).
+  std::size_t gridBytes() const { return grid_.bytes(); }
   const PairList& largePairs() const { return large_pairs_; }
   const PairList& smallWallPairs() const { return small_walls_; }
   const PairList& largeWallPairs() const { return large_walls_; }

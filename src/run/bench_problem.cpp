@@ -129,6 +129,7 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   }
   body_bytes += bytesOf(p.sums);
   body_bytes += static_cast<double>(world.recordWindowBytes());  // scratch, but kept
+  body_bytes += static_cast<double>(world.neighbours().gridBytes());  // the same
   const NeighbourState& nb = state.neighbours;
   body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.is_large) + bytesOf(nb.small_ref_x) +
                 bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
