@@ -73,10 +73,11 @@ struct PairArrays {
 };
 
 /// What the pairs of one batch give, struct of arrays: body a of pair k gets (fx, fy) and
-/// torque r_a F_t, body b gets (-fx, -fy) and r_b F_t, both |F_n|. A pair apart gives +0.0 everywhere;
-/// the first step apart after a loaded contact (e = 1) gives its last spring impulse as
-/// (fx, fy) only. Adding a +0.0 changes no sum (s + 0.0 = s unless s = -0.0, and a sum that
-/// starts at +0.0 is never -0.0), so the loops add every entry without looking at the state.
+/// torque r_a F_t, body b gets (-fx, -fy) and r_b F_t, both get |F_n|. A pair apart gives
+/// +0.0 everywhere; the first step apart after a loaded contact (e = 1) gives its last
+/// spring impulse as (fx, fy) only. Adding a +0.0 changes no sum (s + 0.0 = s unless
+/// s = -0.0, and a sum that starts at +0.0 is never -0.0), so the loops add every entry
+/// without looking at the state.
 struct PairBatch {
   alignas(64) double fx[kPairBatch];
   alignas(64) double fy[kPairBatch];

@@ -90,9 +90,6 @@ void World::start() {
     if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
   }
   torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
-  if (!torques_) {
-    for (ContactSums& s : particles_.sums) s.torque = 0.0;
-  }
   neighbours_.setThreads(config_.threads);
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                     config_.neighbours);
@@ -131,8 +128,7 @@ void World::computeForces() {
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
                               neighbours_.stats().small_builds, config_.threads);
   } else {
-    // Without torques every torque is +0.0 already (start()), and stays so: the same fill.
-    std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
+    std::fill(p.sums.begin(), p.sums.end(), ContactSums{});  // torques too, +0.0 without friction
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
