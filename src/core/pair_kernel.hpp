@@ -197,6 +197,13 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
   std::int64_t contacts = 0;
   PairInputs in;
   gatherPairInputs<kFriction>(p, pi, pj, count, in);
+  // The states as 16-bit numbers while the loop runs. GCC picks how many pairs a vector
+  // iteration takes from the loop's narrowest type: with the list's bytes that is 64 pairs
+  // (eight registers a double), which spill; with 16 bits it is 32. Measured on the
+  // project's Zen 5 (bench/RESULTS.md, session 8): bytes 1.00, 32-bit states 0.95, these
+  // 0.90-0.91 of the time per particle-step; the same bits.
+  alignas(64) std::int16_t state[kPairBatch];
+  for (std::size_t k = 0; k < count; ++k) state[k] = touching[k];
   for (std::size_t k = 0; k < count; ++k) {
     const double dx = in.dx[k], dy = in.dy[k];
     const double ra = in.ra[k], rb = in.rb[k];
@@ -210,7 +217,7 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
     const double rvx = in.rvx[k], rvy = in.rvy[k];
     const double approach = rvx * nx + rvy * ny;    // drift speed along n, > 0 closing
     const double vn = in.pvx[k] * nx + in.pvy[k] * ny;
-    const std::uint8_t was = touching[k];
+    const std::int16_t was = state[k];
     // Contact edges (contact_law.hpp): a contact that began, or a loaded one that ended,
     // `since` before this sample, at drift speed |approach|, gets the spring impulse the
     // sample misses: k_n |v| (since - dt/2)^2 / (2 dt), repulsive in both cases.
@@ -225,7 +232,7 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
     const double total = elastic + gamma[k] * dashpot_speed;
     const double fn = contact ? std::max(0.0, total) : 0.0;
     // apart 0, loaded 1, clipped 2, without a branch
-    touching[k] = static_cast<std::uint8_t>(contact * (kPairClipped - (fn > 0.0)));
+    state[k] = static_cast<std::int16_t>(contact * (kPairClipped - (fn > 0.0)));
     const double fe = -edge_force;  // the edge impulse of a pair apart, along n
     double fx = -fn * nx, fy = -fn * ny;
     out.normal[k] = fn;
@@ -257,6 +264,7 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
     out.fy[k] = contact ? fy : (edge ? fe * ny : 0.0);
     contacts += contact;
   }
+  for (std::size_t k = 0; k < count; ++k) touching[k] = static_cast<std::uint8_t>(state[k]);
   return contacts;
 }
 
