@@ -91,8 +91,9 @@ NeighbourState NeighbourSearch::exportState() const {
     small_ref_x[k] = ref_x_[small_[k]];
     small_ref_y[k] = ref_y_[small_[k]];
   }
+  const std::vector<char> is_large(is_large_.begin(), is_large_.end());  // bytes in the file
   return {skin_,       large_skin_,  cell_size_,   small_,       large_,
-          is_large_,   small_pairs_, large_pairs_, small_walls_, large_walls_,
+          is_large,    small_pairs_, large_pairs_, small_walls_, large_walls_,
           small_ref_x, small_ref_y,  large_ref_x_, large_ref_y_, small_drift_at_large_build_,
           stats_};
 }
@@ -107,7 +108,7 @@ void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const Contac
   cell_size_ = s.cell_size;
   small_ = std::move(s.small);
   large_ = std::move(s.large);
-  is_large_ = std::move(s.is_large);
+  is_large_.assign(s.is_large.begin(), s.is_large.end());
   small_pairs_ = std::move(s.small_pairs);
   large_pairs_ = std::move(s.large_pairs);
   small_walls_ = std::move(s.small_walls);

@@ -48,11 +48,13 @@ class NeighbourSearch {
 
   /// What a pass over the bodies needs to measure the small bodies' displacement since the
   /// last build: their positions then, by body index (a large body's entries are unused),
-  /// and which bodies are large.
+  /// and which bodies are large (1) or not (0). 16 bits a body, not 8: that pass vectorises
+  /// 32 bodies at a time with them and 64 with bytes, which made it slower (bench/RESULTS.md,
+  /// session 8). The state files keep them as bytes.
   struct DriftReference {
     const double* x;
     const double* y;
-    const char* is_large;
+    const std::int16_t* is_large;
   };
   DriftReference driftReference() const { return {ref_x_.data(), ref_y_.data(), is_large_.data()}; }
   /// Threads of the displacement check and the small-body build; the lists are the same
@@ -112,7 +114,7 @@ class NeighbourSearch {
   ContactLaw body_law_, wall_law_;
   double skin_ = 0.0, large_skin_ = 0.0, cell_size_ = 0.0;
   std::vector<std::uint32_t> small_, large_;
-  std::vector<char> is_large_;
+  std::vector<std::int16_t> is_large_;  ///< by body index, see DriftReference
   CellGrid grid_;
   PairList small_pairs_, large_pairs_, small_walls_, large_walls_, scratch_;
   /// Positions at the last small build by body index (ref_x_[k] for body k), and of the large

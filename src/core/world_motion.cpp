@@ -66,7 +66,7 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
                               double dt, double gx, double gy, double c) {
   const double* __restrict ref_x = ref.x;
   const double* __restrict ref_y = ref.y;
-  const char* __restrict is_large = ref.is_large;
+  const std::int16_t* __restrict is_large = ref.is_large;
   const ContactSums* __restrict sums = a.sums;
   const double* __restrict inv_mass = a.inv_mass;
   const double* __restrict inv_inertia = a.inv_inertia;

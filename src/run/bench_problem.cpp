@@ -131,8 +131,10 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   body_bytes += static_cast<double>(world.recordWindowBytes());  // scratch, but kept
   body_bytes += static_cast<double>(world.neighbours().gridBytes());  // the same
   const NeighbourState& nb = state.neighbours;
-  body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.is_large) + bytesOf(nb.small_ref_x) +
+  body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.small_ref_x) +
                 bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
+  // The search keeps the large-body flags wider than the state file's bytes.
+  body_bytes += static_cast<double>(nb.is_large.size() * sizeof(*world.neighbours().driftReference().is_large));
   double pairs = 0.0, pair_bytes = 0.0;
   for (const PairList* list : {&nb.small_pairs, &nb.large_pairs, &nb.small_walls, &nb.large_walls}) {
     pairs += static_cast<double>(list->size());
