@@ -275,8 +275,28 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
 inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
                           PairBlockStats& s) {
   constexpr std::size_t kLanes = 8;
-  double normal[kLanes] = {}, slip[kLanes] = {}, top[kLanes] = {};
+  alignas(64) double normal[kLanes] = {}, slip[kLanes] = {}, top[kLanes] = {};
   std::size_t k = 0;
+#if defined(__AVX512F__)
+  // The lanes in registers (GCC 12 left the loop below scalar: 3 % of a step). The same
+  // operations: a missing lane of the last group adds +0.0, which changes no lane (a lane
+  // starts at +0.0, so it is never -0.0), and max(v, top) is (v > top ? v : top), which is
+  // std::max(top, v) for every pair of doubles, NaNs and signed zeros included.
+  {
+    __m512d n = _mm512_setzero_pd(), sl = _mm512_setzero_pd(), t = _mm512_setzero_pd();
+    for (; k < count; k += kLanes) {
+      const std::size_t left = count - k;
+      const auto mask = static_cast<__mmask8>(left >= kLanes ? 0xFF : (1u << left) - 1);
+      n = _mm512_add_pd(n, _mm512_maskz_load_pd(mask, r.normal_dissipation + k));
+      sl = _mm512_add_pd(sl, _mm512_maskz_load_pd(mask, r.slip_dissipation + k));
+      const __m512d v = _mm512_maskz_load_pd(mask, r.overlap_ratio + k);
+      t = _mm512_mask_max_pd(v, 0xFF, v, t);  // masked form: GCC bug 105593
+    }
+    _mm512_store_pd(normal, n);
+    _mm512_store_pd(slip, sl);
+    _mm512_store_pd(top, t);
+  }
+#endif
   for (; k + kLanes <= count; k += kLanes) {
     for (std::size_t l = 0; l < kLanes; ++l) {
       normal[l] += r.normal_dissipation[k + l];

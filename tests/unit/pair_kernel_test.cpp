@@ -6,6 +6,7 @@
 // for: no tangential history, no torques.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
 
@@ -193,6 +194,60 @@ TEST(PairKernel, FrictionlessWorldKeepsNoHistoryAndFormsNoTorque) {
     copy.step();
   }
   EXPECT_EQ(copy.stateHash(), world.stateHash());
+}
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// addBatchStats' definition: lane l sums pairs k = l (mod 8) in order, the lanes are then
+// added in order, and the worst overlap is the first pair that has the largest ratio.
+PairBlockStats referenceStats(const PairBatch& r, std::size_t begin, std::size_t count, PairBlockStats s) {
+  double normal[8] = {}, slip[8] = {}, top[8] = {};
+  for (std::size_t k = 0; k < count; ++k) {
+    normal[k % 8] += r.normal_dissipation[k];
+    slip[k % 8] += r.slip_dissipation[k];
+    top[k % 8] = std::max(top[k % 8], r.overlap_ratio[k]);
+  }
+  double batch_top = 0.0;
+  for (int l = 0; l < 8; ++l) {
+    s.normal_dissipation += normal[l];
+    s.slip_dissipation += slip[l];
+    batch_top = std::max(batch_top, top[l]);
+  }
+  for (std::size_t k = 0; k < count && batch_top > s.worst; ++k) {
+    if (r.overlap_ratio[k] == batch_top) {
+      s.worst = batch_top;
+      s.worst_pair = begin + k;
+    }
+  }
+  return s;
+}
+
+TEST(PairKernel, BatchStatisticsAddInTheirDefinedOrder) {
+  // Every batch length, values over 20 orders of magnitude (so that the order of the
+  // additions shows in the bits), signed zeros, and the odd NaN ratio.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PairBatch batch;
+  for (std::size_t count = 1; count <= kPairBatch; ++count) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const double scale = std::pow(10.0, -20.0 * u(rng));
+      batch.normal_dissipation[k] = k % 5 == 0 ? -0.0 : (u(rng) - 0.2) * scale;
+      batch.slip_dissipation[k] = k % 3 == 0 ? 0.0 : u(rng) * scale;
+      batch.overlap_ratio[k] = k % 7 == 0 ? 0.0 : (k % 29 == 3 ? std::nan("") : 0.1 * u(rng));
+    }
+    PairBlockStats before;
+    before.normal_dissipation = 1e-3 * u(rng);
+    before.slip_dissipation = 1e-9 * u(rng);
+    before.worst = count % 2 == 0 ? 0.05 : 0.0;
+    before.worst_pair = 12345;
+    PairBlockStats got = before;
+    addBatchStats(batch, 1024, count, got);
+    const PairBlockStats want = referenceStats(batch, 1024, count, before);
+    ASSERT_EQ(bits(got.normal_dissipation), bits(want.normal_dissipation)) << count << " pairs";
+    ASSERT_EQ(bits(got.slip_dissipation), bits(want.slip_dissipation)) << count << " pairs";
+    ASSERT_EQ(bits(got.worst), bits(want.worst)) << count << " pairs";
+    ASSERT_EQ(got.worst_pair, want.worst_pair) << count << " pairs";
+  }
 }
 
 }  // namespace
