@@ -134,7 +134,8 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.small_ref_x) +
                 bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
   // The search keeps the large-body flags wider than the state file's bytes.
-  body_bytes += static_cast<double>(nb.is_large.size() * sizeof(*world.neighbours().driftReference().is_large));
+  const std::size_t flag_bytes = sizeof(*world.neighbours().driftReference().is_large);
+  body_bytes += static_cast<double>(nb.is_large.size() * flag_bytes);
   double pairs = 0.0, pair_bytes = 0.0;
   for (const PairList* list : {&nb.small_pairs, &nb.large_pairs, &nb.small_walls, &nb.large_walls}) {
     pairs += static_cast<double>(list->size());
