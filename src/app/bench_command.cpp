@@ -1,5 +1,6 @@
 // crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...:
 // throughput of the performance reference problem at several sizes and thread counts.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -27,7 +28,9 @@ Throughput of the performance reference problem (default scenes/bench/reference.
 prepared once (cached), then cut to a narrower box or laid side by side to reach each size
 (same packing and depth), and stepped S times (default 2000, after 200 untimed steps) for
 each thread count. Prints particle-steps/s, ns per particle-step, contacts and neighbour
-pairs per particle and the memory per particle and per pair.
+pairs per particle and the memory per particle and per pair; then, per thread count, how
+far the cost per particle-step spreads over the sizes (+-(max - min) / (max + min)), and per
+size the speed-up of each thread count over the first.
 
   --sizes    grain counts (default 4000,16000,64000,256000)
   --threads  thread counts (default 1,2)
@@ -101,6 +104,33 @@ std::filesystem::path referenceScene() {
   return std::filesystem::path(CRATER_SOURCE_DIR) / here;
 }
 
+/// The rows measured against the scaling goals (bench/RESULTS.md): per thread
+/// count, the spread of the cost per particle-step over the sizes as +-(max - min) / (max +
+/// min), that is around the middle of the range (goal +-25 %); per size, the speed-up of each
+/// larger thread count over the smallest (goal at least 1.8 for 2 threads at 64k).
+void printScaling(const std::vector<BenchFigures>& best, std::size_t sizes, const std::vector<long long>& threads) {
+  for (std::size_t t = 0; t < threads.size() && sizes > 1; ++t) {
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t b = 0; b < sizes; ++b) {
+      const double ns = 1e9 / best[b * threads.size() + t].particle_steps_per_s;
+      lo = b == 0 ? ns : std::min(lo, ns);
+      hi = b == 0 ? ns : std::max(hi, ns);
+    }
+    std::printf("cost per particle-step, %lld thread(s): %.2f to %.2f ns, +-%.1f %% of the middle (%.2f ns)\n",
+                threads[t], lo, hi, 100.0 * (hi - lo) / (hi + lo), 0.5 * (lo + hi));
+  }
+  for (std::size_t t = 1; t < threads.size(); ++t) {
+    std::printf("speed-up of %lld threads over %lld:", threads[t], threads[0]);
+    for (std::size_t b = 0; b < sizes; ++b) {
+      const BenchFigures& base = best[b * threads.size()];
+      const BenchFigures& more = best[b * threads.size() + t];
+      std::printf("%s %zu: %.2fx", b == 0 ? "" : ",", base.particles,
+                  more.particle_steps_per_s / base.particle_steps_per_s);
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int benchCommand(int argc, char** argv) {
@@ -146,6 +176,7 @@ int benchCommand(int argc, char** argv) {
                 f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
                 f.rss_bytes_per_particle);
   }
+  printScaling(best, beds.size(), threads);
   return 0;
 }
 

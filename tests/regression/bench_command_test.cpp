@@ -4,6 +4,7 @@
 // benchmarks (bench/RESULTS.md), not tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <sstream>
@@ -74,6 +75,29 @@ TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
   EXPECT_EQ(rows[0].number(1), 1);
   EXPECT_EQ(rows[1].number(1), 2);
   EXPECT_EQ(rows[0].number(0), rows[1].number(0)) << "both thread counts step the same bodies";
+
+  // The scaling lines agree with the table: the spread of one thread's costs over the two
+  // sizes, and each size's speed-up of two threads over one.
+  double lo = 0, hi = 0, spread = 0, middle = 0;
+  const std::size_t at = out.find("cost per particle-step, 1 thread(s):");
+  ASSERT_NE(at, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + at, "cost per particle-step, 1 thread(s): %lf to %lf ns, +-%lf %% of the middle (%lf",
+                        &lo, &hi, &spread, &middle), 4) << out.substr(at);
+  const double ns_small = rows[0].number(3), ns_large = rows[2].number(3);
+  EXPECT_NEAR(lo, std::min(ns_small, ns_large), 0.006);
+  EXPECT_NEAR(hi, std::max(ns_small, ns_large), 0.006);
+  EXPECT_NEAR(spread, 100.0 * (hi - lo) / (hi + lo), 0.06);
+  EXPECT_NEAR(middle, 0.5 * (lo + hi), 0.006);
+  const std::size_t up = out.find("speed-up of 2 threads over 1:");
+  ASSERT_NE(up, std::string::npos) << out;
+  unsigned long n0 = 0, n1 = 0;
+  double s0 = 0, s1 = 0;
+  ASSERT_EQ(std::sscanf(out.c_str() + up, "speed-up of 2 threads over 1: %lu: %lfx, %lu: %lfx", &n0, &s0, &n1, &s1), 4)
+      << out.substr(up);
+  EXPECT_EQ(n0, static_cast<unsigned long>(rows[0].number(0)));
+  EXPECT_EQ(n1, static_cast<unsigned long>(rows[2].number(0)));
+  EXPECT_NEAR(s0, rows[1].number(2) / rows[0].number(2), 0.006 + 1e-3 * s0);
+  EXPECT_NEAR(s1, rows[3].number(2) / rows[2].number(2), 0.006 + 1e-3 * s1);
 }
 
 TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
