@@ -254,7 +254,7 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
       const double tangential = contact ? ft : 0.0;
       out.torque_a[k] = ra * tangential;
       out.torque_b[k] = rb * tangential;
-      out.slip_dissipation[k] = contact & slide ? cap * (magnitude - kept) : 0.0;
+      out.slip_dissipation[k] = (contact & slide) ? cap * (magnitude - kept) : 0.0;
     } else {
       out.torque_a[k] = 0.0;
       out.torque_b[k] = 0.0;
