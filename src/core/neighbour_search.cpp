@@ -57,6 +57,7 @@ void NeighbourSearch::start(const Particles& p, const Walls& walls, const Contac
   walls_ = walls;
   body_law_ = body_law;
   wall_law_ = wall_law;
+  partial_builds_ = settings.partial_builds;
   const std::size_t n = p.size();
   small_.clear();
   large_.clear();
@@ -95,7 +96,7 @@ NeighbourState NeighbourSearch::exportState() const {
   return {skin_,       large_skin_,  cell_size_,   small_,       large_,
           is_large,    small_pairs_, large_pairs_, small_walls_, large_walls_,
           small_ref_x, small_ref_y,  large_ref_x_, large_ref_y_, small_drift_at_large_build_,
-          stats_};
+          carried_drift_, stats_};
 }
 
 void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const ContactLaw& body_law,
@@ -122,6 +123,7 @@ void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const Contac
   large_ref_x_ = std::move(s.large_ref_x);
   large_ref_y_ = std::move(s.large_ref_y);
   small_drift_at_large_build_ = s.small_drift_at_large_build;
+  carried_drift_ = s.carried_drift;
   stats_ = s.stats;
 }
 
@@ -193,8 +195,8 @@ double NeighbourSearch::smallDrift(const Particles& p) {
 void NeighbourSearch::update(const Particles& p) { update(p, smallDrift(p)); }
 
 void NeighbourSearch::update(const Particles& p, double small_drift) {
-  if (!(2.0 * small_drift < skin_)) {
-    rebuildAll(p);
+  if (!(2.0 * small_drift + carried_drift_ < skin_)) {
+    if (!(partial_builds_ && buildMoved(p))) rebuildAll(p);
     return;
   }
   if (large_.empty()) return;
@@ -289,7 +291,7 @@ void NeighbourSearch::findSmallPairsThreaded(const Particles& p) {
 void NeighbourSearch::buildSmall(const Particles& p) {
   requireFinite(p, small_);
   ++stats_.small_builds;
-  grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  binSmall(p);
   scratch_.keep_history = body_law_.frictional();
   if (threads_ > 1) {
     findSmallPairsThreaded(p);
@@ -311,6 +313,7 @@ void NeighbourSearch::buildSmall(const Particles& p) {
     ref_y_[b] = p.y[b];
   }
   small_drift_at_large_build_ = 0.0;
+  carried_drift_ = 0.0;
 }
 
 void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
@@ -322,7 +325,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
   requireFinite(p, large_);
   ++stats_.large_builds;
   // The grid must bin the small bodies where they are now.
-  if (!grid_is_current) grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  if (!grid_is_current) binSmall(p);
   std::vector<std::uint64_t> keys;
   const double max_small_radius = 0.5 * (cell_size_ - skin_);
   for (std::uint32_t a : large_) {
@@ -371,6 +374,14 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
   }
 }
 
+void NeighbourSearch::binSmall(const Particles& p) {
+  grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+}
+
+double NeighbourSearch::wallDashpot(const Particles& p, std::uint32_t b) const {
+  return p.inv_mass[b] > 0.0 ? wall_law_.dashpot(1.0 / p.inv_mass[b]) : 0.0;
+}
+
 void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint32_t>& members,
                                  double skin, PairList& out) const {
   out.clear();
@@ -380,8 +391,7 @@ void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint
     for (int w = 0; w < 4; ++w) {
       if (!walls_.present[w]) continue;
       if (walls_.distance(w, p.x[b], p.y[b]) < p.radius[b] + skin) {
-        const double gamma = p.inv_mass[b] > 0.0 ? wall_law_.dashpot(1.0 / p.inv_mass[b]) : 0.0;
-        out.push(b, static_cast<std::uint32_t>(w), gamma);
+        out.push(b, static_cast<std::uint32_t>(w), wallDashpot(p, b));
       }
     }
   }

@@ -8,6 +8,13 @@
 //   large list valid while D_large + D_small(now) + D_small(at its build) < large skin
 // where D is the largest displacement since the last build (triangle inequality through the
 // small bodies' reference positions).
+//
+// In an impact a few hundred grains move and the rest barely do, so most rebuilds search
+// again only the bodies that moved (a partial build, neighbour_partial_build.cpp): the
+// small list then stays valid while 2 D_small + C < skin, C being the farthest any body
+// left out of a partial build since the last full one had moved. Which pairs a list holds
+// beyond the touching ones does not change the forces (an apart pair adds +0.0), so a run
+// gives the same bits with partial builds or without (tests/unit/partial_build_test.cpp).
 #pragma once
 
 #include <cstdint>
@@ -26,17 +33,30 @@ struct NeighbourSettings {
   double large_skin = 0.0;    ///< [m]; 0 = 0.5 of the largest small diameter
   double large_factor = 3.0;  ///< a body is large above this multiple of the median radius
   std::size_t max_large = 256;  ///< beyond this many large bodies, all go into the grid
+  /// Whether a rebuild may search again only the bodies that moved (false: every rebuild
+  /// is a full one, as before; the tests compare the two).
+  bool partial_builds = true;
 };
 
 struct NeighbourState;
 
 struct NeighbourStats {
-  std::int64_t small_builds = 0;
+  std::int64_t small_builds = 0;    ///< full builds of the small bodies' lists
   std::int64_t large_builds = 0;
+  std::int64_t partial_builds = 0;  ///< builds that searched only the bodies that moved
+  /// Changes whenever the small list does (its layout is cached by the threaded forces).
+  std::int64_t smallGeneration() const { return small_builds + partial_builds; }
 };
 
 class NeighbourSearch {
  public:
+  /// A partial build searches again the small bodies that moved at least this share of the
+  /// skin; so C < kMoverShare skin.
+  static constexpr double kMoverShare = 0.125;
+  /// It gives way to a full build when more than 1/kMaxMoverDivisor of the small bodies
+  /// (and more than 16) moved that far: a full build then costs about as much, and sets C to 0.
+  static constexpr std::size_t kMaxMoverDivisor = 8;
+
   /// Classifies bodies as small or large and builds every list.
   void start(const Particles& p, const Walls& walls, const ContactLaw& body_law,
              const ContactLaw& wall_law, const NeighbourSettings& settings);
@@ -60,6 +80,8 @@ class NeighbourSearch {
   /// Threads of the displacement check and the small-body build; the lists are the same
   /// for any number (1: the serial code).
   void setThreads(int threads) { threads_ = threads; }
+  /// NeighbourSettings::partial_builds, for a search made by restore().
+  void setPartialBuilds(bool on) { partial_builds_ = on; }
 
   PairList& bodyPairs() { return small_pairs_; }
   PairList& largePairs() { return large_pairs_; }
@@ -73,6 +95,8 @@ class NeighbourSearch {
   const PairList& largeWallPairs() const { return large_walls_; }
   const NeighbourStats& stats() const { return stats_; }
   double skin() const { return skin_; }
+  /// C in the validity rule above [m]; 0 after a full build.
+  double carriedDrift() const { return carried_drift_; }
   double largeSkin() const { return large_skin_; }
   const std::vector<std::uint32_t>& largeBodies() const { return large_; }
 
@@ -87,6 +111,19 @@ class NeighbourSearch {
 
  private:
   void buildSmall(const Particles& p);
+  /// The partial build: searches again the small bodies that moved at least a set share
+  /// of the skin, merges what it finds into the lists and rebuilds the large ones. False,
+  /// with nothing changed, when so many moved (or a position is not finite) that a full
+  /// build is the better one.
+  bool buildMoved(const Particles& p);
+  /// Merges found_keys_ (sorted) into `list`: a pair with a body in moved_ is kept only if
+  /// found again; a found pair not listed comes in apart. For a wall list only i is a body.
+  void mergeFound(const Particles& p, PairList& list, bool wall_list);
+  /// Bins the small bodies where they are now.
+  void binSmall(const Particles& p);
+  double wallDashpot(const Particles& p, std::uint32_t b) const;
+  /// The keys of the pairs of small body m with every small body within reach now.
+  void findAllPartners(const Particles& p, std::uint32_t m, std::vector<std::uint64_t>& keys) const;
   /// scratch_ = the pairs of small bodies, sorted, with their dashpots (no history yet).
   void findSmallPairs(const Particles& p);
   void findSmallPairsThreaded(const Particles& p);
@@ -121,7 +158,13 @@ class NeighbourSearch {
   /// bodies at theirs, in large_ order.
   std::vector<double> ref_x_, ref_y_, large_ref_x_, large_ref_y_;
   double small_drift_at_large_build_ = 0.0;
+  double carried_drift_ = 0.0;  ///< C [m], see the top of this file
+  bool partial_builds_ = true;
   NeighbourStats stats_;
+  /// Scratch of the partial build: which bodies moved (by index), the movers, the keys found.
+  std::vector<std::uint8_t> moved_;
+  std::vector<std::uint32_t> movers_;
+  std::vector<std::uint64_t> found_keys_;
   int threads_ = 1;
   /// Scratch of the threaded build: each chunk's pairs (owner a, partner b) and where they go.
   std::vector<std::vector<std::uint32_t>> chunk_partners_, chunk_owners_;

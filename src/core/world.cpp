@@ -126,7 +126,7 @@ void World::computeForces() {
   if (config_.threads > 1) {
     // Sets the arrays, zero fill included, to what the serial lines below would give.
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().small_builds, config_.threads);
+                              neighbours_.stats().smallGeneration(), config_.threads);
   } else {
     std::fill(p.sums.begin(), p.sums.end(), ContactSums{});  // torques too, +0.0 without friction
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
@@ -308,6 +308,7 @@ void World::restore(WorldState s) {
   last_external_work_ = s.last_external_work;
   reference_energy_ = s.reference_energy;
   neighbours_.restore(std::move(s.neighbours), config_.walls, config_.body_law, config_.wall_law);
+  neighbours_.setPartialBuilds(config_.neighbours.partial_builds);
   torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
   neighbours_.setThreads(config_.threads);
   started_ = true;

@@ -21,6 +21,7 @@ struct NeighbourState {
   PairList small_pairs, large_pairs, small_walls, large_walls;
   std::vector<double> small_ref_x, small_ref_y, large_ref_x, large_ref_y;  ///< [m]
   double small_drift_at_large_build = 0.0;  ///< [m]
+  double carried_drift = 0.0;               ///< [m], NeighbourSearch::carriedDrift
   NeighbourStats stats;
 };
 

@@ -78,6 +78,8 @@ void encodeWorldState(BinaryWriter& out, const WorldState& s) {
   out.put(n.small_drift_at_large_build);
   out.put(n.stats.small_builds);
   out.put(n.stats.large_builds);
+  out.put(n.carried_drift);
+  out.put(n.stats.partial_builds);
 }
 
 WorldState decodeWorldState(BinaryReader& in) {
@@ -124,6 +126,8 @@ WorldState decodeWorldState(BinaryReader& in) {
   n.small_drift_at_large_build = in.get<double>();
   n.stats.small_builds = in.get<std::int64_t>();
   n.stats.large_builds = in.get<std::int64_t>();
+  n.carried_drift = in.get<double>();
+  n.stats.partial_builds = in.get<std::int64_t>();
   return s;
 }
 

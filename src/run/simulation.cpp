@@ -243,6 +243,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   summary["energy_balance_residual_max"] = loop.worst_residual;
   summary["max_overlap_ratio"] = world.maxOverlapRatio();
   summary["neighbour_builds"] = {{"small", world.neighbours().stats().small_builds},
+                                 {"partial", world.neighbours().stats().partial_builds},
                                  {"large", world.neighbours().stats().large_builds}};
   summary["states_written"] = outputs.statesWritten();
   summary["state_hash"] = std::to_string(result.state_hash);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "bed/random.hpp"
@@ -83,6 +84,48 @@ TEST_P(NeighbourSearchTest, MatchesBruteForceAsBodiesMove) {
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutLargeBody, NeighbourSearchTest, ::testing::Bool());
 
+// An impact's motion: 40 grains fly in straight lines (some out of the box, through the
+// walls' reach) while the rest creep, so that most rebuilds are partial ones (only the
+// movers searched again). The lists must stay complete, wall pairs included, and hold
+// only pairs within reach.
+TEST(NeighbourSearch, PartialBuildsKeepTheListsComplete) {
+  Rng rng(7);
+  const double box = 0.05;
+  Particles p = randomSet(rng, 1500, box, true);
+  const Walls walls = test::boxWalls(box, box, true, true, true, false);
+  NeighbourSearch search;
+  const ContactLaw law = test::makeLaw(0.5, 0.5);
+  search.start(p, walls, law, law, NeighbourSettings{});
+  std::vector<double> ux(p.size(), 0.0), uy(p.size(), 0.0);
+  for (std::size_t k = 0; k < 40; ++k) {
+    ux[k] = rng.uniform(-0.1e-3, 0.1e-3);
+    uy[k] = rng.uniform(-0.1e-3, 0.1e-3);
+  }
+  for (int round = 0; round < 120; ++round) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      p.x[k] += ux[k] + rng.uniform(-2e-6, 2e-6);
+      p.y[k] += uy[k] + rng.uniform(-2e-6, 2e-6);
+    }
+    search.update(p);
+    checkAgainstBruteForce(p, search);
+    // Every body within reach of a wall has its wall pair.
+    std::set<std::uint64_t> wall_keys;
+    const PairList& w = search.smallWallPairs();
+    for (std::size_t k = 0; k < w.size(); ++k) wall_keys.insert(PairList::key(w.i[k], w.j[k]));
+    EXPECT_EQ(wall_keys.size(), w.size()) << "a wall pair is listed twice";
+    for (std::uint32_t b = 0; b < p.size(); ++b) {
+      if (p.kind[b] == BodyKind::kProjectile) continue;
+      for (int side = 0; side < 3; ++side) {
+        if (walls.distance(side, p.x[b], p.y[b]) < p.radius[b]) {
+          ASSERT_TRUE(wall_keys.count(PairList::key(b, side))) << "missed wall contact of " << b;
+        }
+      }
+    }
+    EXPECT_LT(search.carriedDrift(), NeighbourSearch::kMoverShare * search.skin());
+  }
+  EXPECT_GT(search.stats().partial_builds, 2 * search.stats().small_builds);
+}
+
 TEST(NeighbourSearch, HistoryOfTouchingPairsSurvivesRebuilds) {
   Particles p;
   p.add({.x = 0.0, .radius = 1e-3}, 1e-3);
@@ -96,9 +139,42 @@ TEST(NeighbourSearch, HistoryOfTouchingPairsSurvivesRebuilds) {
   // Move the third body far enough to force a rebuild; the touching pair keeps its history.
   p.x[2] += 5e-3;
   search.update(p);
-  EXPECT_EQ(search.stats().small_builds, 2);
+  EXPECT_EQ(search.stats().smallGeneration(), 2);  // a partial build: one body moved
   ASSERT_EQ(search.bodyPairs().size(), 1u);
   EXPECT_EQ(search.bodyPairs().xi[0], 1.25e-6);
+}
+
+// The carried drift C of a partial build, in the one motion that needs it. Body b creeps
+// away from m, less than a mover's share of the skin, while m moves half the skin: the
+// partial build searches m again (not b) and finds them more than a skin apart. Then b
+// turns back towards m and both close in: each is then less than half a skin from its
+// reference, yet together they have closed more than a skin since the partial build. The
+// rule 2 D + C < skin calls for a rebuild; 2 D < skin alone would miss their contact.
+TEST(NeighbourSearch, CarriedDriftCatchesABodyThatTurnsBack) {
+  const double r = 0.5e-3;
+  Particles p;
+  p.add({.x = 0.0, .y = 0.0, .radius = r}, 1e-3);  // b
+  p.add({.x = 0.0, .y = 0.0, .radius = r}, 1e-3);  // m, placed half a skin up
+  p.add({.x = -5e-3, .y = 0.0, .radius = r}, 1e-3);  // a bystander
+  NeighbourSearch search;
+  const ContactLaw law = test::makeLaw(0.5, 0.5);
+  const double skin = 0.2 * r, mover = NeighbourSearch::kMoverShare * skin, eps = 1e-6;
+  const double m_x = -(mover - eps) + 2.0 * r + skin + eps;  // skin + eps from b at the partial build
+  p.x[1] = m_x;
+  p.y[1] = 0.5 * skin + eps;
+  search.start(p, Walls{}, law, law, NeighbourSettings{});
+  ASSERT_EQ(search.skin(), skin);
+  p.x[0] = -(mover - eps);  // b creeps away: not a mover
+  p.y[1] = 0.0;             // m moves half a skin: a rebuild, in which only m is searched
+  search.update(p);
+  ASSERT_EQ(search.stats().partial_builds, 1);
+  EXPECT_GT(search.carriedDrift(), mover - 2 * eps);
+  checkAgainstBruteForce(p, search);
+  p.x[0] = 0.5 * skin - eps;      // b turns back: half a skin from its reference, less eps
+  p.x[1] = m_x - (0.5 * skin - eps);  // m closes in by as much
+  ASSERT_LT(std::hypot(p.x[1] - p.x[0], p.y[1] - p.y[0]), 2.0 * r);  // they touch
+  search.update(p);
+  checkAgainstBruteForce(p, search);
 }
 
 TEST(NeighbourSearch, FarFlungGrainCostsNoMemory) {
