@@ -118,7 +118,15 @@ class NeighbourSearch {
   bool buildMoved(const Particles& p);
   /// Merges found_keys_ (sorted) into `list`: a pair with a body in moved_ is kept only if
   /// found again; a found pair not listed comes in apart. For a wall list only i is a body.
+  /// On several threads, each merges a piece of the list (the same list either way).
   void mergeFound(const Particles& p, PairList& list, bool wall_list);
+  /// mergeFound for list entries [k, k_end) and found keys [f, f_end), appended to `out`.
+  void mergeRange(const Particles& p, const PairList& list, std::size_t k, std::size_t k_end,
+                  std::size_t f, std::size_t f_end, bool wall_list, PairList& out) const;
+  /// The small bodies that moved at least `threshold` into movers_, in index order, and the
+  /// largest displacement of the others [m]; false if more than `most` moved or one is not
+  /// finite.
+  bool findMovers(const Particles& p, double threshold, std::size_t most, double& rest);
   /// Bins the small bodies where they are now.
   void binSmall(const Particles& p);
   double wallDashpot(const Particles& p, std::uint32_t b) const;
@@ -165,6 +173,11 @@ class NeighbourSearch {
   std::vector<std::uint8_t> moved_;
   std::vector<std::uint32_t> movers_;
   std::vector<std::uint64_t> found_keys_;
+  /// Scratch of the threaded partial build, one entry a chunk.
+  std::vector<std::vector<std::uint32_t>> chunk_movers_;
+  std::vector<std::vector<std::uint64_t>> chunk_keys_;
+  std::vector<PairList> chunk_lists_;
+  std::vector<double> chunk_rest_;
   int threads_ = 1;
   /// Scratch of the threaded build: each chunk's pairs (owner a, partner b) and where they go.
   std::vector<std::vector<std::uint32_t>> chunk_partners_, chunk_owners_;

@@ -109,6 +109,35 @@ TEST(PartialBuild, SameBitsAsFullBuildsWithFriction) { compareRuns(0.5, 1); }
 TEST(PartialBuild, SameBitsAsFullBuildsWithoutFriction) { compareRuns(0.0, 1); }
 TEST(PartialBuild, SameBitsAsFullBuildsOnTwoThreads) { compareRuns(0.5, 2); }
 
+void expectSameList(const PairList& a, const PairList& b) {
+  EXPECT_EQ(b.i, a.i);
+  EXPECT_EQ(b.j, a.j);
+  EXPECT_EQ(b.gamma, a.gamma);
+  EXPECT_EQ(b.xi, a.xi);
+  EXPECT_EQ(b.touching, a.touching);
+}
+
+TEST(PartialBuild, TwoThreadsBuildTheSameListsAsOne) {
+  // The threaded partial build (movers found by chunks, the list merged in pieces) gives
+  // the one thread's lists entry for entry, apart pairs included.
+  const auto one = makeBed(0.5, true, 1);
+  const auto two = makeBed(0.5, true, 2);
+  // Long enough for the merge to be split between the threads (kThreadedMergeMin, 4,096).
+  ASSERT_GT(one->neighbours().bodyPairs().size(), 4096u);
+  for (int round = 0; round < 4; ++round) {
+    for (int k = 0; k < 400; ++k) {
+      one->step();
+      two->step();
+    }
+    const NeighbourSearch& a = one->neighbours();
+    const NeighbourSearch& b = two->neighbours();
+    expectSameList(a.bodyPairs(), b.bodyPairs());
+    expectSameList(a.smallWallPairs(), b.smallWallPairs());
+  }
+  EXPECT_GT(two->neighbours().stats().partial_builds, 5);
+  EXPECT_EQ(two->neighbours().stats().partial_builds, one->neighbours().stats().partial_builds);
+}
+
 TEST(PartialBuild, ContinuesTheSameAfterACheckpoint) {
   // The carried drift C travels with the state: a restored world rebuilds when the
   // original does, and stays the same bits.
