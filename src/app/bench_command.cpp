@@ -28,7 +28,8 @@ Throughput of the performance reference problem (default scenes/bench/reference.
 prepared once (cached), then cut to a narrower box or laid side by side to reach each size
 (same packing and depth), and stepped S times (default 2000, after 200 untimed steps) for
 each thread count. Prints particle-steps/s, ns per particle-step, contacts and neighbour
-pairs per particle and the memory per particle and per pair; then, per thread count, how
+pairs per particle and the memory per particle and per pair (what the world keeps, and the
+resident memory the case added: 0 where it reused what an earlier case freed); then, per thread count, how
 far the cost per particle-step spreads over the sizes (+-(max - min) / (max + min)), and per
 size the speed-up of each thread count over the first.
 

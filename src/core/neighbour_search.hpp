@@ -90,6 +90,11 @@ class NeighbourSearch {
   const PairList& bodyPairs() const { return small_pairs_; }
   /// Bytes the cell grid keeps between builds (CellGrid::bytes).
   std::size_t gridBytes() const { return grid_.bytes(); }
+  /// Bytes the partial builds keep between builds: a flag a body, the movers, their keys.
+  std::size_t partialBuildBytes() const {
+    return moved_.capacity() + movers_.capacity() * sizeof(std::uint32_t) +
+           found_keys_.capacity() * sizeof(std::uint64_t);
+  }
   const PairList& largePairs() const { return large_pairs_; }
   const PairList& smallWallPairs() const { return small_walls_; }
   const PairList& largeWallPairs() const { return large_walls_; }

@@ -130,6 +130,7 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   body_bytes += bytesOf(p.sums);
   body_bytes += static_cast<double>(world.recordWindowBytes());  // scratch, but kept
   body_bytes += static_cast<double>(world.neighbours().gridBytes());  // the same
+  body_bytes += static_cast<double>(world.neighbours().partialBuildBytes());  // the same
   const NeighbourState& nb = state.neighbours;
   body_bytes += bytesOf(nb.small) + bytesOf(nb.large) + bytesOf(nb.small_ref_x) +
                 bytesOf(nb.small_ref_y) + bytesOf(nb.large_ref_x) + bytesOf(nb.large_ref_y);
@@ -144,7 +145,9 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   f.pairs_per_particle = pairs / n;
   f.state_bytes_per_particle = body_bytes / n;
   f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;
-  f.rss_bytes_per_particle = (rss_after - rss_before) / n;
+  // The growth only: a case that reuses memory an earlier, larger one freed adds none,
+  // and the process may give pages back on the way (which once printed as negative bytes).
+  f.rss_bytes_per_particle = std::max(0.0, rss_after - rss_before) / n;
   return f;
 }
 
