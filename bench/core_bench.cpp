@@ -1,5 +1,5 @@
-// Micro-benchmarks of the core: one full step, the force loop alone and the neighbour
-// build, on a hexagonal packing of N 1.5 mm disks under gravity (no bed preparation).
+// Micro-benchmarks of the core: one full step, the force loop alone, the neighbour build and
+// a rebuild after part of the bed moved (partial or full), on a hexagonal packing of N 1.5 mm disks under gravity (no bed preparation).
 // Figures are particle-steps per second (items/s). The step runs on 1 and 2 threads
 // (stepBench/N/threads, wall-clock time): the same bits either way, so the ratio of the two
 // is the speed-up.
@@ -63,6 +63,31 @@ void neighbourBuildBench(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(neighbourBuildBench)->Arg(16000)->Unit(benchmark::kMillisecond);
+
+// A rebuild when 2 % of the grains (a block near the middle, as around a projectile) have
+// moved 0.6 of the skin and the rest have not: partial builds (/1) against full ones (/0).
+// Each iteration moves the block back or forth again, so each update rebuilds.
+void rebuildBench(benchmark::State& state) {
+  const World world = hexBed(state.range(0));
+  Particles p = world.particles();
+  NeighbourSettings settings;
+  settings.partial_builds = state.range(1) != 0;
+  NeighbourSearch search;
+  search.start(p, world.config().walls, world.config().body_law, world.config().wall_law, settings);
+  const double step = 0.6 * search.skin();
+  const std::size_t first = p.size() / 2, movers = p.size() / 50;
+  double sign = 1.0;
+  for (auto _ : state) {
+    for (std::size_t k = first; k < first + movers; ++k) p.x[k] += sign * step;
+    sign = -sign;
+    search.update(p);
+    benchmark::DoNotOptimize(search.bodyPairs().size());
+  }
+  if (search.stats().smallGeneration() < state.iterations()) state.SkipWithError("an update did not rebuild");
+  if (settings.partial_builds && search.stats().small_builds > 1) state.SkipWithError("a full build was taken");
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(rebuildBench)->ArgNames({"N", "partial"})->ArgsProduct({{16000}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void forceLoopBench(benchmark::State& state) {
   World world = hexBed(state.range(0));
