@@ -23,8 +23,6 @@
 namespace crater {
 namespace {
 
-// Bodies (and movers) per chunk of the threaded scans.
-constexpr std::size_t kBodyChunk = 1024;
 // Below this many list entries the merge stays on one thread.
 constexpr std::size_t kThreadedMergeMin = 4096;
 

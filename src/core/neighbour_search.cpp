@@ -11,9 +11,6 @@
 namespace crater {
 namespace {
 
-// Bodies per chunk of the threaded displacement check and pair search.
-constexpr std::size_t kBodyChunk = 1024;
-
 // Grid budget: a few cells per small body, so memory stays O(N).
 std::size_t cellBudget(std::size_t bodies) { return std::max<std::size_t>(1024, 4 * bodies); }
 

@@ -11,6 +11,10 @@
 
 namespace crater {
 
+/// Bodies per chunk of the threaded passes over bodies (the drift, the displacement check,
+/// the list builds).
+constexpr std::size_t kBodyChunk = 1024;
+
 /// Number of chunks of `chunk` items covering [0, n).
 inline std::size_t chunkCount(std::size_t n, std::size_t chunk) { return (n + chunk - 1) / chunk; }
 

@@ -15,7 +15,6 @@
 namespace crater {
 namespace {
 constexpr double kMaxStepTravel = 0.5;  // of the smallest radius, per step
-constexpr std::size_t kBodyChunk = 1024;  // bodies per chunk of the threaded pass
 }  // namespace
 
 namespace {
