@@ -92,7 +92,7 @@ void ThreadedPairForces::rebalance(std::size_t bodies) {
 
 template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
-                                  double dt, double worst_so_far) {
+                                  double dt, double worst_so_far, bool sums_zero) {
   const BodyArrays p(particles);
   const PairArrays q(pairs);
   const std::size_t n = pairs.size();
@@ -139,8 +139,10 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     // Range t on thread t; should OpenMP give fewer threads (a thread limit), each takes
     // every got-th range, so that every range is done whatever the team.
     const int got = omp_get_num_threads();
-    for (int t = omp_get_thread_num(); t < team; t += got) zeroShare(t);
+    if (!sums_zero) {
+      for (int t = omp_get_thread_num(); t < team; t += got) zeroShare(t);
 #pragma omp barrier
+    }
     for (int t = omp_get_thread_num(); t < team; t += got) {
       const double start = omp_get_wtime();
       pairsOf(t);
@@ -148,7 +150,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     }
   }
 #else
-  for (int t = 0; t < team; ++t) zeroShare(t);
+  if (!sums_zero) {
+    for (int t = 0; t < team; ++t) zeroShare(t);
+  }
   for (int t = 0; t < team; ++t) pairsOf(t);
 #endif
   // What each range kept comes after every earlier range's additions: range by range.
@@ -156,7 +160,8 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
 }
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                                   ForceStats& stats, std::int64_t list_generation, int threads) {
+                                   ForceStats& stats, std::int64_t list_generation, int threads,
+                                   bool sums_zero) {
   const std::size_t n = pairs.size();
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
                                                              static_cast<std::size_t>(std::max(threads, 1))));
@@ -169,9 +174,9 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;
   if (law.frictional()) {
-    evaluate<true>(p, pairs, law, dt, worst_so_far);
+    evaluate<true>(p, pairs, law, dt, worst_so_far, sums_zero);
   } else {
-    evaluate<false>(p, pairs, law, dt, worst_so_far);
+    evaluate<false>(p, pairs, law, dt, worst_so_far, sums_zero);
   }
   // The blocks in order, as the serial loop meets them.
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;

@@ -29,10 +29,12 @@ namespace crater {
 class ThreadedPairForces {
  public:
   /// Sets p.sums of every body to what filling them with zero and calling addPairForces(p, pairs, ...) would give, bit for
-  /// bit, and adds to `stats` what that call would add. `list_generation` changes whenever
+  /// bit, and adds to `stats` what that call would add; `sums_zero`: they are zero already
+  /// (the pass over the bodies cleared them), so the fill is left out. `list_generation` changes whenever
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                 ForceStats& stats, std::int64_t list_generation, int threads);
+                 ForceStats& stats, std::int64_t list_generation, int threads,
+                 bool sums_zero = false);
   /// Where each thread's bodies begin (and, last, the number of bodies) at the latest call:
   /// the bodies of its pairs, so that a pass over the bodies split the same way finds them
   /// in the thread's cache. Empty before the first call.
@@ -46,7 +48,8 @@ class ThreadedPairForces {
 
  private:
   template <bool kFriction>
-  void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst);
+  void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst,
+                bool sums_zero);
   /// The largest j of every block of the list (a new list, or a new team).
   void indexBlocks(const PairList& pairs, int team, std::size_t bodies);
   /// Borders of the ranges from the threads' weights, and what each range must keep.

@@ -94,7 +94,7 @@ void World::start() {
   neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                     config_.neighbours);
   started_ = true;
-  computeForces();
+  computeForces(false);
   resetEnergyAccounts();
 }
 
@@ -120,15 +120,16 @@ void World::sortSpatially() {
   for (std::uint32_t k = 0; k < n; ++k) index_of_id_[p.id[k]] = k;
 }
 
-void World::computeForces() {
+void World::computeForces(bool drifted) {
   Particles& p = particles_;
   ForceStats stats;
   if (config_.threads > 1) {
     // Sets the arrays, zero fill included, to what the serial lines below would give.
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().smallGeneration(), config_.threads);
+                              neighbours_.stats().smallGeneration(), config_.threads, drifted);
   } else {
-    std::fill(p.sums.begin(), p.sums.end(), ContactSums{});  // torques too, +0.0 without friction
+    // The drift has cleared them (kickAndDrift); else torques too, +0.0 without friction.
+    if (!drifted) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
@@ -245,7 +246,7 @@ void World::scaleStiffness(double factor) {
     }
     neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                       config_.neighbours);
-    computeForces();
+    computeForces(false);
     resetEnergyAccounts();
   }
 }

@@ -138,7 +138,8 @@ class World {
   void resetEnergyAccounts();
 
  private:
-  void computeForces();
+  /// `drifted`: right after kickAndDrift, which leaves every body's contact sums at zero.
+  void computeForces(bool drifted);
   void sortSpatially();
   void checkOverlap() const;
   /// The half-kick advance() left pending, if any: logically const (the state it gives is
@@ -147,8 +148,8 @@ class World {
   /// v += h a for every body (the closing half-kick).
   void kick(double h);
   /// One pass over the bodies: the pending half-kick (h) if `pending`, then v += h a, with
-  /// the dashpot's velocity v + predict a formed before it, then x += dt v. Stops if a body
-  /// would tunnel. Returns the small bodies' largest displacement since the last list build
+  /// the dashpot's velocity v + predict a formed before it, then x += dt v, and the contact
+  /// sums set to zero for the next forces. Stops if a body would tunnel. Returns the small bodies' largest displacement since the last list build
   /// [m], which the neighbour search needs next.
   double kickAndDrift(bool pending, double h, double predict);
   /// kickAndDrift on bodies [begin, end).

@@ -38,7 +38,7 @@ inline double closingSpin(const Particles& p, std::size_t k, double h, double c)
 // Raw views of the arrays the integration passes touch; restrict-qualified so that the
 // loops vectorise (GCC 12 did not vectorise them through the vectors' data()).
 struct MotionArrays {
-  const ContactSums* __restrict sums;
+  ContactSums* __restrict sums;
   const double* __restrict inv_mass;
   const double* __restrict inv_inertia;
   const double* __restrict gravity_scale;
@@ -66,7 +66,7 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
   const double* __restrict ref_x = ref.x;
   const double* __restrict ref_y = ref.y;
   const std::int16_t* __restrict is_large = ref.is_large;
-  const ContactSums* __restrict sums = a.sums;
+  ContactSums* __restrict sums = a.sums;
   const double* __restrict inv_mass = a.inv_mass;
   const double* __restrict inv_inertia = a.inv_inertia;
   const double* __restrict gravity_scale = a.gravity_scale;
@@ -113,6 +113,10 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
     x[k] += dt * u;
     y[k] += dt * w;
     angle[k] += dt * o;
+    // The sums are read for the last time: clear them for the forces the step evaluates
+    // next, while their line is in the cache (a separate fill streamed them once more:
+    // bench/RESULTS.md, session 11).
+    sums[k] = ContactSums{};
     fastest = std::max(fastest, std::bit_cast<std::uint64_t>(u * u + w * w));
     // Displacement since the last small-list build (NeighbourSearch::update); 1 d^2 = d^2.
     const double ex = x[k] - ref_x[k], ey = y[k] - ref_y[k];
@@ -268,7 +272,7 @@ void World::advance() {
     neighbours_.update(particles_, small_drift);
     time_ += dt_;
     ++steps_;
-    computeForces();
+    computeForces(true);
     kick_pending_ = true;
   } else {
     // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt. Forces at
@@ -277,7 +281,7 @@ void World::advance() {
     neighbours_.update(particles_, small_drift);
     time_ += dt_;
     ++steps_;
-    computeForces();
+    computeForces(true);
   }
   dissipated_normal_ += last_stats_.normal_dissipation;
   dissipated_friction_ += last_stats_.slip_dissipation;
