@@ -29,9 +29,10 @@ namespace crater {
 class ThreadedPairForces {
  public:
   /// Sets p.sums of every body to what filling them with zero and calling addPairForces(p, pairs, ...) would give, bit for
-  /// bit, and adds to `stats` what that call would add; `sums_zero`: they are zero already
-  /// (the pass over the bodies cleared them), so the fill is left out. `list_generation` changes whenever
+  /// bit, and adds to `stats` what that call would add. `list_generation` changes whenever
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
+  /// `sums_zero`: the sums are zero already (the pass over the bodies cleared them), so the
+  /// fill is left out.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                  ForceStats& stats, std::int64_t list_generation, int threads,
                  bool sums_zero = false);
