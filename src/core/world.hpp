@@ -149,8 +149,9 @@ class World {
   void kick(double h);
   /// One pass over the bodies: the pending half-kick (h) if `pending`, then v += h a, with
   /// the dashpot's velocity v + predict a formed before it, then x += dt v, and the contact
-  /// sums set to zero for the next forces. Stops if a body would tunnel. Returns the small bodies' largest displacement since the last list build
-  /// [m], which the neighbour search needs next.
+  /// sums set to zero for the next forces. Stops if a body would tunnel. Returns the small
+  /// bodies' largest displacement since the last list build [m], which the neighbour search
+  /// needs next.
   double kickAndDrift(bool pending, double h, double predict);
   /// kickAndDrift on bodies [begin, end).
   template <bool kPending, bool kSpin>
