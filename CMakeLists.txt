@@ -28,6 +28,15 @@ add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 add_compile_options(-falign-functions=64)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
+  # GCC tunes Intel's AVX-512 cores (Skylake-SP and later) for 256-bit vectors, and then left
+  # the pair kernel at 2 doubles a vector: the reference run went 1.70x faster with 512-bit
+  # vectors preferred (bench/RESULTS.md, session 12). A preference only: a machine without
+  # AVX-512 keeps its widest vectors. Changes no result (the operations are per lane).
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=512 CRATER_HAS_PREFER_512)
+  if(CRATER_HAS_PREFER_512)
+    add_compile_options(-mprefer-vector-width=512)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
