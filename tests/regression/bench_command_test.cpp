@@ -38,15 +38,19 @@ std::vector<Row> rowsOf(const std::string& output, bool named) {
   return rows;
 }
 
+// The table is read from stdout alone: progress lines (the bed's settling, which a slow build
+// such as the sanitizer one takes long enough to report) go to stderr and can end in a number.
 std::string benchCommand(const std::filesystem::path& dir, const std::string& args) {
+  const std::filesystem::path progress = dir / "bench-stderr.txt";
   const std::string command = "cd '" + dir.string() + "' && CRATER_CACHE_DIR='" + (dir / "cache").string() +
-                              "' OMP_WAIT_POLICY=passive '" + CRATER_BINARY + "' bench small.yaml " + args;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+                              "' OMP_WAIT_POLICY=passive '" + CRATER_BINARY + "' bench small.yaml " + args +
+                              " 2>'" + progress.string() + "'";
+  FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[512];
   while (pipe && std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
   const int status = pipe ? pclose(pipe) : -1;
-  EXPECT_EQ(status, 0) << out;
+  EXPECT_EQ(status, 0) << out << test::readFile(progress);
   return out;
 }
 
