@@ -24,11 +24,12 @@ struct DeferredForce {
 };
 
 /// Adds a batch's results to its bodies in pair order. Every entry is added, apart pairs'
-/// +0.0 included (see PairBatch): no branch. The list is sorted by (i, j), so a run of pairs
-/// shares body a: its sums stay in registers for the run (a store and a reload of the same
-/// address per pair would chain each addition to the last through store forwarding). A
-/// body's contributions as j come from pairs with a smaller i, all before its own run, so
-/// the order of the additions is unchanged.
+/// +0.0 included (see PairBatch), and both bodies of every pair take a read, an add and a
+/// write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
+/// sorted by (i, j)) needs a branch where i changes, and runs are 1 to 4 pairs long in no
+/// pattern: on the session-13 Skylake-SP that branch cost more than the store forwarding
+/// it saved (the reference run 1.10-1.25x faster without it, bench/RESULTS.md). The order
+/// of each body's additions is the pairs' order either way.
 template <bool kFriction>
 inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                          std::size_t count, const PairBatch& batch) {
@@ -40,12 +41,10 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
   if (count >= 8) {
     // Eight pairs at a time, transposed so that one register holds pair k's whole
     // contribution: (fx, fy, r_a F_t, |F_n|) to a in its low half, (-fx, -fy, r_b F_t, |F_n|)
-    // to b in its high half. b's sums take it in one 32-byte read, add and write. The
-    // same additions as the scalar loop: b - f is b + (-f) in IEEE arithmetic, and without
-    // friction the torque lanes add +0.0 to +0.0.
+    // to b in its high half. Each body's sums take it in one 32-byte read, add and write.
+    // The same additions as the scalar loop: b - f is b + (-f) in IEEE arithmetic, and
+    // without friction the torque lanes add +0.0 to +0.0.
     auto at = [sums](std::uint32_t body) { return reinterpret_cast<double*>(sums + body); };
-    std::uint32_t run = pi[0];
-    __m256d run_sums = _mm256_load_pd(at(run));
     for (; k + 8 <= count; k += 8) {
       const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
       const __m512d normal = _mm512_load_pd(batch.normal + k);
@@ -53,37 +52,27 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
                          negate(fx), negate(fy), _mm512_load_pd(batch.torque_b + k), normal};
       transpose8x8(rows);
       for (std::size_t l = 0; l < 8; ++l) {
-        const std::uint32_t a = pi[k + l];
-        if (a != run) {
-          _mm256_store_pd(at(run), run_sums);
-          run = a;
-          run_sums = _mm256_load_pd(at(run));
-        }
-        run_sums = _mm256_add_pd(run_sums, lowerHalf(rows[l]));
+        double* a = at(pi[k + l]);
+        _mm256_store_pd(a, _mm256_add_pd(_mm256_load_pd(a), lowerHalf(rows[l])));
         double* b = at(pj[k + l]);
         _mm256_store_pd(b, _mm256_add_pd(_mm256_load_pd(b), upperHalf(rows[l])));
       }
     }
-    _mm256_store_pd(at(run), run_sums);
   }
 #endif
-  while (k < count) {
-    const std::uint32_t a = pi[k];
-    ContactSums run = sums[a];
-    for (; k < count && pi[k] == a; ++k) {
-      ContactSums& b = sums[pj[k]];
-      run.fx += batch.fx[k];
-      run.fy += batch.fy[k];
-      b.fx -= batch.fx[k];
-      b.fy -= batch.fy[k];
-      if constexpr (kFriction) {
-        run.torque += batch.torque_a[k];
-        b.torque += batch.torque_b[k];
-      }
-      run.contact_force += batch.normal[k];
-      b.contact_force += batch.normal[k];
+  for (; k < count; ++k) {
+    ContactSums& a = sums[pi[k]];
+    ContactSums& b = sums[pj[k]];
+    a.fx += batch.fx[k];
+    a.fy += batch.fy[k];
+    b.fx -= batch.fx[k];
+    b.fy -= batch.fy[k];
+    if constexpr (kFriction) {
+      a.torque += batch.torque_a[k];
+      b.torque += batch.torque_b[k];
     }
-    sums[a] = run;
+    a.contact_force += batch.normal[k];
+    b.contact_force += batch.normal[k];
   }
 }
 
