@@ -31,7 +31,8 @@ each thread count. Prints particle-steps/s, ns per particle-step, contacts and n
 pairs per particle and the memory per particle and per pair (what the world keeps, and the
 resident memory the case added: 0 where it reused what an earlier case freed); then, per thread count, how
 far the cost per particle-step spreads over the sizes (+-(max - min) / (max + min)), and per
-size the speed-up of each thread count over the first.
+size the speed-up of each thread count over the first: from the best rounds and, with R >= 2,
+round by round (a round runs a size's thread counts back to back), their median first.
 
   --sizes    grain counts (default 4000,16000,64000,256000)
   --threads  thread counts (default 1,2)
@@ -109,7 +110,13 @@ std::filesystem::path referenceScene() {
 /// count, the spread of the cost per particle-step over the sizes as +-(max - min) / (max +
 /// min), that is around the middle of the range (goal +-25 %); per size, the speed-up of each
 /// larger thread count over the smallest (goal at least 1.8 for 2 threads at 64k).
-void printScaling(const std::vector<BenchFigures>& best, std::size_t sizes, const std::vector<long long>& threads) {
+///
+/// `rounds[r][c]` is case c's particle-steps/s in round r. A round measures a size's thread
+/// counts back to back, so the ratio within a round cancels a shared machine's slow drift,
+/// which the best rounds, taken case by case, do not: with two rounds or more each round's
+/// speed-up is printed too, after their median.
+void printScaling(const std::vector<BenchFigures>& best, const std::vector<std::vector<double>>& rounds,
+                  std::size_t sizes, const std::vector<long long>& threads) {
   for (std::size_t t = 0; t < threads.size() && sizes > 1; ++t) {
     double lo = 0.0, hi = 0.0;
     for (std::size_t b = 0; b < sizes; ++b) {
@@ -127,6 +134,24 @@ void printScaling(const std::vector<BenchFigures>& best, std::size_t sizes, cons
       const BenchFigures& more = best[b * threads.size() + t];
       std::printf("%s %zu: %.2fx", b == 0 ? "" : ",", base.particles,
                   more.particle_steps_per_s / base.particle_steps_per_s);
+    }
+    std::printf("\n");
+  }
+  if (rounds.size() < 2) return;
+  for (std::size_t t = 1; t < threads.size(); ++t) {
+    std::printf("speed-up of %lld threads over %lld round by round (median, then each round):", threads[t], threads[0]);
+    for (std::size_t b = 0; b < sizes; ++b) {
+      std::vector<double> ratios;
+      for (const std::vector<double>& round : rounds) {
+        ratios.push_back(round[b * threads.size() + t] / round[b * threads.size()]);
+      }
+      std::vector<double> sorted = ratios;
+      std::sort(sorted.begin(), sorted.end());
+      const std::size_t m = sorted.size() / 2;
+      const double median = sorted.size() % 2 == 1 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
+      std::printf("%s %zu: %.2fx (", b == 0 ? "" : ",", best[b * threads.size()].particles, median);
+      for (std::size_t r = 0; r < ratios.size(); ++r) std::printf("%s%.2f", r == 0 ? "" : ", ", ratios[r]);
+      std::printf(")");
     }
     std::printf("\n");
   }
@@ -160,12 +185,14 @@ int benchCommand(int argc, char** argv) {
   // Every case once per round, the rounds one after the other: a slow spell of a shared
   // machine then costs one round of every case, not all rounds of one.
   std::vector<BenchFigures> best(beds.size() * threads.size());
+  std::vector<std::vector<double>> speeds(static_cast<std::size_t>(rounds), std::vector<double>(best.size()));
   for (long long r = 0; r < rounds; ++r) {
     for (std::size_t b = 0; b < beds.size(); ++b) {
       for (std::size_t t = 0; t < threads.size(); ++t) {
         const BenchFigures f = runBenchCase(scene, beds[b], static_cast<int>(threads[t]), steps, 200);
         BenchFigures& keep = best[b * threads.size() + t];
         if (f.particle_steps_per_s > keep.particle_steps_per_s) keep = f;
+        speeds[static_cast<std::size_t>(r)][b * threads.size() + t] = f.particle_steps_per_s;
       }
     }
   }
@@ -177,7 +204,7 @@ int benchCommand(int argc, char** argv) {
                 f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
                 f.rss_bytes_per_particle);
   }
-  printScaling(best, beds.size(), threads);
+  printScaling(best, speeds, beds.size(), threads);
   return 0;
 }
 

@@ -102,6 +102,23 @@ TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
   EXPECT_EQ(n1, static_cast<unsigned long>(rows[2].number(0)));
   EXPECT_NEAR(s0, rows[1].number(2) / rows[0].number(2), 0.006 + 1e-3 * s0);
   EXPECT_NEAR(s1, rows[3].number(2) / rows[2].number(2), 0.006 + 1e-3 * s1);
+
+  // Round by round: each size's median, then its two rounds' speed-ups (the median of two is
+  // their mean).
+  const std::string by_round = "speed-up of 2 threads over 1 round by round (median, then each round):";
+  const std::size_t at_rounds = out.find(by_round);
+  ASSERT_NE(at_rounds, std::string::npos) << out;
+  unsigned long m0 = 0, m1 = 0;
+  double med0 = 0, a0 = 0, b0 = 0, med1 = 0, a1 = 0, b1 = 0;
+  ASSERT_EQ(std::sscanf(out.c_str() + at_rounds + by_round.size(), " %lu: %lfx (%lf, %lf), %lu: %lfx (%lf, %lf)",
+                        &m0, &med0, &a0, &b0, &m1, &med1, &a1, &b1), 8)
+      << out.substr(at_rounds);
+  EXPECT_EQ(m0, n0);
+  EXPECT_EQ(m1, n1);
+  EXPECT_NEAR(med0, 0.5 * (a0 + b0), 0.011);
+  EXPECT_NEAR(med1, 0.5 * (a1 + b1), 0.011);
+  EXPECT_GT(a0, 0.0);
+  EXPECT_GT(b1, 0.0);
 }
 
 TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
