@@ -26,24 +26,6 @@ namespace {
 // Below this many list entries the merge stays on one thread.
 constexpr std::size_t kThreadedMergeMin = 4096;
 
-// Copies old pair k to the end of `out`, history included.
-void copyPair(const PairList& old, std::size_t k, PairList& out) {
-  out.i.push_back(old.i[k]);
-  out.j.push_back(old.j[k]);
-  out.gamma.push_back(old.gamma[k]);
-  if (out.keep_history) out.xi.push_back(old.xi.empty() ? 0.0 : old.xi[k]);
-  out.touching.push_back(old.touching[k]);
-}
-
-// Appends `piece` to `out` at entry `at` (out already sized).
-void copyInto(const PairList& piece, std::size_t at, PairList& out) {
-  std::copy(piece.i.begin(), piece.i.end(), out.i.begin() + static_cast<long>(at));
-  std::copy(piece.j.begin(), piece.j.end(), out.j.begin() + static_cast<long>(at));
-  std::copy(piece.gamma.begin(), piece.gamma.end(), out.gamma.begin() + static_cast<long>(at));
-  if (out.keep_history) std::copy(piece.xi.begin(), piece.xi.end(), out.xi.begin() + static_cast<long>(at));
-  std::copy(piece.touching.begin(), piece.touching.end(), out.touching.begin() + static_cast<long>(at));
-}
-
 }  // namespace
 
 bool NeighbourSearch::buildMoved(const Particles& p) {
@@ -67,7 +49,7 @@ bool NeighbourSearch::buildMoved(const Particles& p) {
   for (std::size_t c = 0; c < chunks; ++c) found_keys_.insert(found_keys_.end(), chunk_keys_[c].begin(), chunk_keys_[c].end());
   std::sort(found_keys_.begin(), found_keys_.end());
   found_keys_.erase(std::unique(found_keys_.begin(), found_keys_.end()), found_keys_.end());
-  mergeFound(p, small_pairs_, /*wall_list=*/false);
+  mergeFound(p, small_pairs_, /*wall_list=*/false, merged_);
 
   // Wall pairs of the movers, the same way (the walls do not move).
   found_keys_.clear();
@@ -80,7 +62,7 @@ bool NeighbourSearch::buildMoved(const Particles& p) {
       }
     }
   }
-  mergeFound(p, small_walls_, /*wall_list=*/true);
+  mergeFound(p, small_walls_, /*wall_list=*/true, scratch_);
 
   for (std::uint32_t m : movers_) {
     ref_x_[m] = p.x[m];
@@ -131,66 +113,99 @@ bool NeighbourSearch::findMovers(const Particles& p, double threshold, std::size
   return true;
 }
 
-void NeighbourSearch::mergeFound(const Particles& p, PairList& list, bool wall_list) {
-  scratch_.clear();
-  scratch_.keep_history = wall_list ? wall_law_.frictional() : body_law_.frictional();
+void NeighbourSearch::mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out) {
+  // Each piece of the list (one a thread) first counts what it keeps, then writes it at its
+  // own offset of `out`: no piece is copied twice. `out` keeps the size of the list it held
+  // last (the one this merge replaced last time), so resizing it writes only the difference.
   const std::size_t n = list.size();
-  if (threads_ <= 1 || n < kThreadedMergeMin) {
-    mergeRange(p, list, 0, n, 0, found_keys_.size(), wall_list, scratch_);
-    std::swap(scratch_, list);
-    return;
+  const auto pieces = static_cast<std::size_t>(threads_ <= 1 || n < kThreadedMergeMin ? 1 : threads_);
+  const std::size_t piece = std::max<std::size_t>(1, chunkCount(n, pieces));
+  const std::size_t used = std::max<std::size_t>(1, chunkCount(n, piece));
+  // Piece c: entries [c piece, (c + 1) piece) and the found keys from the first of its key
+  // range up to the next piece's first (all that are left, for the last piece).
+  piece_found_.assign(used + 1, found_keys_.size());
+  piece_found_[0] = 0;
+  for (std::size_t c = 1; c < used; ++c) {
+    const std::size_t k = c * piece;
+    piece_found_[c] = static_cast<std::size_t>(
+        std::lower_bound(found_keys_.begin(), found_keys_.end(), PairList::key(list.i[k], list.j[k])) -
+        found_keys_.begin());
   }
-  // One piece of the list a thread, each with the found keys that fall in its key range.
-  const auto pieces = static_cast<std::size_t>(threads_);
-  const std::size_t piece = chunkCount(n, pieces);
-  chunk_lists_.resize(pieces);
-  auto foundFrom = [&](std::size_t k) {
-    if (k == 0) return std::size_t{0};
-    if (k >= n) return found_keys_.size();
-    const auto at = std::lower_bound(found_keys_.begin(), found_keys_.end(), PairList::key(list.i[k], list.j[k]));
-    return static_cast<std::size_t>(at - found_keys_.begin());
-  };
-  forEachChunk(threads_, n, piece, [&](std::size_t begin, std::size_t end, std::size_t c) {
-    PairList& out = chunk_lists_[c];
-    out.clear();
-    out.keep_history = scratch_.keep_history;
-    mergeRange(p, list, begin, end, foundFrom(begin), foundFrom(end), wall_list, out);
-  });
-  const std::size_t used = chunkCount(n, piece);
-  std::vector<std::size_t> at(used + 1, 0);
-  for (std::size_t c = 0; c < used; ++c) at[c + 1] = at[c] + chunk_lists_[c].size();
-  scratch_.i.resize(at[used]);
-  scratch_.j.resize(at[used]);
-  scratch_.gamma.resize(at[used]);
-  scratch_.xi.resize(scratch_.keep_history ? at[used] : 0);
-  scratch_.touching.resize(at[used]);
+  piece_out_.assign(used + 1, 0);
+  const std::uint32_t* const li = list.i.data();
+  const std::uint32_t* const lj = list.j.data();
+  const std::uint8_t* const moved = moved_.data();
+  const std::uint32_t j_moves = wall_list ? 0u : 1u;  // a wall's index is not a body's
   forEachChunk(threads_, used, 1, [&](std::size_t c, std::size_t, std::size_t) {
-    copyInto(chunk_lists_[c], at[c], scratch_);
+    // Found keys all have a mover, so a piece keeps its entries without one, and the keys.
+    std::size_t kept = 0;
+    for (std::size_t k = c * piece, end = std::min(n, (c + 1) * piece); k < end; ++k) {
+      kept += (moved[li[k]] | (j_moves & moved[lj[k]])) == 0;
+    }
+    piece_out_[c + 1] = kept + piece_found_[c + 1] - piece_found_[c];
   });
-  std::swap(scratch_, list);
+  for (std::size_t c = 0; c < used; ++c) piece_out_[c + 1] += piece_out_[c];
+  out.keep_history = wall_list ? wall_law_.frictional() : body_law_.frictional();
+  out.resize(piece_out_[used]);
+  forEachChunk(threads_, used, 1, [&](std::size_t c, std::size_t, std::size_t) {
+    mergeRange(p, list, c * piece, std::min(n, (c + 1) * piece), piece_found_[c], piece_found_[c + 1],
+               wall_list, out, piece_out_[c], piece_out_[c + 1]);
+  });
+  std::swap(out, list);
 }
 
 void NeighbourSearch::mergeRange(const Particles& p, const PairList& list, std::size_t k,
                                  std::size_t k_end, std::size_t f, std::size_t f_end,
-                                 bool wall_list, PairList& out) const {
+                                 bool wall_list, PairList& out, std::size_t w,
+                                 std::size_t w_limit) const {
   LastDashpot last;
-  constexpr std::uint64_t kEnd = ~std::uint64_t{0};
-  while (k < k_end || f < f_end) {
-    const std::uint64_t old_key = k < k_end ? PairList::key(list.i[k], list.j[k]) : kEnd;
-    const std::uint64_t new_key = f < f_end ? found_keys_[f] : kEnd;
-    if (old_key <= new_key) {
-      // Kept if found again, or if no mover is in it (a wall's index is not a body's).
-      const bool mover = moved_[list.i[k]] != 0 || (!wall_list && moved_[list.j[k]] != 0);
-      if (old_key == new_key || !mover) copyPair(list, k, out);
-      if (old_key == new_key) ++f;
+  constexpr std::uint64_t kEnd = ~std::uint64_t{0};  // above every key: indices are < 2^32 - 1
+  const std::uint32_t* const li = list.i.data();
+  const std::uint32_t* const lj = list.j.data();
+  const double* const lgamma = list.gamma.data();
+  const double* const lxi = list.xi.empty() ? nullptr : list.xi.data();
+  const std::uint8_t* const ltouching = list.touching.data();
+  std::uint32_t* const oi = out.i.data();
+  std::uint32_t* const oj = out.j.data();
+  double* const ogamma = out.gamma.data();
+  double* const oxi = out.keep_history ? out.xi.data() : nullptr;
+  std::uint8_t* const otouching = out.touching.data();
+  const std::uint8_t* const moved = moved_.data();
+  const std::uint32_t j_moves = wall_list ? 0u : 1u;
+  auto copy = [&](std::size_t from, std::size_t to) {
+    oi[to] = li[from];
+    oj[to] = lj[from];
+    ogamma[to] = lgamma[from];
+    if (oxi != nullptr) oxi[to] = lxi != nullptr ? lxi[from] : 0.0;
+    otouching[to] = ltouching[from];
+  };
+  while (true) {
+    const std::uint64_t next = f < f_end ? found_keys_[f] : kEnd;
+    // The entries before the next found key: kept unless a mover is in it. Each is written
+    // and the end advanced only if kept, without a branch on it: a dropped entry's write
+    // lands on the slot the next kept entry or key takes, or, at the end of the piece, on
+    // none (the next piece's slots are another thread's).
+    for (; k < k_end && PairList::key(li[k], lj[k]) < next; ++k) {
+      const bool mover = (moved[li[k]] | (j_moves & moved[lj[k]])) != 0;
+      if (w < w_limit) copy(k, w);
+      w += mover ? 0 : 1;
+    }
+    if (f == f_end) break;
+    if (k < k_end && PairList::key(li[k], lj[k]) == next) {
+      copy(k, w);  // found again: its history is kept
       ++k;
     } else {
-      const auto a = static_cast<std::uint32_t>(new_key >> 32);
-      const auto b = static_cast<std::uint32_t>(new_key & 0xffffffffu);
-      // New to the list, so apart (the rule above): no history to keep.
-      out.push(a, b, wall_list ? wallDashpot(p, a) : pairDashpot(p, a, b, last));
-      ++f;
+      // New to the list, so apart (the rule at the top of this file): no history.
+      const auto a = static_cast<std::uint32_t>(next >> 32);
+      const auto b = static_cast<std::uint32_t>(next & 0xffffffffu);
+      oi[w] = a;
+      oj[w] = b;
+      ogamma[w] = wall_list ? wallDashpot(p, a) : pairDashpot(p, a, b, last);
+      if (oxi != nullptr) oxi[w] = 0.0;
+      otouching[w] = 0;
     }
+    ++w;
+    ++f;
   }
 }
 

@@ -372,7 +372,7 @@ void NeighbourSearch::buildLarge(const Particles& p, bool grid_is_current) {
 }
 
 void NeighbourSearch::binSmall(const Particles& p) {
-  grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()));
+  grid_.build(p.x, p.y, small_, cell_size_, cellBudget(small_.size()), threads_);
 }
 
 double NeighbourSearch::wallDashpot(const Particles& p, std::uint32_t b) const {

@@ -123,11 +123,14 @@ class NeighbourSearch {
   bool buildMoved(const Particles& p);
   /// Merges found_keys_ (sorted) into `list`: a pair with a body in moved_ is kept only if
   /// found again; a found pair not listed comes in apart. For a wall list only i is a body.
-  /// On several threads, each merges a piece of the list (the same list either way).
-  void mergeFound(const Particles& p, PairList& list, bool wall_list);
-  /// mergeFound for list entries [k, k_end) and found keys [f, f_end), appended to `out`.
+  /// On several threads, each merges a piece of the list (the same list either way). The
+  /// merged list is built in `out`, then swapped with `list`.
+  void mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out);
+  /// mergeFound for list entries [k, k_end) and found keys [f, f_end), written to `out`
+  /// from entry w; [w, w_limit) is exactly what they leave.
   void mergeRange(const Particles& p, const PairList& list, std::size_t k, std::size_t k_end,
-                  std::size_t f, std::size_t f_end, bool wall_list, PairList& out) const;
+                  std::size_t f, std::size_t f_end, bool wall_list, PairList& out, std::size_t w,
+                  std::size_t w_limit) const;
   /// The small bodies that moved at least `threshold` into movers_, in index order, and the
   /// largest displacement of the others [m]; false if more than `most` moved or one is not
   /// finite.
@@ -181,7 +184,10 @@ class NeighbourSearch {
   /// Scratch of the threaded partial build, one entry a chunk.
   std::vector<std::vector<std::uint32_t>> chunk_movers_;
   std::vector<std::vector<std::uint64_t>> chunk_keys_;
-  std::vector<PairList> chunk_lists_;
+  /// Scratch of the merge: the body list it builds (the list it replaced last time, so
+  /// that its size is about right), and each piece's first found key and first entry out.
+  PairList merged_;
+  std::vector<std::size_t> piece_found_, piece_out_;
   std::vector<double> chunk_rest_;
   int threads_ = 1;
   /// Scratch of the threaded build: each chunk's pairs (owner a, partner b) and where they go.

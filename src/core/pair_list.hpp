@@ -28,6 +28,14 @@ struct PairList {
     xi.clear();
     touching.clear();
   }
+  /// n entries; those added are zero (and xi is empty without history).
+  void resize(std::size_t n) {
+    i.resize(n);
+    j.resize(n);
+    gamma.resize(n);
+    xi.resize(keep_history ? n : 0);
+    touching.resize(n);
+  }
   void push(std::uint32_t a, std::uint32_t b, double dashpot) {
     i.push_back(a);
     j.push_back(b);
