@@ -1,8 +1,10 @@
-// crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...:
+// crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L]
+// [--set KEY=VALUE]...:
 // throughput of the performance reference problem at several sizes and thread counts.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,7 +22,7 @@
 namespace crater {
 namespace {
 
-constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--set KEY=VALUE]...
+constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L] [--set KEY=VALUE]...
 crater bench [SCENE.yaml] --features [--rounds R] [--steps S]   (R default 1)
 
 Throughput of the performance reference problem (default scenes/bench/reference.yaml:
@@ -37,6 +39,9 @@ round by round (a round runs a size's thread counts back to back), their median 
   --sizes    grain counts (default 4000,16000,64000,256000)
   --threads  thread counts (default 1,2)
   --rounds   run every case R times, round after round, and print the best (default 1)
+  --interleave  step a size's thread counts side by side, L steps each in turn (the order
+             reversed every other turn), not one after the other: on a machine whose speed
+             drifts over seconds, the speed-ups are then measured through the same drift
 
 --features measures what a scene saves by not using a feature: the same prepared bed
 stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
@@ -161,7 +166,7 @@ void printScaling(const std::vector<BenchFigures>& best, const std::vector<std::
 
 int benchCommand(int argc, char** argv) {
   const CommandLine line =
-      parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps", "--rounds"}, {"--help", "--features"});
+      parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps", "--rounds", "--interleave"}, {"--help", "--features"});
   if (line.has("--help")) {
     std::fputs(kBenchHelp, stdout);
     return 0;
@@ -175,11 +180,15 @@ int benchCommand(int argc, char** argv) {
   const auto steps = numberList("--steps", line.value("--steps").value_or("2000")).front();
 
   const auto rounds = numberList("--rounds", line.value("--rounds").value_or("1")).front();
+  const std::optional<std::string> interleave_text = line.value("--interleave");
+  const long long slice = interleave_text ? numberList("--interleave", *interleave_text).front() : 0;
   if (line.has("--features")) return featuresBench(scene, scene_file, steps, rounds);
 
   const BenchBed base = benchBedOf(scene);
-  std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case, best of %lld round(s)\n",
+  std::printf("crater bench: %s, %zu grains in the prepared bed, %lld timed steps per case, best of %lld round(s)",
               scene_file.c_str(), base.grains.size(), steps, rounds);
+  if (slice > 0) std::printf(", thread counts interleaved %lld steps at a time", slice);
+  std::printf("\n");
   std::vector<BenchBed> beds;
   for (long long size : sizes) beds.push_back(resizedBed(base, static_cast<std::size_t>(size)));
   // Every case once per round, the rounds one after the other: a slow spell of a shared
@@ -188,8 +197,15 @@ int benchCommand(int argc, char** argv) {
   std::vector<std::vector<double>> speeds(static_cast<std::size_t>(rounds), std::vector<double>(best.size()));
   for (long long r = 0; r < rounds; ++r) {
     for (std::size_t b = 0; b < beds.size(); ++b) {
+      std::vector<BenchFigures> found;
+      if (slice > 0) {
+        const std::vector<int> counts(threads.begin(), threads.end());
+        found = runInterleavedCases(scene, beds[b], counts, steps, 200, slice);
+      } else {
+        for (long long t : threads) found.push_back(runBenchCase(scene, beds[b], static_cast<int>(t), steps, 200));
+      }
       for (std::size_t t = 0; t < threads.size(); ++t) {
-        const BenchFigures f = runBenchCase(scene, beds[b], static_cast<int>(threads[t]), steps, 200);
+        const BenchFigures& f = found[t];
         BenchFigures& keep = best[b * threads.size() + t];
         if (f.particle_steps_per_s > keep.particle_steps_per_s) keep = f;
         speeds[static_cast<std::size_t>(r)][b * threads.size() + t] = f.particle_steps_per_s;

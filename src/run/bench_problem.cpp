@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <numbers>
 #include <string>
 #include <unistd.h>
@@ -91,24 +93,22 @@ BenchBed resizedBed(const BenchBed& base, std::size_t target) {
   return out;
 }
 
-BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int threads,
-                          std::int64_t steps, std::int64_t warmup) {
-  const double rss_before = residentBytes();
+namespace {
+
+std::unique_ptr<World> benchWorld(const SceneDef& scene, const BenchBed& bed, int threads) {
   WorldConfig config = worldConfigFor(scene);
   config.walls.width = bed.width;
   config.threads = threads;
-  World world(config);
-  for (const BodySpec& g : bed.grains) world.add(g);
-  for (const BodySpec& b : bed.others) world.add(b);
-  world.start();
-  // advance(), as the run loop steps: the closing half-kick rides on the next step's pass.
-  for (std::int64_t k = 0; k < warmup; ++k) world.advance();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < steps; ++k) world.advance();
-  world.particles();  // the last pending half-kick belongs to the timed steps
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double rss_after = residentBytes();
+  auto world = std::make_unique<World>(config);
+  for (const BodySpec& g : bed.grains) world->add(g);
+  for (const BodySpec& b : bed.others) world->add(b);
+  world->start();
+  return world;
+}
 
+// The figures of a world that ran `steps` timed steps in `wall` seconds, its resident
+// memory having grown by rss_added bytes while it was built and warmed up.
+BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, double wall, double rss_added) {
   BenchFigures f;
   f.particles = world.particles().size();
   const double n = static_cast<double>(f.particles);
@@ -147,8 +147,61 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;
   // The growth only: a case that reuses memory an earlier, larger one freed adds none,
   // and the process may give pages back on the way (which once printed as negative bytes).
-  f.rss_bytes_per_particle = std::max(0.0, rss_after - rss_before) / n;
+  f.rss_bytes_per_particle = std::max(0.0, rss_added) / n;
+  f.state_hash = world.stateHash();
   return f;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int threads,
+                          std::int64_t steps, std::int64_t warmup) {
+  const double rss_before = residentBytes();
+  std::unique_ptr<World> world = benchWorld(scene, bed, threads);
+  // advance(), as the run loop steps: the closing half-kick rides on the next step's pass.
+  for (std::int64_t k = 0; k < warmup; ++k) world->advance();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < steps; ++k) world->advance();
+  world->particles();  // the last pending half-kick belongs to the timed steps
+  const double wall = secondsSince(t0);
+  return benchFigures(*world, threads, steps, wall, residentBytes() - rss_before);
+}
+
+std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const BenchBed& bed,
+                                              const std::vector<int>& threads, std::int64_t steps,
+                                              std::int64_t warmup, std::int64_t slice) {
+  if (slice <= 0) throw std::invalid_argument("runInterleavedCases: slice must be positive");
+  std::vector<std::unique_ptr<World>> worlds;
+  std::vector<double> rss_added, wall(threads.size(), 0.0);
+  for (int t : threads) {
+    const double rss_before = residentBytes();
+    worlds.push_back(benchWorld(scene, bed, t));
+    for (std::int64_t k = 0; k < warmup; ++k) worlds.back()->advance();
+    rss_added.push_back(residentBytes() - rss_before);
+  }
+  // Slice after slice, each world in turn, the order reversed every other slice (ABBA), so
+  // that a spell of a shared machine's drift longer than a slice falls on every case alike.
+  std::int64_t done = 0;
+  for (std::int64_t s = 0; done < steps; ++s) {
+    const std::int64_t count = std::min(slice, steps - done);
+    done += count;
+    for (std::size_t q = 0; q < worlds.size(); ++q) {
+      const std::size_t c = s % 2 == 0 ? q : worlds.size() - 1 - q;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (std::int64_t k = 0; k < count; ++k) worlds[c]->advance();
+      if (done == steps) worlds[c]->particles();  // the last pending half-kick, as above
+      wall[c] += secondsSince(t0);
+    }
+  }
+  std::vector<BenchFigures> out;
+  for (std::size_t c = 0; c < worlds.size(); ++c) {
+    out.push_back(benchFigures(*worlds[c], threads[c], steps, wall[c], rss_added[c]));
+  }
+  return out;
 }
 
 }  // namespace crater

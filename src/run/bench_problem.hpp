@@ -38,11 +38,20 @@ struct BenchFigures {
   double state_bytes_per_particle = 0.0;  ///< body arrays and per-body list data [B]
   double bytes_per_pair = 0.0;            ///< a neighbour-list entry with its history [B]
   double rss_bytes_per_particle = 0.0;    ///< resident memory the run added, per body [B]
+  std::uint64_t state_hash = 0;           ///< World::stateHash at the end: the bits it ran to
 };
 
 /// Runs `warmup` untimed steps, then `steps` timed ones, of the scene's contact laws and
 /// walls (box widened to bed.width) on these bodies.
 BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int threads,
                           std::int64_t steps, std::int64_t warmup);
+
+/// runBenchCase for each thread count at once: one world each, warmed up, then stepped
+/// `slice` steps at a time in turn (the order reversed every other slice) until each has
+/// run `steps`. On a machine whose speed drifts over seconds, the thread counts then meet
+/// the same drift, and their ratio is steadier than that of cases run one after another.
+std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const BenchBed& bed,
+                                              const std::vector<int>& threads, std::int64_t steps,
+                                              std::int64_t warmup, std::int64_t slice);
 
 }  // namespace crater

@@ -121,6 +121,28 @@ TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
   EXPECT_GT(b1, 0.0);
 }
 
+TEST(BenchCommand, InterleavedThreadCountsStepTheSameStatesAsCasesInTurn) {
+  // Slices of 7 steps that do not divide the 30 timed ones: each world must still run
+  // exactly 230 steps, and end where the same case run on its own ends (the same contacts
+  // and pairs, to the last pair: the threads and the slicing change no bit of a run).
+  const auto dir = test::freshDirectory("bench-interleave");
+  test::writeFile(dir / "small.yaml", kSmallScene);
+  const std::string in_turn = benchCommand(dir, "--sizes 600 --threads 1,2 --steps 30");
+  const std::string side_by_side = benchCommand(dir, "--sizes 600 --threads 1,2 --steps 30 --interleave 7");
+  EXPECT_NE(side_by_side.find("thread counts interleaved 7 steps at a time"), std::string::npos) << side_by_side;
+  EXPECT_EQ(in_turn.find("interleaved"), std::string::npos) << in_turn;
+  const std::vector<Row> a = rowsOf(in_turn, false), b = rowsOf(side_by_side, false);
+  ASSERT_EQ(a.size(), 2u) << in_turn;
+  ASSERT_EQ(b.size(), 2u) << side_by_side;
+  for (std::size_t r = 0; r < 2; ++r) {
+    EXPECT_EQ(b[r].number(0), a[r].number(0)) << "particles";
+    EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
+    EXPECT_GT(b[r].number(2), 0.0) << "particle-steps/s";
+    EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
+    EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
+  }
+}
+
 TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
   const auto dir = test::freshDirectory("bench-features");
   test::writeFile(dir / "small.yaml", kSmallScene);
