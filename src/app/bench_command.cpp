@@ -31,7 +31,9 @@ prepared once (cached), then cut to a narrower box or laid side by side to reach
 (same packing and depth), and stepped S times (default 2000, after 200 untimed steps) for
 each thread count. Prints particle-steps/s, ns per particle-step, contacts and neighbour
 pairs per particle and the memory per particle and per pair (what the world keeps, and the
-resident memory the case added: 0 where it reused what an earlier case freed); then, per thread count, how
+resident memory the case added: 0 where it reused what an earlier case freed) and the share
+of the machine's CPU time its hypervisor took while the case ran (steal, from /proc/stat: a
+figure above a percent or so means the host was busy); then, per thread count, how
 far the cost per particle-step spreads over the sizes (+-(max - min) / (max + min)), and per
 size the speed-up of each thread count over the first: from the best rounds and, with R >= 2,
 round by round (a round runs a size's thread counts back to back), their median first.
@@ -212,13 +214,14 @@ int benchCommand(int argc, char** argv) {
       }
     }
   }
-  std::printf("%10s %7s %16s %12s %10s %10s %12s %10s %12s\n", "particles", "threads",
-              "particle-steps/s", "ns/p-step", "contacts/p", "pairs/p", "state B/p", "B/pair", "RSS B/p");
+  std::printf("%10s %7s %16s %12s %10s %10s %12s %10s %12s %8s\n", "particles", "threads",
+              "particle-steps/s", "ns/p-step", "contacts/p", "pairs/p", "state B/p", "B/pair", "RSS B/p",
+              "steal %");
   for (const BenchFigures& f : best) {
-    std::printf("%10zu %7d %16.4g %12.2f %10.2f %10.2f %12.0f %10.1f %12.0f\n", f.particles, f.threads,
+    std::printf("%10zu %7d %16.4g %12.2f %10.2f %10.2f %12.0f %10.1f %12.0f %8.1f\n", f.particles, f.threads,
                 f.particle_steps_per_s, 1e9 / f.particle_steps_per_s, f.contacts_per_particle,
                 f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
-                f.rss_bytes_per_particle);
+                f.rss_bytes_per_particle, 100.0 * f.steal_share);
   }
   printScaling(best, speeds, beds.size(), threads);
   return 0;

@@ -26,6 +26,37 @@ double residentBytes() {
   return pages_resident * static_cast<double>(::sysconf(_SC_PAGESIZE));
 }
 
+// The machine's CPU time so far, all CPUs together, and the part of it the hypervisor
+// took from them (the 8th number of /proc/stat's "cpu" line) [ticks]. Zeros where there
+// is no such file.
+struct CpuTicks {
+  double total = 0.0, stolen = 0.0;
+};
+CpuTicks cpuTicks() {
+  std::ifstream in("/proc/stat");
+  std::string name;
+  CpuTicks t;
+  if (!(in >> name) || name != "cpu") return t;
+  double v = 0.0;
+  for (int k = 0; k < 8 && in >> v; ++k) {
+    t.total += v;
+    if (k == 7) t.stolen = v;
+  }
+  return t;
+}
+
+// Accumulates the ticks of timed stretches and gives the share stolen.
+struct StealMeter {
+  CpuTicks sum, at;
+  void start() { at = cpuTicks(); }
+  void stop() {
+    const CpuTicks now = cpuTicks();
+    sum.total += now.total - at.total;
+    sum.stolen += now.stolen - at.stolen;
+  }
+  double share() const { return sum.total > 0 ? sum.stolen / sum.total : 0.0; }
+};
+
 template <class T>
 double bytesOf(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
@@ -108,8 +139,10 @@ std::unique_ptr<World> benchWorld(const SceneDef& scene, const BenchBed& bed, in
 
 // The figures of a world that ran `steps` timed steps in `wall` seconds, its resident
 // memory having grown by rss_added bytes while it was built and warmed up.
-BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, double wall, double rss_added) {
+BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, double wall, double rss_added,
+                          double steal_share) {
   BenchFigures f;
+  f.steal_share = steal_share;
   f.particles = world.particles().size();
   const double n = static_cast<double>(f.particles);
   f.threads = threads;
@@ -164,11 +197,14 @@ BenchFigures runBenchCase(const SceneDef& scene, const BenchBed& bed, int thread
   std::unique_ptr<World> world = benchWorld(scene, bed, threads);
   // advance(), as the run loop steps: the closing half-kick rides on the next step's pass.
   for (std::int64_t k = 0; k < warmup; ++k) world->advance();
+  StealMeter steal;
+  steal.start();
   const auto t0 = std::chrono::steady_clock::now();
   for (std::int64_t k = 0; k < steps; ++k) world->advance();
   world->particles();  // the last pending half-kick belongs to the timed steps
   const double wall = secondsSince(t0);
-  return benchFigures(*world, threads, steps, wall, residentBytes() - rss_before);
+  steal.stop();
+  return benchFigures(*world, threads, steps, wall, residentBytes() - rss_before, steal.share());
 }
 
 std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const BenchBed& bed,
@@ -177,6 +213,7 @@ std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const Bench
   if (slice <= 0) throw std::invalid_argument("runInterleavedCases: slice must be positive");
   std::vector<std::unique_ptr<World>> worlds;
   std::vector<double> rss_added, wall(threads.size(), 0.0);
+  std::vector<StealMeter> steal(threads.size());
   for (int t : threads) {
     const double rss_before = residentBytes();
     worlds.push_back(benchWorld(scene, bed, t));
@@ -191,15 +228,17 @@ std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const Bench
     done += count;
     for (std::size_t q = 0; q < worlds.size(); ++q) {
       const std::size_t c = s % 2 == 0 ? q : worlds.size() - 1 - q;
+      steal[c].start();
       const auto t0 = std::chrono::steady_clock::now();
       for (std::int64_t k = 0; k < count; ++k) worlds[c]->advance();
       if (done == steps) worlds[c]->particles();  // the last pending half-kick, as above
       wall[c] += secondsSince(t0);
+      steal[c].stop();
     }
   }
   std::vector<BenchFigures> out;
   for (std::size_t c = 0; c < worlds.size(); ++c) {
-    out.push_back(benchFigures(*worlds[c], threads[c], steps, wall[c], rss_added[c]));
+    out.push_back(benchFigures(*worlds[c], threads[c], steps, wall[c], rss_added[c], steal[c].share()));
   }
   return out;
 }

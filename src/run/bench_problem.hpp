@@ -38,6 +38,10 @@ struct BenchFigures {
   double state_bytes_per_particle = 0.0;  ///< body arrays and per-body list data [B]
   double bytes_per_pair = 0.0;            ///< a neighbour-list entry with its history [B]
   double rss_bytes_per_particle = 0.0;    ///< resident memory the run added, per body [B]
+  /// Share of the machine's CPU time (all CPUs) that its hypervisor took while the case was
+  /// timed (/proc/stat's steal): above a percent or so, the host was busy and the timing
+  /// says less about Crater than about the host.
+  double steal_share = 0.0;
   std::uint64_t state_hash = 0;           ///< World::stateHash at the end: the bits it ran to
 };
 
