@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/pair_kernel.hpp"
+#include "core/parallel_chunks.hpp"
 #include "core/pair_scatter.hpp"
 
 namespace crater {
@@ -46,10 +47,14 @@ void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, doub
   if (worst.worst_pair < n) stats.note(worst.worst, q.i[worst.worst_pair], q.j[worst.worst_pair]);
 }
 
+// The first half of a wall pair: its force on the body and what the statistics take from
+// it, from the body's state alone (never from the sums), so that the pairs can be evaluated
+// on any thread and in any order. The history is the pair's own.
 template <bool kFriction>
-void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
-              ForceStats& stats) {
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                       double dt, std::size_t begin, std::size_t end, WallPairResult* out) {
+  for (std::size_t k = begin; k < end; ++k) {
+    WallPairResult& r = out[k];
     const std::uint32_t a = pairs.i[k];
     const int w = static_cast<int>(pairs.j[k]);
     const double delta = p.radius[a] - walls.distance(w, p.x[a], p.y[a]);
@@ -58,10 +63,12 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
     if (delta <= 0.0) {
       const double parting = -(p.vx[a] * nx + p.vy[a] * ny);
       const double since = sinceEdge(-delta, parting, dt, law.onset_correction);
+      r.kind = WallPairResult::kNone;
       if (pairs.touching[k] == kLoaded && since >= 0.0) {
         const double f = edgeSpringForce(law.kn, since, parting, dt);
-        p.sums[a].fx -= f * nx;
-        p.sums[a].fy -= f * ny;
+        r.kind = WallPairResult::kEdge;
+        r.fx = -(f * nx);  // added: sums - f n, the same bits as subtracting
+        r.fy = -(f * ny);
       }
       if constexpr (kFriction) pairs.xi[k] = 0.0;
       pairs.touching[k] = kApart;
@@ -71,22 +78,60 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
     const double onset_speed = pairs.touching[k] == kApart ? p.vx[a] * nx + p.vy[a] * ny : 0.0;
     normalForce(law, pairs.gamma[k], delta, vn, dt, onset_speed, f);
     pairs.touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
-    double fxa = -f.normal * nx, fya = -f.normal * ny;
+    r.kind = WallPairResult::kContact;
+    r.fx = -f.normal * nx;
+    r.fy = -f.normal * ny;
     if constexpr (kFriction) {
       const double vt = -p.vx[a] * ny + p.vy[a] * nx + p.omega[a] * p.radius[a];
       tangentialForce(law, delta, vt, dt, pairs.xi[k], f);
-      fxa += -f.tangential * ny;
-      fya += f.tangential * nx;
-      p.sums[a].torque += p.radius[a] * f.tangential;
-      stats.slip_dissipation += f.slip_dissipation;
+      r.fx += -f.tangential * ny;
+      r.fy += f.tangential * nx;
+      r.torque = p.radius[a] * f.tangential;
+      r.slip_dissipation = f.slip_dissipation;
     }
-    p.sums[a].fx += fxa;
-    p.sums[a].fy += fya;
-    p.sums[a].contact_force += f.normal;
-    stats.normal_dissipation += f.normal_dissipation;
-    ++stats.contacts;
-    stats.note(delta / p.radius[a], a, -1 - w);
+    r.normal = f.normal;
+    r.normal_dissipation = f.normal_dissipation;
+    r.overlap_ratio = delta / p.radius[a];
   }
+}
+
+// The second half, serial and in list order: what the one loop this was before added, in
+// the order it added it.
+template <bool kFriction>
+void addWallResults(Particles& p, const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const WallPairResult& r = results[k];
+    const std::uint32_t a = pairs.i[k];
+    if (r.kind == WallPairResult::kNone) continue;
+    if (r.kind == WallPairResult::kEdge) {
+      p.sums[a].fx += r.fx;
+      p.sums[a].fy += r.fy;
+      continue;
+    }
+    if constexpr (kFriction) {
+      p.sums[a].torque += r.torque;
+      stats.slip_dissipation += r.slip_dissipation;
+    }
+    p.sums[a].fx += r.fx;
+    p.sums[a].fy += r.fy;
+    p.sums[a].contact_force += r.normal;
+    stats.normal_dissipation += r.normal_dissipation;
+    ++stats.contacts;
+    stats.note(r.overlap_ratio, a, -1 - static_cast<std::int64_t>(pairs.j[k]));
+  }
+}
+
+template <bool kFriction>
+void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
+              ForceStats& stats, int threads, std::vector<WallPairResult>& results) {
+  const std::size_t n = pairs.size();
+  results.resize(n);
+  // A piece a thread, no smaller than kWallPiece pairs (a team costs a wake-up).
+  const std::size_t piece = std::max(kWallPiece, chunkCount(n, static_cast<std::size_t>(std::max(threads, 1))));
+  forEachChunk(threads, n, piece, [&](std::size_t begin, std::size_t end, std::size_t) {
+    evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, begin, end, results.data());
+  });
+  addWallResults<kFriction>(p, pairs, results.data(), stats);
 }
 
 }  // namespace
@@ -101,11 +146,13 @@ void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double 
 }
 
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats) {
+                   double dt, ForceStats& stats, int threads, std::vector<WallPairResult>* scratch) {
+  std::vector<WallPairResult> own;
+  std::vector<WallPairResult>& results = scratch != nullptr ? *scratch : own;
   if (law.frictional()) {
-    wallLoop<true>(p, pairs, walls, law, dt, stats);
+    wallLoop<true>(p, pairs, walls, law, dt, stats, threads, results);
   } else {
-    wallLoop<false>(p, pairs, walls, law, dt, stats);
+    wallLoop<false>(p, pairs, walls, law, dt, stats, threads, results);
   }
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/body_record_window.hpp"
 #include "core/contact_law.hpp"
@@ -36,9 +37,27 @@ struct ForceStats {
 void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                    ForceStats& stats, BodyRecordWindow* window = nullptr);
 
+/// What one body-wall pair adds to its body and to the statistics (addWallForces holds one
+/// a pair between its two halves).
+struct WallPairResult {
+  enum Kind : std::uint8_t { kNone, kEdge, kContact };
+  double fx = 0.0, fy = 0.0, torque = 0.0;  ///< [N], [N m]
+  double normal = 0.0;                      ///< |F_n| [N]
+  double normal_dissipation = 0.0, slip_dissipation = 0.0;  ///< [J]
+  double overlap_ratio = 0.0;               ///< delta / r
+  Kind kind = kNone;  ///< nothing; the contact edge's spring alone (fx, fy); a contact
+};
+
+/// Below this many body-wall pairs a piece, addWallForces stays on one thread.
+constexpr std::size_t kWallPiece = 256;
+
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
+/// The pairs' forces are evaluated on up to `threads` threads (pieces of at least
+/// kWallPiece pairs), then added in list order on this one: the same bits on any number.
+/// `scratch` keeps the per-pair results between calls (else they are allocated).
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats);
+                   double dt, ForceStats& stats, int threads = 1,
+                   std::vector<WallPairResult>* scratch = nullptr);
 
 /// Elastic energy stored in the touching pairs of a list [J].
 double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law);

@@ -134,8 +134,9 @@ void World::computeForces(bool drifted) {
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
-  addWallForces(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law, dt_, stats);
-  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats);
+  addWallForces(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law, dt_, stats, config_.threads,
+                &wall_results_);
+  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, 1, &wall_results_);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
   // A fixed or driven body is held by a constraint that does the opposite of the contact

@@ -182,6 +182,7 @@ class World {
   ThreadedPairForces threaded_pairs_;
   BodyRecordWindow pair_window_;  ///< scratch of the serial pair loop's gather  ///< scratch of threads > 1, rebuilt from the lists
   std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the threaded pass over the bodies
+  std::vector<WallPairResult> wall_results_;  ///< scratch of the body-wall forces (addWallForces)
 };
 
 }  // namespace crater

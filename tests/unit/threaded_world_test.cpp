@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/force_loop.hpp"
 #include "core/pair_kernel.hpp"
 #include "support/test_support.hpp"
 
@@ -105,6 +106,63 @@ TEST(ThreadedWorld, FrictionlessSymplecticEulerIsBitIdentical) {
 
 TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
   stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 800, 200);
+}
+
+// 1,400 grains along the floor of a box 1.4 m wide, every one a body-wall pair, so that the
+// wall forces are evaluated on the threads too (kWallPiece pairs a piece at least): some
+// pressed into the floor, most just above it, all falling onto it at different speeds,
+// sliding and spinning, so that contacts begin, slide (the slider's history) and part (the
+// edge impulse) at different steps.
+std::unique_ptr<World> makeFloorRow(double friction, int threads) {
+  WorldConfig config = test::makeConfig(test::makeLaw(0.5, friction), 0.02, /*gravity=*/true);
+  config.walls = test::boxWalls(1.402, 0.05, true, true, true, false);
+  config.threads = threads;
+  auto world = std::make_unique<World>(config);
+  std::uint64_t state = 77;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (int k = 0; k < 1400; ++k) {
+    const double r = 0.45e-3 + 0.05e-3 * uniform();
+    const double lift = 0.999 + 0.003 * uniform();  // some pressed in, most just above
+    world->add({.x = 1.0e-3 + k * 1.0e-3, .y = lift * r, .vx = 0.5 * (uniform() - 0.5),
+                .vy = -0.05 - 0.3 * uniform(), .omega = 500.0 * (uniform() - 0.5), .radius = r});
+  }
+  world->start();
+  return world;
+}
+
+TEST(ThreadedWorld, WallForcesOnThreadsAreTheSerialBits) {
+  for (double friction : {0.5, 0.0}) {
+    SCOPED_TRACE(testing::Message() << "friction " << friction);
+    const auto serial = makeFloorRow(friction, 1);
+    const auto two = makeFloorRow(friction, 2);
+    const auto three = makeFloorRow(friction, 3);
+    ASSERT_GT(serial->neighbours().smallWallPairs().size(), 3 * kWallPiece);
+    std::int64_t most = 0;  // contacts at the comparisons
+    for (int k = 0; k < 300; ++k) {
+      serial->step();
+      two->step();
+      three->step();
+      if (k % 20 == 19) {
+        expectSameBits(*serial, *two, 2);
+        expectSameBits(*serial, *three, 3);
+        most = std::max(most, serial->lastForces().contacts);
+      }
+    }
+    for (const World* w : {two.get(), three.get()}) {
+      const PairList& a = serial->neighbours().smallWallPairs();
+      const PairList& b = w->neighbours().smallWallPairs();
+      EXPECT_EQ(b.xi, a.xi);
+      EXPECT_EQ(b.touching, a.touching);
+    }
+    EXPECT_GT(most, 600);  // at the peak, 852 of the 1,400 (the others still falling, or left)
+    EXPECT_GT(serial->energy().dissipated_normal, 0.0);
+    if (friction > 0.0) {
+      EXPECT_GT(serial->energy().dissipated_friction, 0.0);
+    }
+  }
 }
 
 // A checkpoint does not remember the thread count: a state exported on 1 thread and
