@@ -43,7 +43,8 @@ round by round (a round runs a size's thread counts back to back), their median 
   --rounds   run every case R times, round after round, and print the best (default 1)
   --interleave  step a size's thread counts side by side, L steps each in turn (the order
              reversed every other turn), not one after the other: on a machine whose speed
-             drifts over seconds, the speed-ups are then measured through the same drift
+             drifts over seconds, the speed-ups are then measured through the same drift;
+             it also prints them from the slices in which the hypervisor stole no tick
 
 --features measures what a scene saves by not using a feature: the same prepared bed
 stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
@@ -164,6 +165,32 @@ void printScaling(const std::vector<BenchFigures>& best, const std::vector<std::
   }
 }
 
+/// With --interleave: each size's speed-up from the slices in which the hypervisor took no
+/// tick from any thread count, over all rounds (`clean` holds each case's sums), a figure a
+/// busy host bends far less than the others.
+void printCleanScaling(const std::vector<BenchFigures>& clean, std::size_t sizes, const std::vector<long long>& threads) {
+  auto speed = [](const BenchFigures& f) {
+    return f.clean_wall_s > 0 ? static_cast<double>(f.particles) * static_cast<double>(f.clean_steps) / f.clean_wall_s
+                              : 0.0;
+  };
+  for (std::size_t t = 1; t < threads.size(); ++t) {
+    std::printf("speed-up of %lld threads over %lld in the slices with no steal (clean slices of all):", threads[t],
+                threads[0]);
+    for (std::size_t b = 0; b < sizes; ++b) {
+      const BenchFigures& base = clean[b * threads.size()];
+      const BenchFigures& more = clean[b * threads.size() + t];
+      std::printf("%s %zu: ", b == 0 ? "" : ",", base.particles);
+      if (speed(base) > 0 && speed(more) > 0) {
+        std::printf("%.2fx (%lld of %lld)", speed(more) / speed(base),
+                    static_cast<long long>(more.clean_slices), static_cast<long long>(more.slices));
+      } else {
+        std::printf("none clean (0 of %lld)", static_cast<long long>(more.slices));
+      }
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int benchCommand(int argc, char** argv) {
@@ -196,6 +223,7 @@ int benchCommand(int argc, char** argv) {
   // Every case once per round, the rounds one after the other: a slow spell of a shared
   // machine then costs one round of every case, not all rounds of one.
   std::vector<BenchFigures> best(beds.size() * threads.size());
+  std::vector<BenchFigures> clean(best.size());  // the clean slices' sums (--interleave)
   std::vector<std::vector<double>> speeds(static_cast<std::size_t>(rounds), std::vector<double>(best.size()));
   for (long long r = 0; r < rounds; ++r) {
     for (std::size_t b = 0; b < beds.size(); ++b) {
@@ -211,6 +239,12 @@ int benchCommand(int argc, char** argv) {
         BenchFigures& keep = best[b * threads.size() + t];
         if (f.particle_steps_per_s > keep.particle_steps_per_s) keep = f;
         speeds[static_cast<std::size_t>(r)][b * threads.size() + t] = f.particle_steps_per_s;
+        BenchFigures& sum = clean[b * threads.size() + t];
+        sum.particles = f.particles;
+        sum.slices += f.slices;
+        sum.clean_slices += f.clean_slices;
+        sum.clean_steps += f.clean_steps;
+        sum.clean_wall_s += f.clean_wall_s;
       }
     }
   }
@@ -224,6 +258,7 @@ int benchCommand(int argc, char** argv) {
                 f.rss_bytes_per_particle, 100.0 * f.steal_share);
   }
   printScaling(best, speeds, beds.size(), threads);
+  if (slice > 0) printCleanScaling(clean, beds.size(), threads);
   return 0;
 }
 

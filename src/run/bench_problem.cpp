@@ -222,23 +222,42 @@ std::vector<BenchFigures> runInterleavedCases(const SceneDef& scene, const Bench
   }
   // Slice after slice, each world in turn, the order reversed every other slice (ABBA), so
   // that a spell of a shared machine's drift longer than a slice falls on every case alike.
-  std::int64_t done = 0;
+  // A slice in which the hypervisor took no tick from any world's stretch is clean: the
+  // speeds over the clean slices alone say what the machine gives when it is not taken.
+  std::vector<double> clean_wall(worlds.size(), 0.0);
+  std::int64_t done = 0, clean_steps = 0, slices = 0, clean_slices = 0;
+  std::vector<double> slice_wall(worlds.size(), 0.0);
   for (std::int64_t s = 0; done < steps; ++s) {
     const std::int64_t count = std::min(slice, steps - done);
     done += count;
+    bool clean = true;
     for (std::size_t q = 0; q < worlds.size(); ++q) {
       const std::size_t c = s % 2 == 0 ? q : worlds.size() - 1 - q;
+      const double stolen_before = steal[c].sum.stolen;
       steal[c].start();
       const auto t0 = std::chrono::steady_clock::now();
       for (std::int64_t k = 0; k < count; ++k) worlds[c]->advance();
       if (done == steps) worlds[c]->particles();  // the last pending half-kick, as above
-      wall[c] += secondsSince(t0);
+      slice_wall[c] = secondsSince(t0);
+      wall[c] += slice_wall[c];
       steal[c].stop();
+      clean = clean && steal[c].sum.stolen == stolen_before;
+    }
+    ++slices;
+    if (clean) {
+      ++clean_slices;
+      clean_steps += count;
+      for (std::size_t c = 0; c < worlds.size(); ++c) clean_wall[c] += slice_wall[c];
     }
   }
   std::vector<BenchFigures> out;
   for (std::size_t c = 0; c < worlds.size(); ++c) {
-    out.push_back(benchFigures(*worlds[c], threads[c], steps, wall[c], rss_added[c], steal[c].share()));
+    BenchFigures f = benchFigures(*worlds[c], threads[c], steps, wall[c], rss_added[c], steal[c].share());
+    f.slices = slices;
+    f.clean_slices = clean_slices;
+    f.clean_steps = clean_steps;
+    f.clean_wall_s = clean_wall[c];
+    out.push_back(f);
   }
   return out;
 }

@@ -42,7 +42,11 @@ struct BenchFigures {
   /// timed (/proc/stat's steal): above a percent or so, the host was busy and the timing
   /// says less about Crater than about the host.
   double steal_share = 0.0;
-  std::uint64_t state_hash = 0;           ///< World::stateHash at the end: the bits it ran to
+  std::uint64_t state_hash = 0;
+  /// Interleaved cases only (runInterleavedCases): the slices, those in which the hypervisor
+  /// took no tick from any case, and the steps and seconds of this case in the clean ones.
+  std::int64_t slices = 0, clean_slices = 0, clean_steps = 0;
+  double clean_wall_s = 0.0;           ///< World::stateHash at the end: the bits it ran to
 };
 
 /// Runs `warmup` untimed steps, then `steps` timed ones, of the scene's contact laws and

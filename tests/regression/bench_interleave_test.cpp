@@ -57,7 +57,19 @@ TEST(BenchInterleave, EachWorldRunsTheBitsOfItsCaseRunAlone) {
       EXPECT_EQ(side[c].state_hash, one.state_hash) << "slice " << slice << ", " << side[c].threads << " thread(s)";
       EXPECT_EQ(side[c].contacts_per_particle, one.contacts_per_particle);
       EXPECT_GT(side[c].particle_steps_per_s, 0.0);
+      // Slices of 7, 7, 7, 7, 2 steps; one slice when it holds every step.
+      EXPECT_EQ(side[c].slices, slice == 7 ? 5 : 1);
+      EXPECT_LE(side[c].clean_slices, side[c].slices);
+      EXPECT_LE(side[c].clean_wall_s, side[c].wall_s);
+      if (side[c].clean_slices == side[c].slices) {
+        EXPECT_EQ(side[c].clean_steps, 30);
+      }
+      if (side[c].clean_slices == 0) {
+        EXPECT_EQ(side[c].clean_steps, 0);
+      }
     }
+    EXPECT_EQ(side[0].clean_slices, side[1].clean_slices) << "a slice is clean for every case or none";
+    EXPECT_EQ(side[0].clean_steps, side[1].clean_steps);
   }
 }
 
