@@ -1,6 +1,8 @@
 #include "core/threaded_pair_forces.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <utility>
 
 #include "core/parallel_chunks.hpp"
@@ -103,6 +105,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
     std::fill(p.sums + from, p.sums + to, ContactSums{});
   };
+  // Range 1's kept additions are all written once its batches pass its shared limit: from
+  // then on (or from its end) range 0's thread may add them, still after range 0's own.
+  std::atomic<bool> range1_kept_all{false};
   auto pairsOf = [&](int t) {
     std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
     deferred.clear();
@@ -112,6 +117,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     mine.window = &window;
     const std::int64_t limit = shared_limit_[static_cast<std::size_t>(t)];
     PairBatch batch;
+    bool kept_all = false;
     for (std::size_t c = first_block_[t]; c < first_block_[t + 1]; ++c) {
       const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
       // The statistics exactly as the serial loop's block gathers them.
@@ -124,6 +130,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
         addBatchStats(batch, begin, count, s);
         // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
         if (static_cast<std::int64_t>(q.i[begin]) > limit) {
+          if (t == 1 && !kept_all) range1_kept_all.store(kept_all = true, std::memory_order_release);
           scatterBatch<kFriction>(p, q, begin, count, batch);
         } else {
           scatterBatchDeferring<kFriction>(p, q, begin, count, batch,
@@ -132,7 +139,12 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       }
       blocks_[c] = s;
     }
+    if (t == 1) range1_kept_all.store(true, std::memory_order_release);
   };
+  // With two ranges on two threads, range 0's thread adds range 1's kept additions as soon
+  // as both are ready, while range 1 goes on: no serial pass after the team. Otherwise (a
+  // larger team, or fewer threads than ranges) they are added after it, range by range.
+  bool kept_added = false;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(team)
   {
@@ -143,9 +155,17 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       for (int t = omp_get_thread_num(); t < team; t += got) zeroShare(t);
 #pragma omp barrier
     }
+    const bool two_on_two = team == 2 && got == 2;
     for (int t = omp_get_thread_num(); t < team; t += got) {
       const double start = omp_get_wtime();
       pairsOf(t);
+      if (two_on_two && t == 0) {
+        for (int spins = 0; !range1_kept_all.load(std::memory_order_acquire); ++spins) {
+          if (spins > 4096) std::this_thread::yield();  // range 1's thread may be off its core
+        }
+        addDeferred<kFriction>(p, deferred_[1]);
+        kept_added = true;
+      }
       seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - start;
     }
   }
@@ -156,7 +176,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
   for (int t = 0; t < team; ++t) pairsOf(t);
 #endif
   // What each range kept comes after every earlier range's additions: range by range.
-  for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);
+  if (!kept_added) {
+    for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);
+  }
 }
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
