@@ -15,13 +15,23 @@ namespace crater {
 
 void ThreadedPairForces::indexBlocks(const PairList& pairs, int team, std::size_t bodies) {
   const std::size_t n = pairs.size();
-  block_max_j_.assign(chunkCount(n, kPairBlock), 0);
-  block_first_i_.resize(block_max_j_.size());
-  for (std::size_t c = 0; c < block_first_i_.size(); ++c) block_first_i_[c] = pairs.i[c * kPairBlock];
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint32_t& top = block_max_j_[k / kPairBlock];
-    top = std::max(top, pairs.j[k]);
-  }
+  const std::size_t blocks = chunkCount(n, kPairBlock);
+  block_max_j_.resize(blocks);
+  block_first_i_.resize(blocks);
+  // Each block's first i and largest j, a block a task (run after every list change).
+  const std::uint32_t* const pi = pairs.i.data();
+  const std::uint32_t* const pj = pairs.j.data();
+  forEachChunk(team, blocks, std::max<std::size_t>(1, chunkCount(blocks, static_cast<std::size_t>(team))),
+               [&](std::size_t begin, std::size_t end, std::size_t) {
+                 for (std::size_t c = begin; c < end; ++c) {
+                   std::uint32_t top = 0;
+                   for (std::size_t k = c * kPairBlock, last = std::min(n, k + kPairBlock); k < last; ++k) {
+                     top = std::max(top, pj[k]);
+                   }
+                   block_max_j_[c] = top;
+                   block_first_i_[c] = pi[c * kPairBlock];
+                 }
+               });
   if (weight_.size() != static_cast<std::size_t>(team)) weight_.assign(static_cast<std::size_t>(team), 1.0 / team);
   seconds_.assign(static_cast<std::size_t>(team), 0.0);
   deferred_.resize(static_cast<std::size_t>(team));
