@@ -135,12 +135,12 @@ void NeighbourSearch::mergeFound(const Particles& p, PairList& list, bool wall_l
   const std::uint32_t* const li = list.i.data();
   const std::uint32_t* const lj = list.j.data();
   const std::uint8_t* const moved = moved_.data();
-  const std::uint32_t j_moves = wall_list ? 0u : 1u;  // a wall's index is not a body's
   forEachChunk(threads_, used, 1, [&](std::size_t c, std::size_t, std::size_t) {
     // Found keys all have a mover, so a piece keeps its entries without one, and the keys.
     std::size_t kept = 0;
     for (std::size_t k = c * piece, end = std::min(n, (c + 1) * piece); k < end; ++k) {
-      kept += (moved[li[k]] | (j_moves & moved[lj[k]])) == 0;
+      // A wall list's j is a wall's index, not a body's: not read as one.
+      kept += (moved[li[k]] | (wall_list ? 0 : moved[lj[k]])) == 0;
     }
     piece_out_[c + 1] = kept + piece_found_[c + 1] - piece_found_[c];
   });
@@ -171,7 +171,6 @@ void NeighbourSearch::mergeRange(const Particles& p, const PairList& list, std::
   double* const oxi = out.keep_history ? out.xi.data() : nullptr;
   std::uint8_t* const otouching = out.touching.data();
   const std::uint8_t* const moved = moved_.data();
-  const std::uint32_t j_moves = wall_list ? 0u : 1u;
   auto copy = [&](std::size_t from, std::size_t to) {
     oi[to] = li[from];
     oj[to] = lj[from];
@@ -186,7 +185,7 @@ void NeighbourSearch::mergeRange(const Particles& p, const PairList& list, std::
     // lands on the slot the next kept entry or key takes, or, at the end of the piece, on
     // none (the next piece's slots are another thread's).
     for (; k < k_end && PairList::key(li[k], lj[k]) < next; ++k) {
-      const bool mover = (moved[li[k]] | (j_moves & moved[lj[k]])) != 0;
+      const bool mover = (moved[li[k]] | (wall_list ? 0 : moved[lj[k]])) != 0;
       if (w < w_limit) copy(k, w);
       w += mover ? 0 : 1;
     }
