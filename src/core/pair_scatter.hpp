@@ -9,6 +9,7 @@
 // be added after every earlier range, in pair order: the serial order, whatever the split.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -23,16 +24,36 @@ struct DeferredForce {
   double fx, fy, torque, normal;
 };
 
-/// Adds a batch's results to its bodies in pair order. Every entry is added, apart pairs'
+/// What the additions read of a batch (PairBatch less the statistics), kept for later: with
+/// two threads, the one done first computes some of the other's pairs, and their owner adds
+/// them when it reaches them (threaded_pair_forces.hpp). 40 bytes a pair.
+struct PairForces {
+  alignas(64) double fx[kPairBatch];
+  alignas(64) double fy[kPairBatch];
+  alignas(64) double torque_a[kPairBatch];
+  alignas(64) double torque_b[kPairBatch];
+  alignas(64) double normal[kPairBatch];
+
+  /// The first `count` pairs of `batch` (all the scatter reads).
+  void copyFrom(const PairBatch& batch, std::size_t count) {
+    std::copy_n(batch.fx, count, fx);
+    std::copy_n(batch.fy, count, fy);
+    std::copy_n(batch.torque_a, count, torque_a);
+    std::copy_n(batch.torque_b, count, torque_b);
+    std::copy_n(batch.normal, count, normal);
+  }
+};
+
+/// Adds a batch's results (a PairBatch or PairForces) to its bodies in pair order. Every entry is added, apart pairs'
 /// +0.0 included (see PairBatch), and both bodies of every pair take a read, an add and a
 /// write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
 /// sorted by (i, j)) needs a branch where i changes, and runs are 1 to 4 pairs long in no
 /// pattern: on the session-13 Skylake-SP that branch cost more than the store forwarding
 /// it saved (the reference run 1.10-1.25x faster without it, bench/RESULTS.md). The order
 /// of each body's additions is the pairs' order either way.
-template <bool kFriction>
+template <bool kFriction, class Batch>
 inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
-                         std::size_t count, const PairBatch& batch) {
+                         std::size_t count, const Batch& batch) {
   const std::uint32_t* __restrict pi = q.i + begin;
   const std::uint32_t* __restrict pj = q.j + begin;
   ContactSums* __restrict sums = p.sums;
@@ -79,9 +100,9 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
 /// scatterBatch for a thread's range of pairs: contributions to bodies up to `shared_limit`
 /// (the largest body an earlier range touches) go to `deferred`, in pair order; the rest are
 /// added at once. The same operations on every body as scatterBatch.
-template <bool kFriction>
+template <bool kFriction, class Batch>
 inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std::size_t begin,
-                                  std::size_t count, const PairBatch& batch,
+                                  std::size_t count, const Batch& batch,
                                   std::uint32_t shared_limit, std::vector<DeferredForce>& deferred) {
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t a = q.i[begin + k], b = q.j[begin + k];

@@ -47,6 +47,16 @@ std::size_t ThreadedPairForces::windowBytes() const {
   return bytes;
 }
 
+std::size_t ThreadedPairForces::helpBytes() const {
+  std::size_t bytes = 0;
+  for (const auto& range : help_.results) {
+    for (const std::unique_ptr<PairForces[]>& block : range) {
+      if (block) bytes += kPairBlock / kPairBatch * sizeof(PairForces);
+    }
+  }
+  return bytes;
+}
+
 void ThreadedPairForces::setShares(std::vector<double> shares) {
   double total = 0.0;
   for (double w : shares) total += w;
@@ -82,8 +92,9 @@ void ThreadedPairForces::placeBorders(std::size_t bodies) {
 }
 
 void ThreadedPairForces::rebalance(std::size_t bodies) {
-  // Speed of thread t = its pairs / its time; the new weights are the speeds' shares,
-  // mixed with the old ones so that one slow step (a time slice lost) moves little.
+  // Speed of thread t = the blocks it computed (its range's, less what the other took, plus
+  // what it took) / its time; the new weights are the speeds' shares, mixed with the old
+  // ones so that one slow step (a time slice lost) moves little.
   // The speeds replace the times in seconds_ (the next call times anew): no allocation a step.
   const std::size_t blocks = block_max_j_.size();
   for (double s : seconds_) {
@@ -91,7 +102,7 @@ void ThreadedPairForces::rebalance(std::size_t bodies) {
   }
   double total = 0.0;
   for (std::size_t t = 0; t < weight_.size(); ++t) {
-    const double share = static_cast<double>(first_block_[t + 1] - first_block_[t]) / static_cast<double>(blocks);
+    const double share = static_cast<double>(computed_[t]) / static_cast<double>(blocks);
     seconds_[t] = share / seconds_[t];
     total += seconds_[t];
   }
@@ -101,6 +112,26 @@ void ThreadedPairForces::rebalance(std::size_t bodies) {
   }
   placeBorders(bodies);
 }
+
+namespace {
+
+constexpr std::size_t kBatchesPerBlock = kPairBlock / kPairBatch;
+
+constexpr std::uint64_t packClaims(std::size_t front, std::size_t back) {
+  return static_cast<std::uint64_t>(front) | static_cast<std::uint64_t>(back) << 32;
+}
+constexpr std::size_t claimsFront(std::uint64_t w) { return static_cast<std::size_t>(w & 0xffffffffu); }
+constexpr std::size_t claimsBack(std::uint64_t w) { return static_cast<std::size_t>(w >> 32); }
+
+/// Waits for a flag another thread of the team sets (which may be off its core).
+template <class Ready>
+void waitFor(const Ready& ready) {
+  for (int spins = 0; !ready(); ++spins) {
+    if (spins > 4096) std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
@@ -115,42 +146,113 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
     std::fill(p.sums + from, p.sums + to, ContactSums{});
   };
+  // Two ranges: their blocks are taken through the claims, so that the thread done first can
+  // take the other's last ones.
+  const std::int64_t call = ++help_.call;
+  if (team == 2) {
+    for (std::size_t t = 0; t < 2; ++t) {
+      help_.claims[t].word.store(packClaims(first_block_[t], first_block_[t + 1]), std::memory_order_relaxed);
+    }
+  }
+  computed_.assign(static_cast<std::size_t>(team), 0);
+  // The kernel and the statistics of block c, exactly as the serial loop's block gathers
+  // them, each batch into `batch`, then use(begin, count, batch).
+  auto runBlock = [&](const BodyArrays& bodies, std::size_t c, PairBatch& batch, auto&& use) {
+    const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
+    PairBlockStats s;
+    s.worst = worst_so_far;
+    s.worst_pair = n;
+    for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
+      const std::size_t count = std::min(kPairBatch, block_end - begin);
+      s.contacts += evaluatePairBatch<kFriction>(bodies, q, begin, count, law, dt, batch);
+      addBatchStats(batch, begin, count, s);
+      use(begin, count, batch);
+    }
+    blocks_[c] = s;
+  };
+  auto windowOf = [&](std::size_t thread) {
+    BodyArrays mine = p;
+    mine.window = &windows_[thread];
+    return mine;
+  };
   // Range 1's kept additions are all written once its batches pass its shared limit: from
   // then on (or from its end) range 0's thread may add them, still after range 0's own.
   std::atomic<bool> range1_kept_all{false};
-  auto pairsOf = [&](int t) {
-    std::vector<DeferredForce>& deferred = deferred_[static_cast<std::size_t>(t)];
+  // Range t on thread `thread`: its blocks in order, each added to the bodies as the serial
+  // loop adds it, except what it keeps for later (bodies an earlier range touches).
+  auto ownRange = [&](int t, std::size_t thread) {
+    const auto r = static_cast<std::size_t>(t);
+    std::vector<DeferredForce>& deferred = deferred_[r];
     deferred.clear();
-    BodyRecordWindow& window = windows_[static_cast<std::size_t>(t)];
-    window.invalidate();  // the bodies have moved
-    BodyArrays mine = p;
-    mine.window = &window;
-    const std::int64_t limit = shared_limit_[static_cast<std::size_t>(t)];
-    PairBatch batch;
+    const BodyArrays mine = windowOf(thread);
+    const std::int64_t limit = shared_limit_[r];
     bool kept_all = false;
-    for (std::size_t c = first_block_[t]; c < first_block_[t + 1]; ++c) {
-      const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
-      // The statistics exactly as the serial loop's block gathers them.
-      PairBlockStats s;
-      s.worst = worst_so_far;
-      s.worst_pair = n;
-      for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
-        const std::size_t count = std::min(kPairBatch, block_end - begin);
-        s.contacts += evaluatePairBatch<kFriction>(mine, q, begin, count, law, dt, batch);
-        addBatchStats(batch, begin, count, s);
-        // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
-        if (static_cast<std::int64_t>(q.i[begin]) > limit) {
-          if (t == 1 && !kept_all) range1_kept_all.store(kept_all = true, std::memory_order_release);
-          scatterBatch<kFriction>(p, q, begin, count, batch);
-        } else {
-          scatterBatchDeferring<kFriction>(p, q, begin, count, batch,
-                                           static_cast<std::uint32_t>(limit), deferred);
+    auto scatter = [&](std::size_t begin, std::size_t count, const auto& batch) {
+      // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
+      if (static_cast<std::int64_t>(q.i[begin]) > limit) {
+        if (t == 1 && !kept_all) range1_kept_all.store(kept_all = true, std::memory_order_release);
+        scatterBatch<kFriction>(p, q, begin, count, batch);
+      } else {
+        scatterBatchDeferring<kFriction>(p, q, begin, count, batch, static_cast<std::uint32_t>(limit), deferred);
+      }
+    };
+    PairBatch batch;
+    const std::size_t end = first_block_[r + 1];
+    std::size_t c = first_block_[r];
+    if (team == 2) {
+      // The front, block by block, until it meets what the helper took.
+      for (;; ++computed_[thread]) {
+        const std::uint64_t w = help_.claims[r].word.fetch_add(1, std::memory_order_acq_rel);
+        c = claimsFront(w);
+        if (c >= claimsBack(w)) break;
+        runBlock(mine, c, batch, scatter);
+      }
+      // The helper's blocks [c, end), in order, each once it has written them.
+      for (; c < end; ++c) {
+        const std::size_t slot = end - 1 - c;
+        waitFor([&] { return help_.ready[r][slot].load(std::memory_order_acquire) == call; });
+        const PairForces* results = help_.results[r][slot].get();
+        const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
+        std::size_t b = 0;
+        for (std::size_t begin = block; begin < block_end; begin += kPairBatch, ++b) {
+          scatter(begin, std::min(kPairBatch, block_end - begin), results[b]);
         }
       }
-      blocks_[c] = s;
+    } else {
+      for (; c < end; ++c, ++computed_[thread]) runBlock(mine, c, batch, scatter);
     }
     if (t == 1) range1_kept_all.store(true, std::memory_order_release);
   };
+  // Thread `thread`, its own range done, computes range t's last blocks into the buffers.
+  std::atomic<std::size_t> helped{0};
+  auto helpRange = [&](int t, std::size_t thread) {
+    const auto r = static_cast<std::size_t>(t);
+    const std::size_t end = first_block_[r + 1];
+    const std::size_t most = std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
+    const BodyArrays mine = windowOf(thread);
+    PairBatch batch;
+    for (;;) {
+      std::uint64_t w = help_.claims[r].word.load(std::memory_order_acquire);
+      std::size_t back = 0;
+      do {
+        back = claimsBack(w);
+        if (back <= claimsFront(w) || end - back >= most) return;
+      } while (!help_.claims[r].word.compare_exchange_weak(w, packClaims(claimsFront(w), back - 1),
+                                                            std::memory_order_acq_rel, std::memory_order_acquire));
+      const std::size_t c = back - 1, slot = end - 1 - c;
+      std::unique_ptr<PairForces[]>& results = help_.results[r][slot];
+      if (!results) results = std::make_unique_for_overwrite<PairForces[]>(kBatchesPerBlock);
+      PairForces* const out = results.get();
+      const std::size_t first_pair = c * kPairBlock;
+      runBlock(mine, c, batch, [&](std::size_t begin, std::size_t count, const PairBatch& done) {
+                 out[(begin - first_pair) / kPairBatch].copyFrom(done, count);
+               });
+      help_.ready[r][slot].store(call, std::memory_order_release);
+      ++computed_[thread];
+      helped.fetch_add(1, std::memory_order_relaxed);
+    }
+  };
+  for (BodyRecordWindow& window : windows_) window.invalidate();  // the bodies have moved
   // With two ranges on two threads, range 0's thread adds range 1's kept additions as soon
   // as both are ready, while range 1 goes on: no serial pass after the team. Otherwise (a
   // larger team, or fewer threads than ranges) they are added after it, range by range.
@@ -161,30 +263,33 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     // Range t on thread t; should OpenMP give fewer threads (a thread limit), each takes
     // every got-th range, so that every range is done whatever the team.
     const int got = omp_get_num_threads();
+    const int me = omp_get_thread_num();
+    const auto thread = static_cast<std::size_t>(me);
     if (!sums_zero) {
-      for (int t = omp_get_thread_num(); t < team; t += got) zeroShare(t);
+      for (int t = me; t < team; t += got) zeroShare(t);
 #pragma omp barrier
     }
-    const bool two_on_two = team == 2 && got == 2;
-    for (int t = omp_get_thread_num(); t < team; t += got) {
-      const double start = omp_get_wtime();
-      pairsOf(t);
-      if (two_on_two && t == 0) {
-        for (int spins = 0; !range1_kept_all.load(std::memory_order_acquire); ++spins) {
-          if (spins > 4096) std::this_thread::yield();  // range 1's thread may be off its core
-        }
+    const double start = omp_get_wtime();
+    for (int t = me; t < team; t += got) ownRange(t, thread);
+    if (team == 2 && got == 2) {
+      helpRange(1 - me, thread);
+      seconds_[thread] = omp_get_wtime() - start;
+      if (me == 0) {
+        waitFor([&] { return range1_kept_all.load(std::memory_order_acquire); });
         addDeferred<kFriction>(p, deferred_[1]);
         kept_added = true;
       }
-      seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - start;
+    } else if (me < team) {
+      seconds_[thread] = omp_get_wtime() - start;
     }
   }
 #else
   if (!sums_zero) {
     for (int t = 0; t < team; ++t) zeroShare(t);
   }
-  for (int t = 0; t < team; ++t) pairsOf(t);
+  for (int t = 0; t < team; ++t) ownRange(t, static_cast<std::size_t>(t));
 #endif
+  helped_ = helped.load(std::memory_order_relaxed);
   // What each range kept comes after every earlier range's additions: range by range.
   if (!kept_added) {
     for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);

@@ -12,9 +12,18 @@
 // the other, and an equal split would keep the faster one waiting. Each call times every
 // range and moves the borders towards equal times. Where the borders lie changes nothing in
 // the results (the kept contributions restore the serial order for any split).
+//
+// The borders follow the speeds from step to step, but each step's time scatters by about
+// 10 % on either thread, independently (bench/RESULTS.md, session 15). So with two threads a
+// thread that has finished its range helps the other within the step: it takes the other
+// range's blocks from its end, one at a time, and computes their kernel and statistics into
+// a buffer; the range's owner adds them to the bodies, in pair order, when it reaches them.
+// Who computes a pair changes nothing in its numbers, and the additions keep their order.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/contact_law.hpp"
@@ -46,6 +55,17 @@ class ThreadedPairForces {
   void setShares(std::vector<double> shares);
   /// Bytes the threads' record windows hold.
   std::size_t windowBytes() const;
+  /// Bytes the help buffers hold (those allocated so far).
+  std::size_t helpBytes() const;
+  /// Blocks whose kernel a thread other than their range's owner computed at the latest
+  /// call (0 unless two threads ran two ranges).
+  std::size_t helpedBlocks() const { return helped_; }
+
+  /// The most blocks of a range the other thread may compute in one call: an eighth of the
+  /// range, and no more than this. Their results wait in buffers of 40 kB a block, allocated
+  /// when first used: at most 5 bytes a pair.
+  static constexpr std::size_t kMaxHelpBlocks = 64;
+  static constexpr std::size_t kHelpShare = 8;
 
  private:
   template <bool kFriction>
@@ -65,12 +85,33 @@ class ThreadedPairForces {
   /// contributions to bodies up to it.
   std::vector<std::int64_t> shared_limit_;
   std::vector<std::vector<DeferredForce>> deferred_;
-  std::vector<BodyRecordWindow> windows_;  ///< each range's records (pair_kernel.hpp)
+  /// What the two threads share within a call. Scratch: a copy starts afresh.
+  struct HelpState {
+    HelpState() = default;
+    HelpState(const HelpState&) {}
+    HelpState& operator=(const HelpState&) { return *this; }
+    /// Per range, the blocks not yet taken: [front, back), packed as front | back << 32. The
+    /// owner takes the front by an atomic add, the helper the back by compare-and-swap.
+    struct alignas(64) Claims {
+      std::atomic<std::uint64_t> word{0};
+    };
+    Claims claims[2];
+    /// Per range and slot (the range's last block is slot 0): the call whose results the
+    /// slot's buffer holds.
+    std::atomic<std::int64_t> ready[2][kMaxHelpBlocks] = {};
+    std::unique_ptr<PairForces[]> results[2][kMaxHelpBlocks];  ///< a block's batches
+    std::int64_t call = 0;
+  };
+
+  std::vector<BodyRecordWindow> windows_;  ///< each thread's records (pair_kernel.hpp)
   std::vector<std::uint32_t> block_max_j_;    ///< largest j of each block
   std::vector<std::uint32_t> block_first_i_;  ///< i of each block's first pair
   std::vector<std::size_t> body_border_;
   std::vector<double> weight_;   ///< share of the pairs each thread gets, summing to 1
-  std::vector<double> seconds_;  ///< each range's time at the last call [s]
+  std::vector<double> seconds_;  ///< each thread's time at the last call [s]
+  std::vector<std::size_t> computed_;  ///< blocks each thread computed at the last call
+  HelpState help_;
+  std::size_t helped_ = 0;
   std::int64_t generation_ = -1;
   std::size_t split_pairs_ = 0;
   int team_ = 0;

@@ -175,6 +175,8 @@ BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, d
     pairs += static_cast<double>(list->size());
     pair_bytes += pairListBytes(*list);
   }
+  // Scratch that grows with the pairs: the blocks one thread computes for the other.
+  pair_bytes += static_cast<double>(world.helpBufferBytes());
   f.pairs_per_particle = pairs / n;
   f.state_bytes_per_particle = body_bytes / n;
   f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;

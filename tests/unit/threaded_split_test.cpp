@@ -7,19 +7,25 @@
 #include <memory>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "core/parallel_chunks.hpp"
 #include "core/threaded_pair_forces.hpp"
 #include "support/test_support.hpp"
 
 namespace crater {
 namespace {
 
-// 3,600 polydisperse grains packed with overlaps and random velocities and spins, stepped
-// a little so that contacts are loaded, sliding, opening and closing.
-std::unique_ptr<World> makeBed() {
+// side x side polydisperse grains packed with overlaps and random velocities and spins,
+// stepped a little so that contacts are loaded, sliding, opening and closing.
+std::unique_ptr<World> makeBed(int side = 60) {
   WorldConfig config = test::makeConfig(test::makeLaw(0.5, 0.5), 0.02, /*gravity=*/true);
-  config.walls = test::boxWalls(0.066, 0.09, true, true, true, true);
+  const double scale = side / 60.0;
+  config.walls = test::boxWalls(0.066 * scale, 0.09 * scale, true, true, true, true);
   auto world = std::make_unique<World>(config);
-  test::addJitteredGrid(*world, {.rows = 60, .cols = 60, .seed = 99});
+  test::addJitteredGrid(*world, {.rows = side, .cols = side, .seed = 99});
   world->start();
   for (int k = 0; k < 40; ++k) world->step();
   return world;
@@ -64,6 +70,55 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
     EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
   }
+}
+
+// With two threads, the one done first computes the other range's last blocks and their
+// owner adds them: skewed shares make the short range's thread help the long one (up to an
+// eighth of its blocks), and the results must still be the serial bits, call after call.
+TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
+  const auto world = makeBed(120);
+  const ContactLaw& law = world->config().body_law;
+  const double dt = world->dt();
+  const PairList& list = world->neighbours().bodyPairs();
+  ASSERT_GE(list.size(), 24 * kPairBlock);  // room for more than one helped block
+
+  Particles serial = world->particles();
+  PairList serial_pairs = list;
+  ForceStats serial_stats;
+  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
+  addPairForces(serial, serial_pairs, law, dt, serial_stats);
+
+  ThreadedPairForces forces;
+  std::size_t helped = 0, most = 0;
+  for (int call = 0; call < 20; ++call) {
+    SCOPED_TRACE(testing::Message() << "call " << call);
+    forces.setShares(call % 2 == 0 ? std::vector<double>{0.97, 0.03} : std::vector<double>{0.03, 0.97});
+    Particles threaded = world->particles();
+    PairList threaded_pairs = list;
+    ForceStats stats;
+    forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1, 2);
+    helped += forces.helpedBlocks();
+    most = std::max(most, forces.helpedBlocks());
+    EXPECT_EQ(threaded.sums, serial.sums);
+    EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
+    EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
+    EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);
+    EXPECT_EQ(stats.slip_dissipation, serial_stats.slip_dissipation);
+    EXPECT_EQ(stats.contacts, serial_stats.contacts);
+    EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
+    EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
+    EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
+    // Never more than an eighth of the long range.
+    EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 8));
+  }
+#ifdef _OPENMP
+  // Only a team of two helps; one thread (a thread limit) computes both ranges itself.
+  if (omp_get_max_threads() >= 2) {
+    EXPECT_GT(helped, 0u) << "no call had a thread help the other";
+  }
+#endif
+  RecordProperty("helped_blocks", static_cast<int>(helped));
+  RecordProperty("most_in_one_call", static_cast<int>(most));
 }
 
 }  // namespace
