@@ -272,9 +272,16 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const double start = omp_get_wtime();
     for (int t = me; t < team; t += got) ownRange(t, thread);
     if (team == 2 && got == 2) {
+      // Range 1's kept additions first if they are ready (they are, unless range 1's
+      // thread is far behind): thread 0 is then done with them before it helps, and the
+      // help evens out what they cost.
+      if (me == 0 && range1_kept_all.load(std::memory_order_acquire)) {
+        addDeferred<kFriction>(p, deferred_[1]);
+        kept_added = true;
+      }
       helpRange(1 - me, thread);
       seconds_[thread] = omp_get_wtime() - start;
-      if (me == 0) {
+      if (me == 0 && !kept_added) {
         waitFor([&] { return range1_kept_all.load(std::memory_order_acquire); });
         addDeferred<kFriction>(p, deferred_[1]);
         kept_added = true;

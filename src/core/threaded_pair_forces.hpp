@@ -61,11 +61,12 @@ class ThreadedPairForces {
   /// call (0 unless two threads ran two ranges).
   std::size_t helpedBlocks() const { return helped_; }
 
-  /// The most blocks of a range the other thread may compute in one call: an eighth of the
-  /// range, and no more than this. Their results wait in buffers of 40 kB a block, allocated
-  /// when first used: at most 5 bytes a pair.
+  /// The most blocks of a range the other thread may compute in one call: a quarter of the
+  /// range (an eighth left a tenth of the steps short, session 16), and no more than this.
+  /// Their results wait in buffers of 40 kB a block, allocated when first used: about 10
+  /// bytes a pair at most.
   static constexpr std::size_t kMaxHelpBlocks = 64;
-  static constexpr std::size_t kHelpShare = 8;
+  static constexpr std::size_t kHelpShare = 4;
 
  private:
   template <bool kFriction>

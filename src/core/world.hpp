@@ -109,7 +109,8 @@ class World {
   const NeighbourSearch& neighbours() const { return neighbours_; }
   /// Bytes of the pair loops' record windows (scratch, a few rows of bodies).
   std::size_t recordWindowBytes() const { return pair_window_.bytes() + threaded_pairs_.windowBytes(); }
-  /// Bytes of the two threads' help buffers (scratch, about 5 bytes a pair at most: an eighth of each range).
+  /// Bytes of the two threads' help buffers (scratch, about 10 bytes a pair at most: a
+  /// quarter of each range).
   std::size_t helpBufferBytes() const { return threaded_pairs_.helpBytes(); }
   const ForceStats& lastForces() const { return last_stats_; }
   double maxOverlapRatio() const { return max_overlap_seen_; }

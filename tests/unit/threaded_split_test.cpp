@@ -73,8 +73,8 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
 }
 
 // With two threads, the one done first computes the other range's last blocks and their
-// owner adds them: skewed shares make the short range's thread help the long one (up to an
-// eighth of its blocks), and the results must still be the serial bits, call after call.
+// owner adds them: skewed shares make the short range's thread help the long one (up to a
+// quarter of its blocks), and the results must still be the serial bits, call after call.
 TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
   const auto world = makeBed(120);
   const ContactLaw& law = world->config().body_law;
@@ -108,8 +108,8 @@ TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
     EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
     EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
     EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
-    // Never more than an eighth of the long range.
-    EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 8));
+    // Never more than a quarter of the long range.
+    EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 4));
   }
 #ifdef _OPENMP
   // Only a team of two helps; one thread (a thread limit) computes both ranges itself.
