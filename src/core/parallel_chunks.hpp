@@ -6,8 +6,15 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace crater {
 
@@ -39,23 +46,74 @@ void forEachChunk(int threads, std::size_t n, std::size_t chunk, const Body& bod
   for (std::size_t c = 0; c < chunks; ++c) body(c * chunk, std::min(n, (c + 1) * chunk), c);
 }
 
-/// Calls body(borders[t], borders[t + 1], t) for every range t of `borders` (ascending,
-/// borders.size() - 1 ranges), range t on thread t: a split chosen by the caller (the
-/// threaded pair forces place theirs by the threads' speeds, and the pass over the bodies
-/// follows it, so that each thread meets the bodies of its own pairs). `body` must not throw.
+/// Pieces of at most `chunk` items that cover the ranges of `borders` (ascending,
+/// borders.size() - 1 ranges), each range cut from its own start: forEachRangeShared's
+/// slots are [0, rangeChunkCount).
+inline std::size_t rangeChunkCount(const std::vector<std::size_t>& borders, std::size_t chunk) {
+  std::size_t count = 0;
+  for (std::size_t t = 0; t + 1 < borders.size(); ++t) count += chunkCount(borders[t + 1] - borders[t], chunk);
+  return count;
+}
+
+/// Calls body(begin, end, slot) once for every piece of `chunk` items of the ranges of
+/// `borders` (ascending, borders.size() - 1 ranges), slot in [0, rangeChunkCount(borders,
+/// chunk)), for work that may run in any order and on any thread (each item's update its
+/// own, the results combined exactly). Range t's thread takes its pieces from the range's
+/// start, so that a split chosen by the caller holds (the threaded pair forces place theirs
+/// by the threads' speeds, and the pass over the bodies follows it, so that each thread
+/// meets the bodies of its own pairs). Once its range is done, a thread takes the pieces
+/// left at the ends of the others: one slower in a step no longer keeps the rest waiting.
+/// `body` must not throw.
 template <class Body>
-void forEachRange(const std::vector<std::size_t>& borders, const Body& body) {
-  const int team = static_cast<int>(borders.size()) - 1;
-  if (team <= 1) {
-    for (int t = 0; t < team; ++t) body(borders[0], borders[1], std::size_t{0});
+void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chunk, const Body& body) {
+  const std::size_t team = borders.size() - 1;
+  // The first slot and the pieces of each range.
+  std::vector<std::size_t> first(team + 1, 0);
+  for (std::size_t t = 0; t < team; ++t) first[t + 1] = first[t] + chunkCount(borders[t + 1] - borders[t], chunk);
+  auto piece = [&](std::size_t t, std::size_t c) {
+    const std::size_t begin = borders[t] + c * chunk;
+    body(begin, std::min(borders[t + 1], begin + chunk), first[t] + c);
+  };
+#ifdef _OPENMP
+  if (team > 1) {
+    // Per range, the pieces not yet taken, [front, back), packed as front | back << 32.
+    struct alignas(64) Claims {
+      std::atomic<std::uint64_t> word;
+    };
+    const std::unique_ptr<Claims[]> claims(new Claims[team]);
+    for (std::size_t t = 0; t < team; ++t) claims[t].word.store(std::uint64_t{first[t + 1] - first[t]} << 32);
+    auto front = [&](std::size_t t, std::size_t& c) {
+      const std::uint64_t w = claims[t].word.fetch_add(1, std::memory_order_relaxed);
+      c = static_cast<std::size_t>(w & 0xffffffffu);
+      return c < static_cast<std::size_t>(w >> 32);
+    };
+    auto back = [&](std::size_t t, std::size_t& c) {
+      std::uint64_t w = claims[t].word.load(std::memory_order_relaxed);
+      do {
+        c = static_cast<std::size_t>(w >> 32);
+        if (c <= static_cast<std::size_t>(w & 0xffffffffu)) return false;
+      } while (!claims[t].word.compare_exchange_weak(w, w - (std::uint64_t{1} << 32), std::memory_order_relaxed));
+      --c;
+      return true;
+    };
+#pragma omp parallel num_threads(static_cast<int>(team))
+    {
+      const auto got = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      std::size_t c = 0;
+      for (std::size_t t = me; t < team; t += got) {
+        while (front(t, c)) piece(t, c);
+      }
+      for (std::size_t k = 1; k < team; ++k) {
+        const std::size_t t = (me + k) % team;
+        while (back(t, c)) piece(t, c);
+      }
+    }
     return;
   }
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(team) schedule(static, 1)
 #endif
-  for (int t = 0; t < team; ++t) {
-    const auto u = static_cast<std::size_t>(t);
-    body(borders[u], borders[u + 1], u);
+  for (std::size_t t = 0; t < team; ++t) {
+    for (std::size_t c = 0; c < first[t + 1] - first[t]; ++c) piece(t, c);
   }
 }
 

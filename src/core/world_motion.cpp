@@ -204,15 +204,19 @@ double World::kickAndDrift(bool pending, double h, double predict) {
     const std::vector<std::size_t>& borders = threaded_pairs_.bodyBorders();
     auto measure = [&](std::size_t begin, std::size_t end, std::size_t c) { chunk_maxima_[c] = range(begin, end); };
     if (borders.size() > 2 && borders.back() == n) {
-      chunk_maxima_.assign(borders.size() - 1, PassMaxima{});
-      forEachRange(borders, measure);
+      chunk_maxima_.assign(rangeChunkCount(borders, kBodyChunk), PassMaxima{});
+      forEachRangeShared(borders, kBodyChunk, measure);
     } else {
       chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
       forEachChunk(config_.threads, n, kBodyChunk, measure);
     }
-    for (const PassMaxima& m : chunk_maxima_) {  // a NaN is kept
-      if (!(m.v2 <= found.v2)) found.v2 = m.v2;
-      if (!(m.d2 <= found.d2)) found.d2 = m.d2;
+    // The largest bit patterns, as within a piece: a NaN is kept (in any order).
+    auto larger = [](double a, double b) {
+      return std::bit_cast<double>(std::max(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)));
+    };
+    for (const PassMaxima& m : chunk_maxima_) {
+      found.v2 = larger(found.v2, m.v2);
+      found.d2 = larger(found.d2, m.d2);
     }
   } else {
     found = range(0, n);

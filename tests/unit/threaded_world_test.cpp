@@ -3,8 +3,11 @@
 // frictional or not, in velocity Verlet and symplectic Euler, and across a checkpoint.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
+#include <utility>
 
+#include "core/errors.hpp"
 #include "core/force_loop.hpp"
 #include "core/pair_kernel.hpp"
 #include "support/test_support.hpp"
@@ -185,6 +188,24 @@ TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
   }
   expectSameBits(*one, two_from_one, 2);
   expectSameBits(*one, one_from_two, 1);
+}
+
+// A NaN velocity stops the run on any thread count, wherever the body lies: the pass over
+// the bodies keeps the largest speed of every piece, and a NaN in the first piece must not
+// be dropped by a finite one after it (it was, on two threads, before session 16).
+TEST(ThreadedWorld, ANaNVelocityStopsTheRunOnAnyThreadCount) {
+  const auto bed = makeBed(0.5, Integrator::kVelocityVerlet, 1);
+  for (int k = 0; k < 20; ++k) bed->step();
+  for (int threads : {1, 2, 3}) {
+    for (std::size_t body : {std::size_t{0}, std::size_t{1500}, bed->particles().size() - 1}) {
+      SCOPED_TRACE(testing::Message() << threads << " threads, body " << body);
+      WorldState state = bed->exportState();
+      state.particles.vx[body] = std::numeric_limits<double>::quiet_NaN();
+      World world(bedConfig(0.5, Integrator::kVelocityVerlet, threads));
+      world.restore(std::move(state));
+      EXPECT_THROW(world.step(), NumericalFailure);
+    }
+  }
 }
 
 }  // namespace
