@@ -44,9 +44,9 @@ struct PairForces {
   }
 };
 
-/// Adds a batch's results (a PairBatch or PairForces) to its bodies in pair order. Every entry is added, apart pairs'
-/// +0.0 included (see PairBatch), and both bodies of every pair take a read, an add and a
-/// write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
+/// Adds a batch's results (a PairBatch or PairForces) to its bodies in pair order. Every
+/// entry is added, apart pairs' +0.0 included (see PairBatch), and both bodies of every pair
+/// take a read, an add and a write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
 /// sorted by (i, j)) needs a branch where i changes, and runs are 1 to 4 pairs long in no
 /// pattern: on the session-13 Skylake-SP that branch cost more than the store forwarding
 /// it saved (the reference run 1.10-1.25x faster without it, bench/RESULTS.md). The order

@@ -46,6 +46,36 @@ void forEachChunk(int threads, std::size_t n, std::size_t chunk, const Body& bod
   for (std::size_t c = 0; c < chunks; ++c) body(c * chunk, std::min(n, (c + 1) * chunk), c);
 }
 
+/// The pieces [front, back) of a range that no thread has taken yet, in one atomic word
+/// (front | back << 32): the range's owner takes them from the front, a thread done with its
+/// own work from the back, and each piece goes to exactly one of them. Acquire-release, so
+/// that what a thread wrote before it took a piece is seen by one that takes a later one.
+struct alignas(64) RangeClaims {
+  std::atomic<std::uint64_t> word{0};
+
+  void reset(std::size_t front, std::size_t back) {
+    word.store(std::uint64_t{front} | std::uint64_t{back} << 32, std::memory_order_relaxed);
+  }
+  /// The front piece into `c`; false once the front has met the back (then `c` is where they
+  /// met: the pieces [c, back) went to the back).
+  bool takeFront(std::size_t& c) {
+    const std::uint64_t w = word.fetch_add(1, std::memory_order_acq_rel);
+    c = static_cast<std::size_t>(w & 0xffffffffu);
+    return c < static_cast<std::size_t>(w >> 32);
+  }
+  /// The back piece into `c`, unless the back has met the front or reached `floor`.
+  bool takeBack(std::size_t& c, std::size_t floor = 0) {
+    std::uint64_t w = word.load(std::memory_order_acquire);
+    do {
+      c = static_cast<std::size_t>(w >> 32);
+      if (c <= std::max(floor, static_cast<std::size_t>(w & 0xffffffffu))) return false;
+    } while (!word.compare_exchange_weak(w, w - (std::uint64_t{1} << 32), std::memory_order_acq_rel,
+                                         std::memory_order_acquire));
+    --c;
+    return true;
+  }
+};
+
 /// Pieces of at most `chunk` items that cover the ranges of `borders` (ascending,
 /// borders.size() - 1 ranges), each range cut from its own start: forEachRangeShared's
 /// slots are [0, rangeChunkCount).
@@ -76,37 +106,19 @@ void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chu
   };
 #ifdef _OPENMP
   if (team > 1) {
-    // Per range, the pieces not yet taken, [front, back), packed as front | back << 32.
-    struct alignas(64) Claims {
-      std::atomic<std::uint64_t> word;
-    };
-    const std::unique_ptr<Claims[]> claims(new Claims[team]);
-    for (std::size_t t = 0; t < team; ++t) claims[t].word.store(std::uint64_t{first[t + 1] - first[t]} << 32);
-    auto front = [&](std::size_t t, std::size_t& c) {
-      const std::uint64_t w = claims[t].word.fetch_add(1, std::memory_order_relaxed);
-      c = static_cast<std::size_t>(w & 0xffffffffu);
-      return c < static_cast<std::size_t>(w >> 32);
-    };
-    auto back = [&](std::size_t t, std::size_t& c) {
-      std::uint64_t w = claims[t].word.load(std::memory_order_relaxed);
-      do {
-        c = static_cast<std::size_t>(w >> 32);
-        if (c <= static_cast<std::size_t>(w & 0xffffffffu)) return false;
-      } while (!claims[t].word.compare_exchange_weak(w, w - (std::uint64_t{1} << 32), std::memory_order_relaxed));
-      --c;
-      return true;
-    };
+    const std::unique_ptr<RangeClaims[]> claims(new RangeClaims[team]);
+    for (std::size_t t = 0; t < team; ++t) claims[t].reset(0, first[t + 1] - first[t]);
 #pragma omp parallel num_threads(static_cast<int>(team))
     {
       const auto got = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       std::size_t c = 0;
       for (std::size_t t = me; t < team; t += got) {
-        while (front(t, c)) piece(t, c);
+        while (claims[t].takeFront(c)) piece(t, c);
       }
       for (std::size_t k = 1; k < team; ++k) {
         const std::size_t t = (me + k) % team;
-        while (back(t, c)) piece(t, c);
+        while (claims[t].takeBack(c)) piece(t, c);
       }
     }
     return;

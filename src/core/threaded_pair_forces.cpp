@@ -117,12 +117,6 @@ namespace {
 
 constexpr std::size_t kBatchesPerBlock = kPairBlock / kPairBatch;
 
-constexpr std::uint64_t packClaims(std::size_t front, std::size_t back) {
-  return static_cast<std::uint64_t>(front) | static_cast<std::uint64_t>(back) << 32;
-}
-constexpr std::size_t claimsFront(std::uint64_t w) { return static_cast<std::size_t>(w & 0xffffffffu); }
-constexpr std::size_t claimsBack(std::uint64_t w) { return static_cast<std::size_t>(w >> 32); }
-
 /// Waits for a flag another thread of the team sets (which may be off its core).
 template <class Ready>
 void waitFor(const Ready& ready) {
@@ -151,7 +145,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
   const std::int64_t call = ++help_.call;
   if (team == 2) {
     for (std::size_t t = 0; t < 2; ++t) {
-      help_.claims[t].word.store(packClaims(first_block_[t], first_block_[t + 1]), std::memory_order_relaxed);
+      help_.claims[t].reset(first_block_[t], first_block_[t + 1]);
     }
   }
   computed_.assign(static_cast<std::size_t>(team), 0);
@@ -201,12 +195,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     std::size_t c = first_block_[r];
     if (team == 2) {
       // The front, block by block, until it meets what the helper took.
-      for (;; ++computed_[thread]) {
-        const std::uint64_t w = help_.claims[r].word.fetch_add(1, std::memory_order_acq_rel);
-        c = claimsFront(w);
-        if (c >= claimsBack(w)) break;
-        runBlock(mine, c, batch, scatter);
-      }
+      for (; help_.claims[r].takeFront(c); ++computed_[thread]) runBlock(mine, c, batch, scatter);
       // The helper's blocks [c, end), in order, each once it has written them.
       for (; c < end; ++c) {
         const std::size_t slot = end - 1 - c;
@@ -231,15 +220,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const std::size_t most = std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
     const BodyArrays mine = windowOf(thread);
     PairBatch batch;
-    for (;;) {
-      std::uint64_t w = help_.claims[r].word.load(std::memory_order_acquire);
-      std::size_t back = 0;
-      do {
-        back = claimsBack(w);
-        if (back <= claimsFront(w) || end - back >= most) return;
-      } while (!help_.claims[r].word.compare_exchange_weak(w, packClaims(claimsFront(w), back - 1),
-                                                            std::memory_order_acq_rel, std::memory_order_acquire));
-      const std::size_t c = back - 1, slot = end - 1 - c;
+    // The back block while the helped ones stay within `most`.
+    for (std::size_t c = 0; help_.claims[r].takeBack(c, end - most);) {
+      const std::size_t slot = end - 1 - c;
       std::unique_ptr<PairForces[]>& results = help_.results[r][slot];
       if (!results) results = std::make_unique_for_overwrite<PairForces[]>(kBatchesPerBlock);
       PairForces* const out = results.get();

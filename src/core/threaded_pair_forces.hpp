@@ -31,6 +31,7 @@
 #include "core/pair_kernel.hpp"
 #include "core/pair_list.hpp"
 #include "core/pair_scatter.hpp"
+#include "core/parallel_chunks.hpp"
 #include "core/particles.hpp"
 
 namespace crater {
@@ -91,12 +92,7 @@ class ThreadedPairForces {
     HelpState() = default;
     HelpState(const HelpState&) {}
     HelpState& operator=(const HelpState&) { return *this; }
-    /// Per range, the blocks not yet taken: [front, back), packed as front | back << 32. The
-    /// owner takes the front by an atomic add, the helper the back by compare-and-swap.
-    struct alignas(64) Claims {
-      std::atomic<std::uint64_t> word{0};
-    };
-    Claims claims[2];
+    RangeClaims claims[2];  ///< per range, the blocks not yet taken
     /// Per range and slot (the range's last block is slot 0): the call whose results the
     /// slot's buffer holds.
     std::atomic<std::int64_t> ready[2][kMaxHelpBlocks] = {};
