@@ -31,6 +31,20 @@ std::unique_ptr<World> makeBed(int side = 60) {
   return world;
 }
 
+// Forces, torques and contact forces, the pairs' history and the statistics, bit for bit.
+void expectSerialBits(const Particles& threaded, const PairList& threaded_pairs, const ForceStats& stats,
+                      const Particles& serial, const PairList& serial_pairs, const ForceStats& serial_stats) {
+  EXPECT_EQ(threaded.sums, serial.sums);
+  EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
+  EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
+  EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);
+  EXPECT_EQ(stats.slip_dissipation, serial_stats.slip_dissipation);
+  EXPECT_EQ(stats.contacts, serial_stats.contacts);
+  EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
+  EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
+  EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
+}
+
 TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
   const auto world = makeBed();
   const ContactLaw& law = world->config().body_law;
@@ -60,15 +74,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     ASSERT_EQ(borders.size(), shares.size() + 1);
     const double first = static_cast<double>(borders[1]) / static_cast<double>(threaded.size());
     EXPECT_NEAR(first, shares[0], 0.1);
-    EXPECT_EQ(threaded.sums, serial.sums);  // forces, torques and contact forces
-    EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
-    EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
-    EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);
-    EXPECT_EQ(stats.slip_dissipation, serial_stats.slip_dissipation);
-    EXPECT_EQ(stats.contacts, serial_stats.contacts);
-    EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
-    EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
-    EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
+    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
   }
 }
 
@@ -99,15 +105,7 @@ TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
     forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1, 2);
     helped += forces.helpedBlocks();
     most = std::max(most, forces.helpedBlocks());
-    EXPECT_EQ(threaded.sums, serial.sums);
-    EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
-    EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
-    EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);
-    EXPECT_EQ(stats.slip_dissipation, serial_stats.slip_dissipation);
-    EXPECT_EQ(stats.contacts, serial_stats.contacts);
-    EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
-    EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
-    EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
+    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
     // Never more than a quarter of the long range.
     EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 4));
   }
