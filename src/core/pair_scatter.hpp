@@ -98,13 +98,55 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
 }
 
 /// scatterBatch for a thread's range of pairs: contributions to bodies up to `shared_limit`
-/// (the largest body an earlier range touches) go to `deferred`, in pair order; the rest are
-/// added at once. The same operations on every body as scatterBatch.
+/// (the largest body an earlier range touches) go to `deferred`, in pair order, a's before
+/// b's; the rest are added at once. The same operations on every body as scatterBatch.
 template <bool kFriction, class Batch>
 inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                   std::size_t count, const Batch& batch,
                                   std::uint32_t shared_limit, std::vector<DeferredForce>& deferred) {
-  for (std::size_t k = 0; k < count; ++k) {
+  std::size_t k = 0;
+#if defined(__AVX512F__)
+  if (count >= 8) {
+    // Eight pairs at a time as in scatterBatch, without a branch per side (the sides kept
+    // and the sides added mix near the limit, in no pattern). Every side is written to the
+    // next free entry of `deferred`, which moves on only for a side kept; and every side is
+    // added to a body's sums, the body's own or, for a side kept, a slot of `spare` (one a
+    // lane and side, so that the additions to it do not wait on one another), which is
+    // never read. Entries are {body, then the four sums' numbers}, as DeferredForce lays
+    // them out.
+    static_assert(offsetof(DeferredForce, fx) == 8 && offsetof(DeferredForce, fy) == 16 &&
+                      offsetof(DeferredForce, torque) == 24 && offsetof(DeferredForce, normal) == 32,
+                  "an entry's sums are one 32-byte store");
+    const std::uint32_t* __restrict pi = q.i + begin;
+    const std::uint32_t* __restrict pj = q.j + begin;
+    alignas(32) ContactSums spare[16];
+    std::size_t used = deferred.size();
+    deferred.resize(used + 2 * (count - count % 8));  // room for every side of the groups
+    DeferredForce* const kept = deferred.data();
+    auto add = [&](std::uint32_t body, ContactSums* spare_slot, __m256d sums) {
+      const bool keep = body <= shared_limit;
+      DeferredForce& entry = kept[used];
+      entry.body = body;
+      _mm256_storeu_pd(&entry.fx, sums);
+      used += keep;
+      double* to = reinterpret_cast<double*>(keep ? spare_slot : p.sums + body);
+      _mm256_store_pd(to, _mm256_add_pd(_mm256_load_pd(to), sums));
+    };
+    for (; k + 8 <= count; k += 8) {
+      const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
+      const __m512d normal = _mm512_load_pd(batch.normal + k);
+      __m512d rows[8] = {fx, fy, _mm512_load_pd(batch.torque_a + k), normal,
+                         negate(fx), negate(fy), _mm512_load_pd(batch.torque_b + k), normal};
+      transpose8x8(rows);
+      for (std::size_t l = 0; l < 8; ++l) {
+        add(pi[k + l], spare + l, lowerHalf(rows[l]));
+        add(pj[k + l], spare + 8 + l, upperHalf(rows[l]));
+      }
+    }
+    deferred.resize(used);
+  }
+#endif
+  for (; k < count; ++k) {
     const std::uint32_t a = q.i[begin + k], b = q.j[begin + k];
     const double ta = kFriction ? batch.torque_a[k] : 0.0;
     const double tb = kFriction ? batch.torque_b[k] : 0.0;

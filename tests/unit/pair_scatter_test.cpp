@@ -1,8 +1,9 @@
 // The additions of a batch's pair results to the bodies (core/pair_scatter.hpp): the fast
 // path (eight pairs transposed into registers, one 32-byte read-modify-write per body b, on
 // machines with AVX-512) against the plainest possible loop, one pair after another, bit for
-// bit. Runs of a shared body a span batch borders and vector groups; the batch values
-// include both zeros, whose signs an addition must treat as the scalar loop does.
+// bit, and so is the threads' form that keeps the sides of bodies up to a limit for later.
+// Runs of a shared body a span batch borders and vector groups; the batch values include
+// both zeros, whose signs an addition must treat as the scalar loop does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -127,6 +128,60 @@ TEST(PairScatter, WithoutFrictionTheTorquesStayZero) {
   fillBatch(batch, count, false, rng);
   scatterBatch<false>(BodyArrays(c.bodies), PairArrays(c.pairs), 0, count, batch);
   for (const ContactSums& s : c.bodies.sums) EXPECT_EQ(bits(s.torque), bits(0.0));
+}
+
+/// The definition of scatterBatchDeferring: pair by pair, a then b, a side whose body is at
+/// most `limit` kept in order, the others added.
+void referenceDeferring(Particles& p, const PairList& pairs, std::size_t begin, std::size_t count,
+                        const PairBatch& batch, std::uint32_t limit, std::vector<DeferredForce>& kept) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t a = pairs.i[begin + k], b = pairs.j[begin + k];
+    const DeferredForce to_a{a, batch.fx[k], batch.fy[k], batch.torque_a[k], batch.normal[k]};
+    const DeferredForce to_b{b, -batch.fx[k], -batch.fy[k], batch.torque_b[k], batch.normal[k]};
+    for (const DeferredForce& d : {to_a, to_b}) {
+      if (d.body <= limit) {
+        kept.push_back(d);
+      } else {
+        ContactSums& s = p.sums[d.body];
+        s.fx += d.fx;
+        s.fy += d.fy;
+        s.torque += d.torque;
+        s.contact_force += d.normal;
+      }
+    }
+  }
+}
+
+// The limits fall before the first body, inside the runs and past the last body, so that
+// groups of eight hold only kept sides, only added ones, and every mix.
+TEST(PairScatter, DeferringKeepsTheSidesUpToTheLimitInOrderAndAddsTheRest) {
+  for (const std::uint32_t limit : {0u, 37u, 150u, 301u, 598u, 1000u}) {
+    Case c = randomCase(600, 21 + limit);
+    Particles want = c.bodies;
+    std::vector<DeferredForce> kept, want_kept;
+    kept.push_back({7, 1.0, 2.0, 3.0, 4.0});  // what a range kept before stays first
+    want_kept = kept;
+    std::mt19937_64 rng(limit);
+    PairBatch batch;
+    std::size_t begin = 0, length = 1;
+    while (begin < c.pairs.size()) {
+      const std::size_t count = std::min({length, kPairBatch, c.pairs.size() - begin});
+      fillBatch(batch, count, true, rng);
+      scatterBatchDeferring<true>(BodyArrays(c.bodies), PairArrays(c.pairs), begin, count, batch, limit, kept);
+      referenceDeferring(want, c.pairs, begin, count, batch, limit, want_kept);
+      begin += count;
+      length = length % kPairBatch + 1;
+    }
+    expectSameSums(c.bodies, want);
+    ASSERT_EQ(kept.size(), want_kept.size()) << "limit " << limit;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      ASSERT_EQ(kept[k].body, want_kept[k].body) << "entry " << k << ", limit " << limit;
+      ASSERT_EQ(bits(kept[k].fx), bits(want_kept[k].fx)) << "entry " << k;
+      ASSERT_EQ(bits(kept[k].fy), bits(want_kept[k].fy)) << "entry " << k;
+      ASSERT_EQ(bits(kept[k].torque), bits(want_kept[k].torque)) << "entry " << k;
+      ASSERT_EQ(bits(kept[k].normal), bits(want_kept[k].normal)) << "entry " << k;
+    }
+  }
 }
 
 }  // namespace
