@@ -44,6 +44,27 @@ struct PairForces {
   }
 };
 
+#if defined(__AVX512F__)
+/// Pairs k to k + 7 of a batch, transposed so that rows[l] holds pair k + l's whole
+/// contribution: (fx, fy, r_a F_t, |F_n|) to a in its low half, (-fx, -fy, r_b F_t, |F_n|)
+/// to b in its high half, each one 32-byte addition to a body's sums. b - f is b + (-f) in
+/// IEEE arithmetic, and without friction the torque lanes add +0.0 to +0.0.
+template <class Batch>
+inline void transposedContributions(const Batch& batch, std::size_t k, __m512d (&rows)[8]) {
+  const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
+  const __m512d normal = _mm512_load_pd(batch.normal + k);
+  rows[0] = fx;
+  rows[1] = fy;
+  rows[2] = _mm512_load_pd(batch.torque_a + k);
+  rows[3] = normal;
+  rows[4] = negate(fx);
+  rows[5] = negate(fy);
+  rows[6] = _mm512_load_pd(batch.torque_b + k);
+  rows[7] = normal;
+  transpose8x8(rows);
+}
+#endif
+
 /// Adds a batch's results (a PairBatch or PairForces) to its bodies in pair order. Every
 /// entry is added, apart pairs' +0.0 included (see PairBatch), and both bodies of every pair
 /// take a read, an add and a write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
@@ -60,18 +81,12 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
   std::size_t k = 0;
 #if defined(__AVX512F__)
   if (count >= 8) {
-    // Eight pairs at a time, transposed so that one register holds pair k's whole
-    // contribution: (fx, fy, r_a F_t, |F_n|) to a in its low half, (-fx, -fy, r_b F_t, |F_n|)
-    // to b in its high half. Each body's sums take it in one 32-byte read, add and write.
-    // The same additions as the scalar loop: b - f is b + (-f) in IEEE arithmetic, and
-    // without friction the torque lanes add +0.0 to +0.0.
+    // Eight pairs at a time (transposedContributions): each body's sums take a pair's
+    // contribution in one 32-byte read, add and write, the same additions as the loop below.
     auto at = [sums](std::uint32_t body) { return reinterpret_cast<double*>(sums + body); };
     for (; k + 8 <= count; k += 8) {
-      const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
-      const __m512d normal = _mm512_load_pd(batch.normal + k);
-      __m512d rows[8] = {fx, fy, _mm512_load_pd(batch.torque_a + k), normal,
-                         negate(fx), negate(fy), _mm512_load_pd(batch.torque_b + k), normal};
-      transpose8x8(rows);
+      __m512d rows[8];
+      transposedContributions(batch, k, rows);
       for (std::size_t l = 0; l < 8; ++l) {
         double* a = at(pi[k + l]);
         _mm256_store_pd(a, _mm256_add_pd(_mm256_load_pd(a), lowerHalf(rows[l])));
@@ -133,11 +148,8 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
       _mm256_store_pd(to, _mm256_add_pd(_mm256_load_pd(to), sums));
     };
     for (; k + 8 <= count; k += 8) {
-      const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
-      const __m512d normal = _mm512_load_pd(batch.normal + k);
-      __m512d rows[8] = {fx, fy, _mm512_load_pd(batch.torque_a + k), normal,
-                         negate(fx), negate(fy), _mm512_load_pd(batch.torque_b + k), normal};
-      transpose8x8(rows);
+      __m512d rows[8];
+      transposedContributions(batch, k, rows);
       for (std::size_t l = 0; l < 8; ++l) {
         add(pi[k + l], spare + l, lowerHalf(rows[l]));
         add(pj[k + l], spare + 8 + l, upperHalf(rows[l]));
