@@ -90,8 +90,12 @@ TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
   const double ns_small = rows[0].number(3), ns_large = rows[2].number(3);
   EXPECT_NEAR(lo, std::min(ns_small, ns_large), 0.006);
   EXPECT_NEAR(hi, std::max(ns_small, ns_large), 0.006);
-  EXPECT_NEAR(spread, 100.0 * (hi - lo) / (hi + lo), 0.06);
-  EXPECT_NEAR(middle, 0.5 * (lo + hi), 0.006);
+  // The line's numbers are rounded (lo, hi and the middle within 0.005 ns, the spread within
+  // 0.05 %), and lo and hi are read back rounded: 100 (hi - lo) / (hi + lo) moves by up to
+  // 100 * 0.005 * (2 lo + 2 hi) / (hi + lo)^2 = 1 / (hi + lo) % through them, and the middle
+  // by 0.005 ns. (A bound of 0.06 % on the spread failed 1 run in 20.)
+  EXPECT_NEAR(spread, 100.0 * (hi - lo) / (hi + lo), 0.05 + 1.0 / (hi + lo) + 1e-9);
+  EXPECT_NEAR(middle, 0.5 * (lo + hi), 0.005 + 0.005 + 1e-9);
   const std::size_t up = out.find("speed-up of 2 threads over 1:");
   ASSERT_NE(up, std::string::npos) << out;
   unsigned long n0 = 0, n1 = 0;
