@@ -62,11 +62,10 @@ for round in $(seq "$rounds"); do
   grep -q "^grain mass: LAMMPS 6.626797" lammps.log ||
     { echo "compare_lammps: LAMMPS's grain mass differs from Crater's:"; grep "^grain mass" lammps.log; exit 1; }
   l=$(awk '/^Loop time of/ {print $9 * $12 / $4}' lammps.log)
+  ratios+=("$(python3 -c "print($c / $l)")")
   # shellcheck disable=SC2086 # the readings are two numbers each
   printf 'round %d: Crater %.4g particle-steps/s (steal %s %%), LAMMPS %.4g atom-steps/s (steal %s %%), ratio %.2f\n' \
-    "$round" "$c" "$(steal_share $before $between)" "$l" "$(steal_share $between $after)" \
-    "$(python3 -c "print($c / $l)")"
-  ratios+=("$(python3 -c "print($c / $l)")")
+    "$round" "$c" "$(steal_share $before $between)" "$l" "$(steal_share $between $after)" "${ratios[-1]}"
   best_crater=$(python3 -c "print(max($best_crater, $c))")
   best_lammps=$(python3 -c "print(max($best_lammps, $l))")
 done
