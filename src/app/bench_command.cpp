@@ -1,4 +1,4 @@
-// crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L]
+// crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L] [--pin]
 // [--set KEY=VALUE]...:
 // throughput of the performance reference problem at several sizes and thread counts.
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/thread_pinning.hpp"
 #include "run/bench_problem.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -22,7 +23,7 @@
 namespace crater {
 namespace {
 
-constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L] [--set KEY=VALUE]...
+constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L] [--pin] [--set KEY=VALUE]...
 crater bench [SCENE.yaml] --features [--rounds R] [--steps S]   (R default 1)
 
 Throughput of the performance reference problem (default scenes/bench/reference.yaml:
@@ -45,6 +46,10 @@ round by round (a round runs a size's thread counts back to back), their median 
              reversed every other turn), not one after the other: on a machine whose speed
              drifts over seconds, the speed-ups are then measured through the same drift;
              it also prints them from the slices in which the hypervisor stole no tick
+  --pin      bind thread t of every case to the t-th CPU the process may use (Linux): the
+             one-thread case then runs on the CPU of the two-thread case's first thread, so
+             on a machine whose CPUs run at different speeds the speed-up compares like with
+             like; without it the system places the threads, and moves them
 
 --features measures what a scene saves by not using a feature: the same prepared bed
 stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
@@ -191,11 +196,22 @@ void printCleanScaling(const std::vector<BenchFigures>& clean, std::size_t sizes
   }
 }
 
+/// What --pin bound, or that it could not.
+void printPinning(const std::vector<int>& cpus) {
+  if (cpus.empty()) {
+    std::printf("threads not pinned: this system sets no thread affinity\n");
+    return;
+  }
+  std::printf("threads pinned:");
+  for (std::size_t t = 0; t < cpus.size(); ++t) std::printf("%s thread %zu on CPU %d", t == 0 ? "" : ",", t, cpus[t]);
+  std::printf("\n");
+}
+
 }  // namespace
 
 int benchCommand(int argc, char** argv) {
   const CommandLine line =
-      parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps", "--rounds", "--interleave"}, {"--help", "--features"});
+      parseCommandLine(argc, argv, 2, {"--sizes", "--threads", "--steps", "--rounds", "--interleave"}, {"--help", "--features", "--pin"});
   if (line.has("--help")) {
     std::fputs(kBenchHelp, stdout);
     return 0;
@@ -218,6 +234,7 @@ int benchCommand(int argc, char** argv) {
               scene_file.c_str(), base.grains.size(), steps, rounds);
   if (slice > 0) std::printf(", thread counts interleaved %lld steps at a time", slice);
   std::printf("\n");
+  if (line.has("--pin")) printPinning(pinTeamToCpus(static_cast<int>(*std::max_element(threads.begin(), threads.end()))));
   std::vector<BenchBed> beds;
   for (long long size : sizes) beds.push_back(resizedBed(base, static_cast<std::size_t>(size)));
   // Every case once per round, the rounds one after the other: a slow spell of a shared

@@ -1,7 +1,8 @@
 // crater bench on a small bed: every size and thread count gets a row of positive figures,
-// the bed is cut and tiled to the sizes asked, and --features shows the frictionless lists
-// keeping 8 bytes a pair less (no tangential history). Speeds are not asserted: they are
-// benchmarks (bench/RESULTS.md), not tests.
+// the bed is cut and tiled to the sizes asked, --pin binds the threads to the CPUs in order and
+// changes no state, and --features shows the frictionless lists keeping 8 bytes a pair less
+// (no tangential history). Speeds are not asserted: they are benchmarks (bench/RESULTS.md),
+// not tests.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/thread_pinning.hpp"
 #include "support/test_support.hpp"
 
 namespace crater {
@@ -142,6 +144,29 @@ TEST(BenchCommand, InterleavedThreadCountsStepTheSameStatesAsCasesInTurn) {
     EXPECT_EQ(b[r].number(0), a[r].number(0)) << "particles";
     EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
     EXPECT_GT(b[r].number(2), 0.0) << "particle-steps/s";
+    EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
+    EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
+  }
+}
+
+TEST(BenchCommand, PinnedThreadsRunOnTheAllowedCpusInOrderAndStepTheSameStates) {
+  const auto dir = test::freshDirectory("bench-pin");
+  test::writeFile(dir / "small.yaml", kSmallScene);
+  const std::string free = benchCommand(dir, "--sizes 600 --threads 1,2 --steps 30");
+  const std::string pinned = benchCommand(dir, "--sizes 600 --threads 1,2 --steps 30 --pin");
+  EXPECT_EQ(free.find("pinned"), std::string::npos) << free;
+  // The bench inherits this test's CPUs: thread t goes to the t-th of them (modulo their count).
+  const std::vector<int> cpus = allowedCpus();
+  if (!cpus.empty()) {
+    const std::string expected = "threads pinned: thread 0 on CPU " + std::to_string(cpus[0]) +
+                                 ", thread 1 on CPU " + std::to_string(cpus[1 % cpus.size()]) + "\n";
+    EXPECT_NE(pinned.find(expected), std::string::npos) << expected << pinned;
+  }
+  const std::vector<Row> a = rowsOf(free, false), b = rowsOf(pinned, false);
+  ASSERT_EQ(a.size(), 2u) << free;
+  ASSERT_EQ(b.size(), 2u) << pinned;
+  for (std::size_t r = 0; r < 2; ++r) {
+    EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
     EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
     EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
   }
