@@ -8,6 +8,10 @@
 // a contact, touching, sliding, the first step apart after a loaded contact). About 40 % of a
 // bed's list pairs are apart and which ones changes from pair to pair, so a branch on it was
 // mispredicted often; without branches the loop also vectorises (see bench/RESULTS.md).
+// With a record window on an AVX-512 machine, eight pairs at a time go from the records
+// through the law in registers, written by hand with the same operations in the same order
+// (pair_kernel_lanes.hpp): the reference run 1.17-1.19x faster on the Zen 4 VM, 1.02-1.10x
+// on the Intel Xeon (bench/RESULTS.md, sessions 18 and 14).
 #pragma once
 
 #include <algorithm>
@@ -96,10 +100,11 @@ struct PairBlockStats {
   std::size_t worst_pair = 0;  ///< pair index of `worst`; only meaningful if it rose
 };
 
-/// The body data of a batch's pairs, gathered into lanes, so that the force loop reads
-/// contiguous arrays only: from the bodies' records where a window is given and the machine
-/// has AVX-512 (two vector loads a pair), else one pair at a time by scalar loads (faster
-/// here than vector gathers, see bench/RESULTS.md). The same numbers either way.
+/// The body data of a batch's pairs, gathered into lanes, so that the compiler's vectorised
+/// loop reads contiguous arrays only, one pair at a time by scalar loads (faster here than
+/// vector gathers, see bench/RESULTS.md). Where a window is given and the machine has
+/// AVX-512, evaluateEightPairs (pair_kernel_lanes.hpp) reads the bodies' records straight
+/// into registers instead, two vector loads a pair. The same numbers either way.
 struct PairInputs {
   alignas(64) double dx[kPairBatch];   ///< x_b - x_a [m]
   alignas(64) double dy[kPairBatch];
@@ -119,51 +124,34 @@ struct PairInputs {
 #define CRATER_SCALAR_LOOP
 #endif
 
+/// The pairs' bodies [pi[0], largest j] made present in the window (AVX-512 machines, a
+/// batch of 8 pairs or more): true if the vector path may read its records.
+inline bool coverBatch(const BodyArrays& p, const std::uint32_t* __restrict pi,
+                       const std::uint32_t* __restrict pj, std::size_t count) {
+#if defined(__AVX512F__)
+  if (p.window == nullptr || count < 8) return false;
+  // The largest j (and so the largest body) of the batch, 16 at a time.
+  __m512i top = _mm512_setzero_si512();
+  std::size_t m = 0;
+  for (; m + 16 <= count; m += 16) top = maxU32(top, _mm512_loadu_si512(pj + m));
+  alignas(64) std::uint32_t tops[16];
+  _mm512_store_si512(tops, top);
+  std::uint32_t last = 0;
+  for (const std::uint32_t t : tops) last = std::max(last, t);
+  for (; m < count; ++m) last = std::max(last, pj[m]);
+  return p.window->cover(p.sources(), pi[0], last);
+#else
+  (void)p, (void)pi, (void)pj, (void)count;
+  return false;
+#endif
+}
+
+/// Pairs [from, count) gathered one at a time by scalar loads.
 template <bool kFriction>
 CRATER_SCALAR_LOOP inline void gatherPairInputs(
     const BodyArrays& p, const std::uint32_t* __restrict pi, const std::uint32_t* __restrict pj,
-    std::size_t count, PairInputs& in) {
-  std::size_t k = 0;
-#if defined(__AVX512F__)
-  if (p.window != nullptr && count >= 8) {
-    // The largest j (and so the largest body) of the batch, 16 at a time.
-    __m512i top = _mm512_setzero_si512();
-    std::size_t m = 0;
-    for (; m + 16 <= count; m += 16) top = maxU32(top, _mm512_loadu_si512(pj + m));
-    alignas(64) std::uint32_t tops[16];
-    _mm512_store_si512(tops, top);
-    std::uint32_t last = 0;
-    for (const std::uint32_t t : tops) last = std::max(last, t);
-    for (; m < count; ++m) last = std::max(last, pj[m]);
-    if (p.window->cover(p.sources(), pi[0], last)) {
-      const double* __restrict rec = p.window->data();
-      const std::uint32_t mask = p.window->mask();
-      for (; k + 8 <= count; k += 8) {
-        __m512d lanes[8];
-        for (std::size_t l = 0; l < 8; ++l) {
-          const std::uint32_t a = pi[k + l], b = pj[k + l];
-          const __m512d ra = _mm512_load_pd(rec + kRecordDoubles * (a & mask));
-          const __m512d rb = _mm512_load_pd(rec + kRecordDoubles * (b & mask));
-          // b - a: dx, dy, v_a - v_b, predicted v_a - v_b (the velocities are negated);
-          // then r_a in the radius lane and omega_a r_a + omega_b r_b in the spin lane.
-          const __m512d d = _mm512_mask_add_pd(_mm512_sub_pd(rb, ra), 1u << kLaneSpin, ra, rb);
-          lanes[l] = _mm512_mask_mov_pd(d, 1u << kLaneRadius, ra);
-          in.rb[k + l] = rec[kRecordDoubles * (b & mask) + kLaneRadius];
-        }
-        transpose8x8(lanes);
-        _mm512_store_pd(in.dx + k, lanes[kLaneX]);
-        _mm512_store_pd(in.dy + k, lanes[kLaneY]);
-        _mm512_store_pd(in.rvx + k, lanes[kLaneVx]);
-        _mm512_store_pd(in.rvy + k, lanes[kLaneVy]);
-        _mm512_store_pd(in.pvx + k, lanes[kLanePvx]);
-        _mm512_store_pd(in.pvy + k, lanes[kLanePvy]);
-        _mm512_store_pd(in.ra + k, lanes[kLaneRadius]);
-        if constexpr (kFriction) _mm512_store_pd(in.spin + k, lanes[kLaneSpin]);
-      }
-    }
-  }
-#endif
-  for (; k < count; ++k) {
+    std::size_t from, std::size_t count, PairInputs& in) {
+  for (std::size_t k = from; k < count; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
     in.dx[k] = p.x[b] - p.x[a];
     in.dy[k] = p.y[b] - p.y[a];
@@ -176,6 +164,12 @@ CRATER_SCALAR_LOOP inline void gatherPairInputs(
     if constexpr (kFriction) in.spin[k] = p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
   }
 }
+
+}  // namespace crater
+
+#include "core/pair_kernel_lanes.hpp"  // needs PairBatch and the window
+
+namespace crater {
 
 /// Evaluates pairs [begin, begin + count) (count <= kPairBatch; bodies a < b) into `out`
 /// and updates their history (xi, touching); returns how many of them touch. The law is seed eqs. 1-3 with the contact-edge
@@ -195,16 +189,26 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
   double* __restrict xi = q.xi + begin;
   std::uint8_t* __restrict touching = q.touching + begin;
   std::int64_t contacts = 0;
+  std::size_t first = 0;  // the first pair the scalar loop takes
+#if defined(__AVX512F__)
+  if (coverBatch(p, pi, pj, count)) {
+    const LaneConstants c(law, dt);
+    for (; first + 8 <= count; first += 8) {
+      contacts += evaluateEightPairs<kFriction>(*p.window, pi, pj, gamma, xi, touching, c, first, out);
+    }
+  }
+#endif
+  if (first == count) return contacts;
   PairInputs in;
-  gatherPairInputs<kFriction>(p, pi, pj, count, in);
+  gatherPairInputs<kFriction>(p, pi, pj, first, count, in);
   // The states as 16-bit numbers while the loop runs. GCC picks how many pairs a vector
   // iteration takes from the loop's narrowest type: with the list's bytes that is 64 pairs
   // (eight registers a double), which spill; with 16 bits it is 32. Measured on the
   // project's Zen 5 (bench/RESULTS.md, session 8): bytes 1.00, 32-bit states 0.95, these
   // 0.90-0.91 of the time per particle-step; the same bits.
   alignas(64) std::int16_t state[kPairBatch];
-  for (std::size_t k = 0; k < count; ++k) state[k] = touching[k];
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = first; k < count; ++k) state[k] = touching[k];
+  for (std::size_t k = first; k < count; ++k) {
     const double dx = in.dx[k], dy = in.dy[k];
     const double ra = in.ra[k], rb = in.rb[k];
     const double reach = ra + rb;
@@ -264,7 +268,7 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
     out.fy[k] = contact ? fy : (edge ? fe * ny : 0.0);
     contacts += contact;
   }
-  for (std::size_t k = 0; k < count; ++k) touching[k] = static_cast<std::uint8_t>(state[k]);
+  for (std::size_t k = first; k < count; ++k) touching[k] = static_cast<std::uint8_t>(state[k]);
   return contacts;
 }
 

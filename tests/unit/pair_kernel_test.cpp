@@ -2,13 +2,16 @@
 // evaluation written from the contact law's own functions (contact_law.hpp, the code the wall
 // loop and the analytic tests use): every pair state (apart, first step of a contact,
 // touching, clipped, sliding, the first step apart after a loaded contact), both friction
-// caps, with and without the edge corrections. And what a frictionless scene does not pay
-// for: no tangential history, no torques.
+// caps, with and without the edge corrections; through the bodies' record window (the
+// eight-lane kernel on AVX-512 machines), the same bits as from the arrays. And what a
+// frictionless scene does not pay for: no tangential history, no torques.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <tuple>
 
 #include "core/pair_kernel.hpp"
 #include "core/world.hpp"
@@ -107,13 +110,41 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   }
   const BodyArrays bodies(p);
   const PairArrays pairs(list);
-  PairBatch batch;
+  // The same pairs through the record window too: on AVX-512 machines that is the
+  // eight-lane kernel (pair_kernel_lanes.hpp), which must give the scalar loop's bits in
+  // every state.
+  PairList through_window = list;
+  BodyRecordWindow window;
+  const BodyArrays windowed(p, &window);
+  const PairArrays window_pairs(through_window);
+  PairBatch batch, lanes;
   std::int64_t contacts = 0, want_contacts = 0;
   int onsets = 0, edges = 0, slides = 0, clipped = 0;
   for (std::size_t begin = 0; begin < list.size(); begin += kPairBatch) {
     const std::size_t count = std::min(kPairBatch, list.size() - begin);
     contacts += law.mu > 0 ? evaluatePairBatch<true>(bodies, pairs, begin, count, law, dt, batch)
                            : evaluatePairBatch<false>(bodies, pairs, begin, count, law, dt, batch);
+    const std::int64_t lane_contacts =
+        law.mu > 0 ? evaluatePairBatch<true>(windowed, window_pairs, begin, count, law, dt, lanes)
+                   : evaluatePairBatch<false>(windowed, window_pairs, begin, count, law, dt, lanes);
+    std::int64_t batch_contacts = 0;
+    for (std::size_t q = 0; q < count; ++q) batch_contacts += list.touching[begin + q] != kPairApart;
+    EXPECT_EQ(lane_contacts, batch_contacts);
+    for (std::size_t q = 0; q < count; ++q) {
+      const std::size_t k = begin + q;
+      for (const auto& [got, want, what] :
+           {std::tuple{lanes.fx[q], batch.fx[q], "fx"}, {lanes.fy[q], batch.fy[q], "fy"},
+            {lanes.torque_a[q], batch.torque_a[q], "torque_a"}, {lanes.torque_b[q], batch.torque_b[q], "torque_b"},
+            {lanes.normal[q], batch.normal[q], "normal"},
+            {lanes.normal_dissipation[q], batch.normal_dissipation[q], "normal dissipation"},
+            {lanes.slip_dissipation[q], batch.slip_dissipation[q], "slip dissipation"},
+            {lanes.overlap_ratio[q], batch.overlap_ratio[q], "overlap ratio"},
+            {through_window.xi[k], list.xi[k], "xi"}}) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+            << what << " of pair " << k << " through the window: " << got << " against " << want;
+      }
+      EXPECT_EQ(through_window.touching[k], list.touching[k]) << "state of pair " << k << " through the window";
+    }
     for (std::size_t q = 0; q < count; ++q) {
       const std::size_t k = begin + q;
       const Reference want = referencePair(p, list.i[k], list.j[k], list.gamma[k], xi0[k], state0[k], law, dt);

@@ -1,0 +1,143 @@
+// Eight pairs at a time in AVX-512 registers, from the record window: the gather and the
+// contact law of evaluatePairBatch in one pass, so that the pairs' inputs go from the
+// transpose straight into the law instead of through nine arrays in memory.
+//
+// The operations are the scalar loop's, lane by lane and in its order, so the bits are the
+// same (tests/unit/pair_kernel_test.cpp in every pair state, body_record_window_test.cpp on
+// a bed):
+//   std::max(a, b) is (a < b ? b : a), which is vmaxpd(b, a) for every pair of doubles, NaNs
+//   and signed zeros included; std::min(a, b) is (b < a ? b : a), vminpd(b, a);
+//   std::abs clears the sign bit; std::copysign takes the magnitude's bits and the sign's;
+//   c ? x : 0.0 is a zero-masked move; -x flips the sign bit.
+// Included by pair_kernel.hpp after PairBatch, PairArrays and the window.
+#pragma once
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+
+namespace crater {
+
+/// The law's constants in every lane.
+struct LaneConstants {
+  __m512d kn, kt, mu, dt, inv_dt, half_dt, edge_scale, inv_kt;
+  bool correct, elastic_cap;
+  LaneConstants(const ContactLaw& law, double step)
+      : kn(_mm512_set1_pd(law.kn)), kt(_mm512_set1_pd(law.kt)), mu(_mm512_set1_pd(law.mu)),
+        dt(_mm512_set1_pd(step)), inv_dt(_mm512_set1_pd(1.0 / step)),
+        half_dt(_mm512_set1_pd(0.5 * step)), edge_scale(_mm512_set1_pd(law.kn / (2.0 * step))),
+        inv_kt(_mm512_set1_pd(1.0 / law.kt)),  // used with friction only, as the scalar loop
+        correct(law.onset_correction), elastic_cap(law.cap == FrictionCap::kElastic) {}
+};
+
+namespace lanes {
+// Masked forms with every lane selected: the unmasked ones start from _mm512_undefined_pd()
+// (GCC bug 105593, see simd_transpose.hpp), and so do the conversions and the and-not below.
+inline __m512d maxOf(__m512d a, __m512d b) { return _mm512_mask_max_pd(b, 0xFF, b, a); }  // std::max(a, b)
+inline __m512d minOf(__m512d a, __m512d b) { return _mm512_mask_min_pd(b, 0xFF, b, a); }  // std::min(a, b)
+inline __m512d sqrtOf(__m512d a) { return _mm512_mask_sqrt_pd(a, 0xFF, a); }
+inline __m512d bitsAnd(__m512d a, __m512i m) {
+  return _mm512_castsi512_pd(_mm512_and_si512(_mm512_castpd_si512(a), m));
+}
+inline __m512d absOf(__m512d a) { return bitsAnd(a, _mm512_set1_epi64(0x7FFFFFFFFFFFFFFFLL)); }
+inline __m512d copySign(__m512d magnitude, __m512d sign) {
+  const __m512i s = _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ULL));
+  return _mm512_castsi512_pd(_mm512_or_si512(_mm512_maskz_andnot_epi64(0xFF, s, _mm512_castpd_si512(magnitude)),
+                                             _mm512_and_si512(s, _mm512_castpd_si512(sign))));
+}
+inline __mmask8 less(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+inline __m512d keep(__mmask8 m, __m512d a) { return _mm512_maskz_mov_pd(m, a); }  // m ? a : 0.0
+inline __m512d pick(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blend_pd(m, b, a); }  // m ? a : b
+}  // namespace lanes
+
+/// Pairs [k, k + 8) of a batch whose bodies the window covers: their history updated and
+/// their results stored at [k, k + 8) of `out`, as the scalar loop of evaluatePairBatch does.
+/// Returns how many touch.
+template <bool kFriction>
+inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std::uint32_t* __restrict pi,
+                                       const std::uint32_t* __restrict pj, const double* __restrict gamma,
+                                       double* __restrict xi, std::uint8_t* __restrict touching,
+                                       const LaneConstants& c, std::size_t k, PairBatch& out) {
+  using namespace lanes;
+  const double* __restrict rec = window.data();
+  const std::uint32_t mask = window.mask();
+  // The gather: b - a for positions and (negated) velocities, r_a, and the spin sum.
+  __m512d rows[8];
+  for (std::size_t l = 0; l < 8; ++l) {
+    const __m512d ra = _mm512_load_pd(rec + kRecordDoubles * (pi[k + l] & mask));
+    const __m512d rb = _mm512_load_pd(rec + kRecordDoubles * (pj[k + l] & mask));
+    const __m512d d = _mm512_mask_add_pd(_mm512_sub_pd(rb, ra), 1u << kLaneSpin, ra, rb);
+    rows[l] = _mm512_mask_mov_pd(d, 1u << kLaneRadius, ra);
+  }
+  transpose8x8(rows);
+  auto radius = [&](std::size_t l) { return rec[kRecordDoubles * (pj[k + l] & mask) + kLaneRadius]; };
+  const __m512d rb = _mm512_setr_pd(radius(0), radius(1), radius(2), radius(3), radius(4), radius(5),
+                                    radius(6), radius(7));
+  const __m512d dx = rows[kLaneX], dy = rows[kLaneY], ra = rows[kLaneRadius];
+  const __m512d rvx = rows[kLaneVx], rvy = rows[kLaneVy];
+  const __m512i was = _mm512_maskz_cvtepu8_epi64(0xFF, _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k)));
+
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d reach = ra + rb;
+  const __m512d d2 = dx * dx + dy * dy;
+  const __mmask8 contact = less(d2, reach * reach);
+  const __m512d d = maxOf(sqrtOf(d2), _mm512_set1_pd(1e-300));
+  const __m512d inv_d = _mm512_set1_pd(1.0) / d;
+  const __m512d nx = dx * inv_d, ny = dy * inv_d;
+  const __m512d delta = reach - d;
+  const __m512d approach = rvx * nx + rvy * ny;
+  const __m512d vn = rows[kLanePvx] * nx + rows[kLanePvy] * ny;
+  const __mmask8 was_apart = _mm512_cmpeq_epi64_mask(was, _mm512_set1_epi64(kPairApart));
+  const __mmask8 was_loaded = _mm512_cmpeq_epi64_mask(was, _mm512_set1_epi64(kPairLoaded));
+  const __mmask8 correct = c.correct ? 0xFF : 0;
+  const __mmask8 onset = contact & was_apart & correct & less(zero, approach);
+  const __mmask8 edge = static_cast<__mmask8>(~contact) & was_loaded & correct & less(approach, zero);
+  const __m512d speed = absOf(approach);
+  const __m512d since = minOf(absOf(delta) / maxOf(speed, _mm512_set1_pd(1e-300)), c.dt);
+  const __m512d s = since - c.half_dt;
+  const __m512d edge_force = c.edge_scale * speed * s * s;
+  const __m512d elastic = c.kn * delta + keep(onset, edge_force);
+  const __m512d dashpot_speed = pick(onset, vn * (_mm512_set1_pd(0.5) + since * c.inv_dt), vn);
+  const __m512d total = elastic + _mm512_loadu_pd(gamma + k) * dashpot_speed;
+  const __m512d fn = keep(contact, maxOf(zero, total));
+  const __mmask8 pushing = less(zero, fn);
+  // apart 0, loaded 1, clipped 2
+  const __m512i state = _mm512_maskz_mov_epi64(
+      contact, _mm512_mask_blend_epi64(pushing, _mm512_set1_epi64(kPairClipped), _mm512_set1_epi64(kPairLoaded)));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(touching + k), _mm512_maskz_cvtepi64_epi8(0xFF, state));
+  const __m512d fe = negate(edge_force);
+  __m512d fx = negate(fn) * nx, fy = negate(fn) * ny;
+  _mm512_store_pd(out.normal + k, fn);
+  _mm512_store_pd(out.normal_dissipation + k, keep(contact, (fn - elastic) * vn * c.dt));
+  _mm512_store_pd(out.overlap_ratio + k, keep(contact, delta / minOf(ra, rb)));
+  if constexpr (kFriction) {
+    const __m512d vt = negate(rvx) * ny + rvy * nx + rows[kLaneSpin];
+    const __m512d grown = _mm512_loadu_pd(xi + k) + vt * c.dt;
+    const __m512d cap = c.mu * (c.elastic_cap ? c.kn * delta : fn);
+    const __m512d magnitude = absOf(grown);
+    const __mmask8 slide = less(cap, c.kt * magnitude);
+    const __m512d kept = cap * c.inv_kt;
+    const __m512d spring = pick(slide, copySign(kept, grown), grown);
+    _mm512_storeu_pd(xi + k, keep(contact, spring));
+    const __m512d ft = negate(c.kt) * spring;
+    fx = fx + negate(ft) * ny;
+    fy = fy + ft * nx;
+    const __m512d tangential = keep(contact, ft);
+    _mm512_store_pd(out.torque_a + k, ra * tangential);
+    _mm512_store_pd(out.torque_b + k, rb * tangential);
+    _mm512_store_pd(out.slip_dissipation + k, keep(contact & slide, cap * (magnitude - kept)));
+  } else {
+    _mm512_store_pd(out.torque_a + k, zero);
+    _mm512_store_pd(out.torque_b + k, zero);
+    _mm512_store_pd(out.slip_dissipation + k, zero);
+  }
+  _mm512_store_pd(out.fx + k, pick(contact, fx, keep(edge, fe * nx)));
+  _mm512_store_pd(out.fy + k, pick(contact, fy, keep(edge, fe * ny)));
+  return std::popcount(static_cast<unsigned>(contact));
+}
+
+}  // namespace crater
+#endif
