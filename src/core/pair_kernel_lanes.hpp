@@ -96,7 +96,12 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
   const __mmask8 onset = contact & was_apart & correct & less(zero, approach);
   const __mmask8 edge = static_cast<__mmask8>(~contact) & was_loaded & correct & less(approach, zero);
   const __m512d speed = absOf(approach);
-  const __m512d since = minOf(absOf(delta) / maxOf(speed, _mm512_set1_pd(1e-300)), c.dt);
+  // The time since the contact's edge enters only the lanes of an onset or an edge (below,
+  // every use of it is masked by one of the two). Most groups of eight have neither and skip
+  // its division: the kernel's samples gather after its square root and divisions (perf, on
+  // the Zen 4 VM, bench/RESULTS.md session 18).
+  __m512d since = c.dt;
+  if ((onset | edge) != 0) since = minOf(absOf(delta) / maxOf(speed, _mm512_set1_pd(1e-300)), c.dt);
   const __m512d s = since - c.half_dt;
   const __m512d edge_force = c.edge_scale * speed * s * s;
   const __m512d elastic = c.kn * delta + keep(onset, edge_force);

@@ -25,6 +25,7 @@ struct Reference {
   double xi = 0;
   std::uint8_t touching = kPairApart;
   bool contact = false;
+  double since = -1.0;  ///< apart: the time since the contact ended [s] (< 0: not closing)
 };
 
 // One pair, one branch per case, as the force loop did it before the kernel was batched.
@@ -39,6 +40,7 @@ Reference referencePair(const Particles& p, std::uint32_t a, std::uint32_t b, do
   const double approach = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny;
   if (d >= reach) {
     const double since = sinceEdge(d - reach, -approach, dt, law.onset_correction);
+    out.since = since;
     if (touching == kPairLoaded && since >= 0.0) {
       const double f = edgeSpringForce(law.kn, since, -approach, dt);
       out.fx = -f * nx;
@@ -85,9 +87,13 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   std::vector<std::uint8_t> state0;
   constexpr int kPairs = 3 * static_cast<int>(kPairBatch) + 17;  // several batches and a part
   for (int k = 0; k < kPairs; ++k) {
-    // Gaps from -30 % (overlap) to +10 % of a radius, and tiny overlaps a dashpot can clip; speeds up to 2 m/s either way; a
-    // gap a pair could close within one step, so that the edge cases occur.
-    const double gap = u(rng) < 0.7 ? (u(rng) * 0.4 - 0.3) * r : -1e-6 * u(rng) * r;
+    // Gaps from -30 % (overlap) to +10 % of a radius; tiny overlaps a dashpot can clip; and
+    // tiny gaps, up to 5e-8 m, that a pair parting at the speeds below (up to 2 m/s each way)
+    // opened within the step, so that the contact edges meet every case.
+    const double kind = u(rng);
+    const double gap = kind < 0.6    ? (u(rng) * 0.4 - 0.3) * r
+                       : kind < 0.75 ? -1e-6 * u(rng) * r
+                                     : 1e-4 * u(rng) * r;
     const double angle = 2.0 * M_PI * u(rng);
     const double rb = r * (0.5 + u(rng));
     const double d = r + rb + gap;
@@ -119,7 +125,7 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   const PairArrays window_pairs(through_window);
   PairBatch batch, lanes;
   std::int64_t contacts = 0, want_contacts = 0;
-  int onsets = 0, edges = 0, slides = 0, clipped = 0;
+  int onsets = 0, edges = 0, edges_within_step = 0, slides = 0, clipped = 0;
   for (std::size_t begin = 0; begin < list.size(); begin += kPairBatch) {
     const std::size_t count = std::min(kPairBatch, list.size() - begin);
     contacts += law.mu > 0 ? evaluatePairBatch<true>(bodies, pairs, begin, count, law, dt, batch)
@@ -151,7 +157,9 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
       const double scale = law.kn * r;
       want_contacts += want.contact;
       onsets += want.contact && state0[k] == kPairApart;
-      edges += !want.contact && (want.fx != 0.0 || want.fy != 0.0);
+      const bool edge = !want.contact && (want.fx != 0.0 || want.fy != 0.0);
+      edges += edge;
+      edges_within_step += edge && want.since < dt;
       slides += want.slip_dissipation > 0.0;
       clipped += want.contact && want.touching == kPairClipped;
       expectClose(batch.fx[q], want.fx, scale, "fx", k);
@@ -171,6 +179,7 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   EXPECT_GT(clipped, 5);
   if (law.onset_correction) {
     EXPECT_GT(edges, 5);
+    EXPECT_GT(edges_within_step, 5) << "contacts that ended within the step, their impulse from the time since";
   }
   if (law.mu > 0) {
     EXPECT_GT(slides, 10);
