@@ -127,6 +127,21 @@ TEST(BenchCommand, PrintsARowPerSizeAndThreadCount) {
   EXPECT_GT(b1, 0.0);
 }
 
+// Two benches of the same cases, `rows` rows each: the same sizes and thread counts, positive
+// speeds, and the same contacts and pairs per particle to the digits printed.
+void expectSameCasesAndStates(const std::string& first, const std::string& second, std::size_t rows) {
+  const std::vector<Row> a = rowsOf(first, false), b = rowsOf(second, false);
+  ASSERT_EQ(a.size(), rows) << first;
+  ASSERT_EQ(b.size(), rows) << second;
+  for (std::size_t r = 0; r < rows; ++r) {
+    EXPECT_EQ(b[r].number(0), a[r].number(0)) << "particles";
+    EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
+    EXPECT_GT(b[r].number(2), 0.0) << "particle-steps/s";
+    EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
+    EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
+  }
+}
+
 TEST(BenchCommand, InterleavedThreadCountsStepTheSameStatesAsCasesInTurn) {
   // Slices of 7 steps that do not divide the 30 timed ones: each world must still run
   // exactly 230 steps, and end where the same case run on its own ends (the same contacts
@@ -137,16 +152,7 @@ TEST(BenchCommand, InterleavedThreadCountsStepTheSameStatesAsCasesInTurn) {
   const std::string side_by_side = benchCommand(dir, "--sizes 600 --threads 1,2 --steps 30 --interleave 7");
   EXPECT_NE(side_by_side.find("thread counts interleaved 7 steps at a time"), std::string::npos) << side_by_side;
   EXPECT_EQ(in_turn.find("interleaved"), std::string::npos) << in_turn;
-  const std::vector<Row> a = rowsOf(in_turn, false), b = rowsOf(side_by_side, false);
-  ASSERT_EQ(a.size(), 2u) << in_turn;
-  ASSERT_EQ(b.size(), 2u) << side_by_side;
-  for (std::size_t r = 0; r < 2; ++r) {
-    EXPECT_EQ(b[r].number(0), a[r].number(0)) << "particles";
-    EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
-    EXPECT_GT(b[r].number(2), 0.0) << "particle-steps/s";
-    EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
-    EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
-  }
+  expectSameCasesAndStates(in_turn, side_by_side, 2);
 }
 
 TEST(BenchCommand, PinnedThreadsRunOnTheAllowedCpusInOrderAndStepTheSameStates) {
@@ -162,14 +168,7 @@ TEST(BenchCommand, PinnedThreadsRunOnTheAllowedCpusInOrderAndStepTheSameStates) 
                                  ", thread 1 on CPU " + std::to_string(cpus[1 % cpus.size()]) + "\n";
     EXPECT_NE(pinned.find(expected), std::string::npos) << expected << pinned;
   }
-  const std::vector<Row> a = rowsOf(free, false), b = rowsOf(pinned, false);
-  ASSERT_EQ(a.size(), 2u) << free;
-  ASSERT_EQ(b.size(), 2u) << pinned;
-  for (std::size_t r = 0; r < 2; ++r) {
-    EXPECT_EQ(b[r].number(1), a[r].number(1)) << "threads";
-    EXPECT_EQ(b[r].words[4], a[r].words[4]) << "contacts per particle";
-    EXPECT_EQ(b[r].words[5], a[r].words[5]) << "pairs per particle";
-  }
+  expectSameCasesAndStates(free, pinned, 2);
 }
 
 TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
