@@ -24,7 +24,7 @@ namespace crater {
 namespace {
 
 constexpr const char* kBenchHelp = R"(crater bench [SCENE.yaml] [--sizes N,...] [--threads T,...] [--steps S] [--interleave L] [--pin] [--set KEY=VALUE]...
-crater bench [SCENE.yaml] --features [--rounds R] [--steps S]   (R default 1)
+crater bench [SCENE.yaml] --features [--rounds R] [--steps S] [--pin]   (R default 1)
 
 Throughput of the performance reference problem (default scenes/bench/reference.yaml:
 16,000 mono-sized 1.5 mm disks, a 12 mm steel disk at 35 m/s, dt = 7.4e-8 s). Its bed is
@@ -199,7 +199,7 @@ void printCleanScaling(const std::vector<BenchFigures>& clean, std::size_t sizes
 /// What --pin bound, or that it could not.
 void printPinning(const std::vector<int>& cpus) {
   if (cpus.empty()) {
-    std::printf("threads not pinned: this system sets no thread affinity\n");
+    std::printf("threads not pinned: this system does not let threads be bound to CPUs\n");
     return;
   }
   std::printf("threads pinned:");
@@ -227,6 +227,7 @@ int benchCommand(int argc, char** argv) {
   const auto rounds = numberList("--rounds", line.value("--rounds").value_or("1")).front();
   const std::optional<std::string> interleave_text = line.value("--interleave");
   const long long slice = interleave_text ? numberList("--interleave", *interleave_text).front() : 0;
+  if (line.has("--pin")) printPinning(pinTeamToCpus(static_cast<int>(*std::max_element(threads.begin(), threads.end()))));
   if (line.has("--features")) return featuresBench(scene, scene_file, steps, rounds);
 
   const BenchBed base = benchBedOf(scene);
@@ -234,7 +235,6 @@ int benchCommand(int argc, char** argv) {
               scene_file.c_str(), base.grains.size(), steps, rounds);
   if (slice > 0) std::printf(", thread counts interleaved %lld steps at a time", slice);
   std::printf("\n");
-  if (line.has("--pin")) printPinning(pinTeamToCpus(static_cast<int>(*std::max_element(threads.begin(), threads.end()))));
   std::vector<BenchBed> beds;
   for (long long size : sizes) beds.push_back(resizedBed(base, static_cast<std::size_t>(size)));
   // Every case once per round, the rounds one after the other: a slow spell of a shared

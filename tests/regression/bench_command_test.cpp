@@ -167,6 +167,8 @@ TEST(BenchCommand, PinnedThreadsRunOnTheAllowedCpusInOrderAndStepTheSameStates) 
     const std::string expected = "threads pinned: thread 0 on CPU " + std::to_string(cpus[0]) +
                                  ", thread 1 on CPU " + std::to_string(cpus[1 % cpus.size()]) + "\n";
     EXPECT_NE(pinned.find(expected), std::string::npos) << expected << pinned;
+    const std::string features = benchCommand(dir, "--features --steps 30 --pin");
+    EXPECT_NE(features.find(expected), std::string::npos) << expected << features;
   }
   expectSameCasesAndStates(free, pinned, 2);
 }
