@@ -23,7 +23,9 @@ TEST(ThreadPinning, AllowedCpusAreTheProcessAffinityInOrder) {
   ASSERT_EQ(static_cast<int>(cpus.size()), CPU_COUNT(&set));
   for (std::size_t k = 0; k < cpus.size(); ++k) {
     EXPECT_TRUE(CPU_ISSET(cpus[k], &set)) << cpus[k];
-    if (k > 0) EXPECT_LT(cpus[k - 1], cpus[k]);
+    if (k > 0) {
+      EXPECT_LT(cpus[k - 1], cpus[k]);
+    }
   }
 }
 
@@ -62,7 +64,9 @@ TEST(ThreadPinning, EveryLaterTeamKeepsEachThreadOnItsCpu) {
   // Unbinding restores the process's whole set on every thread.
   ASSERT_TRUE(bindTeam(2, {before}));
   for (const std::vector<int>& cpus : teamCpus(2)) {
-    if (!cpus.empty()) EXPECT_EQ(cpus, before);
+    if (!cpus.empty()) {
+      EXPECT_EQ(cpus, before);
+    }
   }
 }
 #endif
