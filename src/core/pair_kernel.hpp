@@ -90,7 +90,13 @@ struct PairBatch {
   alignas(64) double normal[kPairBatch];              ///< |F_n| [N]
   alignas(64) double normal_dissipation[kPairBatch];  ///< [J]
   alignas(64) double slip_dissipation[kPairBatch];    ///< [J]
-  alignas(64) double overlap_ratio[kPairBatch];       ///< delta / min(r_a, r_b), < 0 apart
+  alignas(64) double overlap[kPairBatch];             ///< delta [m], +0.0 apart
+  alignas(64) double smaller_radius[kPairBatch];      ///< min(r_a, r_b) [m]
+
+  /// The overlap ratio delta / min(r_a, r_b) of pair k (0 apart). Only the batch's largest
+  /// is of use, so the kernel leaves the division to addBatchStats, which divides only in
+  /// a batch whose overlaps may raise the step's worst ratio.
+  double overlapRatio(std::size_t k) const { return overlap[k] / smaller_radius[k]; }
 };
 
 /// Statistics of the pairs of one block, in pair order.
@@ -241,7 +247,8 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
     double fx = -fn * nx, fy = -fn * ny;
     out.normal[k] = fn;
     out.normal_dissipation[k] = contact ? (fn - elastic) * vn * dt : 0.0;
-    out.overlap_ratio[k] = contact ? delta / std::min(ra, rb) : 0.0;
+    out.overlap[k] = contact ? delta : 0.0;
+    out.smaller_radius[k] = std::min(ra, rb);
     if constexpr (kFriction) {
       // Slip of a's contact point relative to b's, along t = z x n, over the step.
       const double vt = -rvx * ny + rvy * nx + in.spin[k];
@@ -272,56 +279,81 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
   return contacts;
 }
 
+/// Whether some pair of a batch may have an overlap ratio above `worst` (never false when
+/// one has). The ratio fl(delta / m) > w implies delta / m > w, as rounding is monotonic and
+/// w a double, so delta > w m > fl(fl(w c) m) for c = 1 - 2^-40, each rounding being below
+/// (1 + 2^-53) of its product and no product underflowing (w and m above 1e-100). A pair
+/// whose delta is at most that bound cannot raise `worst`; one with m not above 1e-100 (or
+/// NaN) is counted as if it could.
+inline bool mayRaiseWorst(const PairBatch& r, std::size_t count, double worst) {
+  if (!(worst > 1e-100)) return true;
+  const double below = worst * (1.0 - 0x1p-40);
+  std::size_t k = 0;
+#if defined(__AVX512F__)
+  {
+    const __m512d w = _mm512_set1_pd(below), tiny = _mm512_set1_pd(1e-100);
+    __mmask8 any = 0;
+    for (; k + 8 <= count; k += 8) {
+      const __m512d m = _mm512_load_pd(r.smaller_radius + k);
+      const __m512d limit = _mm512_mul_pd(w, m);
+      any |= _mm512_cmp_pd_mask(_mm512_load_pd(r.overlap + k), limit, _CMP_GT_OQ);
+      any |= _mm512_cmp_pd_mask(m, tiny, _CMP_NGT_UQ);
+    }
+    if (any != 0) return true;
+  }
+#endif
+  bool any = false;
+  for (; k < count; ++k) any |= (r.overlap[k] > below * r.smaller_radius[k]) | !(r.smaller_radius[k] > 1e-100);
+  return any;
+}
+
 /// Adds the statistics of a batch's pairs (first pair index `begin`) to a block's. The
 /// dissipation is summed in 8 lanes (k mod 8) and then the lanes in order: a fixed order,
 /// the same in the serial and the threaded loop, that does not chain every addition to
-/// the one before it.
+/// the one before it. The worst overlap ratio is the batch's largest, at the first pair
+/// that has it, if it is above the block's so far; the ratios are divided out only where
+/// mayRaiseWorst says one could be (in a bed that is a few batches a step: the list goes up
+/// the bed, and the deepest grains, which overlap most, come first).
 inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
                           PairBlockStats& s) {
   constexpr std::size_t kLanes = 8;
-  alignas(64) double normal[kLanes] = {}, slip[kLanes] = {}, top[kLanes] = {};
+  alignas(64) double normal[kLanes] = {}, slip[kLanes] = {};
   std::size_t k = 0;
 #if defined(__AVX512F__)
   // The lanes in registers (GCC 12 left the loop below scalar: 3 % of a step). The same
   // operations: a missing lane of the last group adds +0.0, which changes no lane (a lane
-  // starts at +0.0, so it is never -0.0), and max(v, top) is (v > top ? v : top), which is
-  // std::max(top, v) for every pair of doubles, NaNs and signed zeros included.
+  // starts at +0.0, so it is never -0.0).
   {
-    __m512d n = _mm512_setzero_pd(), sl = _mm512_setzero_pd(), t = _mm512_setzero_pd();
+    __m512d n = _mm512_setzero_pd(), sl = _mm512_setzero_pd();
     for (; k < count; k += kLanes) {
       const std::size_t left = count - k;
       const auto mask = static_cast<__mmask8>(left >= kLanes ? 0xFF : (1u << left) - 1);
       n = _mm512_add_pd(n, _mm512_maskz_load_pd(mask, r.normal_dissipation + k));
       sl = _mm512_add_pd(sl, _mm512_maskz_load_pd(mask, r.slip_dissipation + k));
-      const __m512d v = _mm512_maskz_load_pd(mask, r.overlap_ratio + k);
-      t = _mm512_mask_max_pd(v, 0xFF, v, t);  // masked form: GCC bug 105593
     }
     _mm512_store_pd(normal, n);
     _mm512_store_pd(slip, sl);
-    _mm512_store_pd(top, t);
   }
 #endif
-  for (; k + kLanes <= count; k += kLanes) {
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      normal[l] += r.normal_dissipation[k + l];
-      slip[l] += r.slip_dissipation[k + l];
-      top[l] = std::max(top[l], r.overlap_ratio[k + l]);
-    }
+  for (; k < count; ++k) {
+    normal[k % kLanes] += r.normal_dissipation[k];
+    slip[k % kLanes] += r.slip_dissipation[k];
   }
-  for (std::size_t l = 0; k + l < count; ++l) {
-    normal[l] += r.normal_dissipation[k + l];
-    slip[l] += r.slip_dissipation[k + l];
-    top[l] = std::max(top[l], r.overlap_ratio[k + l]);
-  }
-  double batch_top = 0.0;
   for (std::size_t l = 0; l < kLanes; ++l) {
     s.normal_dissipation += normal[l];
     s.slip_dissipation += slip[l];
-    batch_top = std::max(batch_top, top[l]);
+  }
+  if (!mayRaiseWorst(r, count, s.worst)) return;
+  // std::max(top, v) is (top < v ? v : top): a NaN ratio is passed over.
+  alignas(64) double ratio[kPairBatch];
+  double batch_top = 0.0;
+  for (k = 0; k < count; ++k) {
+    ratio[k] = r.overlapRatio(k);
+    batch_top = std::max(batch_top, ratio[k]);
   }
   if (!(batch_top > s.worst)) return;
   for (k = 0; k < count; ++k) {  // the first pair that has it
-    if (r.overlap_ratio[k] == batch_top) {
+    if (ratio[k] == batch_top) {
       s.worst = batch_top;
       s.worst_pair = begin + k;
       return;

@@ -117,7 +117,8 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
   __m512d fx = negate(fn) * nx, fy = negate(fn) * ny;
   _mm512_store_pd(out.normal + k, fn);
   _mm512_store_pd(out.normal_dissipation + k, keep(contact, (fn - elastic) * vn * c.dt));
-  _mm512_store_pd(out.overlap_ratio + k, keep(contact, delta / minOf(ra, rb)));
+  _mm512_store_pd(out.overlap + k, keep(contact, delta));
+  _mm512_store_pd(out.smaller_radius + k, minOf(ra, rb));
   if constexpr (kFriction) {
     const __m512d vt = negate(rvx) * ny + rvy * nx + rows[kLaneSpin];
     const __m512d grown = _mm512_loadu_pd(xi + k) + vt * c.dt;

@@ -120,7 +120,8 @@ void compareGathers(const ContactLaw& law, std::uint64_t seed) {
       ASSERT_EQ(bits(b1.normal[k]), bits(b2.normal[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.normal_dissipation[k]), bits(b2.normal_dissipation[k])) << "pair " << begin + k;
       ASSERT_EQ(bits(b1.slip_dissipation[k]), bits(b2.slip_dissipation[k])) << "pair " << begin + k;
-      ASSERT_EQ(bits(b1.overlap_ratio[k]), bits(b2.overlap_ratio[k])) << "pair " << begin + k;
+      ASSERT_EQ(bits(b1.overlap[k]), bits(b2.overlap[k])) << "pair " << begin + k;
+      ASSERT_EQ(bits(b1.smaller_radius[k]), bits(b2.smaller_radius[k])) << "pair " << begin + k;
     }
     begin += count;
     length = length % kPairBatch + 1;

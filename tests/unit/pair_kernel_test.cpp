@@ -144,7 +144,8 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
             {lanes.normal[q], batch.normal[q], "normal"},
             {lanes.normal_dissipation[q], batch.normal_dissipation[q], "normal dissipation"},
             {lanes.slip_dissipation[q], batch.slip_dissipation[q], "slip dissipation"},
-            {lanes.overlap_ratio[q], batch.overlap_ratio[q], "overlap ratio"},
+            {lanes.overlap[q], batch.overlap[q], "overlap"},
+            {lanes.smaller_radius[q], batch.smaller_radius[q], "smaller radius"},
             {through_window.xi[k], list.xi[k], "xi"}}) {
         EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
             << what << " of pair " << k << " through the window: " << got << " against " << want;
@@ -245,7 +246,7 @@ PairBlockStats referenceStats(const PairBatch& r, std::size_t begin, std::size_t
   for (std::size_t k = 0; k < count; ++k) {
     normal[k % 8] += r.normal_dissipation[k];
     slip[k % 8] += r.slip_dissipation[k];
-    top[k % 8] = std::max(top[k % 8], r.overlap_ratio[k]);
+    top[k % 8] = std::max(top[k % 8], r.overlap[k] / r.smaller_radius[k]);
   }
   double batch_top = 0.0;
   for (int l = 0; l < 8; ++l) {
@@ -254,7 +255,7 @@ PairBlockStats referenceStats(const PairBatch& r, std::size_t begin, std::size_t
     batch_top = std::max(batch_top, top[l]);
   }
   for (std::size_t k = 0; k < count && batch_top > s.worst; ++k) {
-    if (r.overlap_ratio[k] == batch_top) {
+    if (r.overlap[k] / r.smaller_radius[k] == batch_top) {
       s.worst = batch_top;
       s.worst_pair = begin + k;
     }
@@ -264,7 +265,9 @@ PairBlockStats referenceStats(const PairBatch& r, std::size_t begin, std::size_t
 
 TEST(PairKernel, BatchStatisticsAddInTheirDefinedOrder) {
   // Every batch length, values over 20 orders of magnitude (so that the order of the
-  // additions shows in the bits), signed zeros, and the odd NaN ratio.
+  // additions shows in the bits), signed zeros, the odd NaN overlap and NaN or tiny radius,
+  // and a worst so far just below and at the batch's largest ratio, where the test for
+  // batches that may raise it (mayRaiseWorst) must and must not let the ratios through.
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   PairBatch batch;
@@ -273,12 +276,16 @@ TEST(PairKernel, BatchStatisticsAddInTheirDefinedOrder) {
       const double scale = std::pow(10.0, -20.0 * u(rng));
       batch.normal_dissipation[k] = k % 5 == 0 ? -0.0 : (u(rng) - 0.2) * scale;
       batch.slip_dissipation[k] = k % 3 == 0 ? 0.0 : u(rng) * scale;
-      batch.overlap_ratio[k] = k % 7 == 0 ? 0.0 : (k % 29 == 3 ? std::nan("") : 0.1 * u(rng));
+      batch.smaller_radius[k] = k % 31 == 5 ? std::nan("") : (k % 37 == 6 ? 1e-120 : 1e-3 * (0.5 + u(rng)));
+      batch.overlap[k] = k % 7 == 0 ? 0.0 : (k % 29 == 3 ? std::nan("") : 1e-4 * u(rng));
     }
+    double largest = 0.0;
+    for (std::size_t k = 0; k < count; ++k) largest = std::max(largest, batch.overlapRatio(k));
     PairBlockStats before;
     before.normal_dissipation = 1e-3 * u(rng);
     before.slip_dissipation = 1e-9 * u(rng);
-    before.worst = count % 2 == 0 ? 0.05 : 0.0;
+    const double worst_so_far[4] = {0.0, 0.05, std::nextafter(largest, 0.0), largest};
+    before.worst = worst_so_far[count % 4];
     before.worst_pair = 12345;
     PairBlockStats got = before;
     addBatchStats(batch, 1024, count, got);
