@@ -93,14 +93,18 @@ inline std::size_t rangeChunkCount(const std::vector<std::size_t>& borders, std:
 /// by the threads' speeds, and the pass over the bodies follows it, so that each thread
 /// meets the bodies of its own pairs). Once its range is done, a thread takes the pieces
 /// left at the ends of the others: one slower in a step no longer keeps the rest waiting.
-/// `body` must not throw.
+/// `descending`: each range's thread takes its pieces from the range's end instead, and the
+/// others from its start (the same pieces and slots, in the other order). `body` must not
+/// throw.
 template <class Body>
-void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chunk, const Body& body) {
+void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chunk, const Body& body,
+                        bool descending = false) {
   const std::size_t team = borders.size() - 1;
   // The first slot and the pieces of each range.
   std::vector<std::size_t> first(team + 1, 0);
   for (std::size_t t = 0; t < team; ++t) first[t + 1] = first[t] + chunkCount(borders[t + 1] - borders[t], chunk);
   auto piece = [&](std::size_t t, std::size_t c) {
+    if (descending) c = first[t + 1] - first[t] - 1 - c;
     const std::size_t begin = borders[t] + c * chunk;
     body(begin, std::min(borders[t + 1], begin + chunk), first[t] + c);
   };

@@ -197,6 +197,10 @@ double World::kickAndDrift(bool pending, double h, double predict) {
     return spin ? kickAndDriftRange<false, true>(begin, end, h, predict)
                 : kickAndDriftRange<false, false>(begin, end, h, predict);
   };
+  // The largest bit patterns, as within a piece: a NaN is kept (in any order).
+  auto larger = [](double a, double b) {
+    return std::bit_cast<double>(std::max(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)));
+  };
   PassMaxima found;
   if (config_.threads > 1) {
     // A maximum is exact in any order: the chunks' maxima give the serial one. Each thread
@@ -205,21 +209,28 @@ double World::kickAndDrift(bool pending, double h, double predict) {
     auto measure = [&](std::size_t begin, std::size_t end, std::size_t c) { chunk_maxima_[c] = range(begin, end); };
     if (borders.size() > 2 && borders.back() == n) {
       chunk_maxima_.assign(rangeChunkCount(borders, kBodyChunk), PassMaxima{});
-      forEachRangeShared(borders, kBodyChunk, measure);
+      forEachRangeShared(borders, kBodyChunk, measure, true);  // down each range, as below
     } else {
       chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
       forEachChunk(config_.threads, n, kBodyChunk, measure);
     }
-    // The largest bit patterns, as within a piece: a NaN is kept (in any order).
-    auto larger = [](double a, double b) {
-      return std::bit_cast<double>(std::max(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)));
-    };
     for (const PassMaxima& m : chunk_maxima_) {
       found.v2 = larger(found.v2, m.v2);
       found.d2 = larger(found.d2, m.d2);
     }
   } else {
-    found = range(0, n);
+    // Pieces from the last bodies to the first, each in order. The force loop that came
+    // before went up the bodies and the one that comes next goes up them again, so this
+    // pass starts on the bodies whose lines the last one left in the cache and leaves the
+    // first bodies' lines there for the next; every body's operations are its own, and a
+    // maximum is exact in any order, so the bits are the same.
+    for (std::size_t end = n; end > 0;) {
+      const std::size_t begin = (end - 1) / kBodyChunk * kBodyChunk;
+      const PassMaxima m = range(begin, end);
+      found.v2 = larger(found.v2, m.v2);
+      found.d2 = larger(found.d2, m.d2);
+      end = begin;
+    }
   }
   // A body that moves more than half the smallest radius in one step can pass through
   // another between two force evaluations: stop rather than tunnel silently.
