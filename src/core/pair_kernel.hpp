@@ -109,7 +109,7 @@ struct PairBlockStats {
 /// The body data of a batch's pairs, gathered into lanes, so that the compiler's vectorised
 /// loop reads contiguous arrays only, one pair at a time by scalar loads (faster here than
 /// vector gathers, see bench/RESULTS.md). Where a window is given and the machine has
-/// AVX-512, evaluateEightPairs (pair_kernel_lanes.hpp) reads the bodies' records straight
+/// AVX-512, pairGeometry (pair_kernel_lanes.hpp) reads the bodies' records straight
 /// into registers instead, two vector loads a pair. The same numbers either way.
 struct PairInputs {
   alignas(64) double dx[kPairBatch];   ///< x_b - x_a [m]
@@ -199,9 +199,9 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
 #if defined(__AVX512F__)
   if (coverBatch(p, pi, pj, count)) {
     const LaneConstants c(law, dt);
-    for (; first + 8 <= count; first += 8) {
-      contacts += evaluateEightPairs<kFriction>(*p.window, pi, pj, gamma, xi, touching, c, first, out);
-    }
+    const std::size_t groups_end = count / 8 * 8;
+    contacts += evaluatePairGroups<kFriction>(*p.window, pi, pj, gamma, xi, touching, c, 0, groups_end, out);
+    first = groups_end;
   }
 #endif
   if (first == count) return contacts;

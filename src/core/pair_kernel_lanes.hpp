@@ -53,14 +53,24 @@ inline __m512d keep(__mmask8 m, __m512d a) { return _mm512_maskz_mov_pd(m, a); }
 inline __m512d pick(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blend_pd(m, b, a); }  // m ? a : b
 }  // namespace lanes
 
-/// Pairs [k, k + 8) of a batch whose bodies the window covers: their history updated and
-/// their results stored at [k, k + 8) of `out`, as the scalar loop of evaluatePairBatch does.
-/// Returns how many touch.
+/// The geometry of eight pairs, from their bodies' records to the normal, the overlap and
+/// the relative speeds: the part of the law whose square root and division the rest waits
+/// on. evaluatePairBatch computes it one group ahead, so that those latencies pass while
+/// the group before goes through the law (software pipelining; the same operations).
+struct PairLanes {
+  __m512d nx, ny;      ///< unit normal from a towards b
+  __m512d delta;       ///< overlap [m]; minus the gap when apart
+  __m512d approach;    ///< drift speed along n, > 0 closing [m/s]
+  __m512d vn;          ///< predicted speed along n [m/s]
+  __m512d vt;          ///< slip speed of a's contact point relative to b's along t [m/s]
+  __m512d ra, rb;      ///< radii [m]
+  __mmask8 contact;    ///< d^2 < (r_a + r_b)^2
+};
+
+/// The geometry of pairs [k, k + 8) of a batch whose bodies the window covers.
 template <bool kFriction>
-inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std::uint32_t* __restrict pi,
-                                       const std::uint32_t* __restrict pj, const double* __restrict gamma,
-                                       double* __restrict xi, std::uint8_t* __restrict touching,
-                                       const LaneConstants& c, std::size_t k, PairBatch& out) {
+inline PairLanes pairGeometry(const BodyRecordWindow& window, const std::uint32_t* __restrict pi,
+                              const std::uint32_t* __restrict pj, std::size_t k) {
   using namespace lanes;
   const double* __restrict rec = window.data();
   const std::uint32_t mask = window.mask();
@@ -74,22 +84,37 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
   }
   transpose8x8(rows);
   auto radius = [&](std::size_t l) { return rec[kRecordDoubles * (pj[k + l] & mask) + kLaneRadius]; };
-  const __m512d rb = _mm512_setr_pd(radius(0), radius(1), radius(2), radius(3), radius(4), radius(5),
-                                    radius(6), radius(7));
-  const __m512d dx = rows[kLaneX], dy = rows[kLaneY], ra = rows[kLaneRadius];
+  PairLanes g;
+  g.rb = _mm512_setr_pd(radius(0), radius(1), radius(2), radius(3), radius(4), radius(5), radius(6), radius(7));
+  g.ra = rows[kLaneRadius];
+  const __m512d dx = rows[kLaneX], dy = rows[kLaneY];
   const __m512d rvx = rows[kLaneVx], rvy = rows[kLaneVy];
-  const __m512i was = _mm512_maskz_cvtepu8_epi64(0xFF, _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k)));
-
-  const __m512d zero = _mm512_setzero_pd();
-  const __m512d reach = ra + rb;
+  const __m512d reach = g.ra + g.rb;
   const __m512d d2 = dx * dx + dy * dy;
-  const __mmask8 contact = less(d2, reach * reach);
+  g.contact = less(d2, reach * reach);
   const __m512d d = maxOf(sqrtOf(d2), _mm512_set1_pd(1e-300));
   const __m512d inv_d = _mm512_set1_pd(1.0) / d;
-  const __m512d nx = dx * inv_d, ny = dy * inv_d;
-  const __m512d delta = reach - d;
-  const __m512d approach = rvx * nx + rvy * ny;
-  const __m512d vn = rows[kLanePvx] * nx + rows[kLanePvy] * ny;
+  g.nx = dx * inv_d;
+  g.ny = dy * inv_d;
+  g.delta = reach - d;
+  g.approach = rvx * g.nx + rvy * g.ny;
+  g.vn = rows[kLanePvx] * g.nx + rows[kLanePvy] * g.ny;
+  g.vt = kFriction ? negate(rvx) * g.ny + rvy * g.nx + rows[kLaneSpin] : _mm512_setzero_pd();
+  return g;
+}
+
+/// The law of pairs [k, k + 8) from their geometry: their history updated and their results
+/// stored at [k, k + 8) of `out`, as the scalar loop of evaluatePairBatch does. Returns how
+/// many touch.
+template <bool kFriction>
+inline std::int64_t pairLaw(const PairLanes& g, const double* __restrict gamma, double* __restrict xi,
+                            std::uint8_t* __restrict touching, const LaneConstants& c, std::size_t k,
+                            PairBatch& out) {
+  using namespace lanes;
+  const __m512d nx = g.nx, ny = g.ny, delta = g.delta, approach = g.approach, vn = g.vn;
+  const __mmask8 contact = g.contact;
+  const __m512i was = _mm512_maskz_cvtepu8_epi64(0xFF, _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k)));
+  const __m512d zero = _mm512_setzero_pd();
   const __mmask8 was_apart = _mm512_cmpeq_epi64_mask(was, _mm512_set1_epi64(kPairApart));
   const __mmask8 was_loaded = _mm512_cmpeq_epi64_mask(was, _mm512_set1_epi64(kPairLoaded));
   const __mmask8 correct = c.correct ? 0xFF : 0;
@@ -118,10 +143,9 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
   _mm512_store_pd(out.normal + k, fn);
   _mm512_store_pd(out.normal_dissipation + k, keep(contact, (fn - elastic) * vn * c.dt));
   _mm512_store_pd(out.overlap + k, keep(contact, delta));
-  _mm512_store_pd(out.smaller_radius + k, minOf(ra, rb));
+  _mm512_store_pd(out.smaller_radius + k, minOf(g.ra, g.rb));
   if constexpr (kFriction) {
-    const __m512d vt = negate(rvx) * ny + rvy * nx + rows[kLaneSpin];
-    const __m512d grown = _mm512_loadu_pd(xi + k) + vt * c.dt;
+    const __m512d grown = _mm512_loadu_pd(xi + k) + g.vt * c.dt;
     const __m512d cap = c.mu * (c.elastic_cap ? c.kn * delta : fn);
     const __m512d magnitude = absOf(grown);
     const __mmask8 slide = less(cap, c.kt * magnitude);
@@ -132,8 +156,8 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
     fx = fx + negate(ft) * ny;
     fy = fy + ft * nx;
     const __m512d tangential = keep(contact, ft);
-    _mm512_store_pd(out.torque_a + k, ra * tangential);
-    _mm512_store_pd(out.torque_b + k, rb * tangential);
+    _mm512_store_pd(out.torque_a + k, g.ra * tangential);
+    _mm512_store_pd(out.torque_b + k, g.rb * tangential);
     _mm512_store_pd(out.slip_dissipation + k, keep(contact & slide, cap * (magnitude - kept)));
   } else {
     _mm512_store_pd(out.torque_a + k, zero);
@@ -143,6 +167,26 @@ inline std::int64_t evaluateEightPairs(const BodyRecordWindow& window, const std
   _mm512_store_pd(out.fx + k, pick(contact, fx, keep(edge, fe * nx)));
   _mm512_store_pd(out.fy + k, pick(contact, fy, keep(edge, fe * ny)));
   return std::popcount(static_cast<unsigned>(contact));
+}
+
+/// Pairs [from, to) of a batch (whole groups of eight, bodies covered by the window) through
+/// the law, each group's geometry computed while the group before goes through the law.
+/// Returns how many touch.
+template <bool kFriction>
+inline std::int64_t evaluatePairGroups(const BodyRecordWindow& window, const std::uint32_t* __restrict pi,
+                                       const std::uint32_t* __restrict pj, const double* __restrict gamma,
+                                       double* __restrict xi, std::uint8_t* __restrict touching,
+                                       const LaneConstants& c, std::size_t from, std::size_t to,
+                                       PairBatch& out) {
+  std::int64_t contacts = 0;
+  if (from + 8 > to) return contacts;
+  PairLanes next = pairGeometry<kFriction>(window, pi, pj, from);
+  for (std::size_t k = from; k + 8 <= to; k += 8) {
+    const PairLanes now = next;
+    if (k + 16 <= to) next = pairGeometry<kFriction>(window, pi, pj, k + 8);
+    contacts += pairLaw<kFriction>(now, gamma, xi, touching, c, k, out);
+  }
+  return contacts;
 }
 
 }  // namespace crater
