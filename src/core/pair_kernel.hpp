@@ -35,7 +35,7 @@ constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
 /// depends on its order, and this order does not depend on the number of threads.
 constexpr std::size_t kPairBlock = 1024;
 
-/// Pairs per batch of the kernel: its results (8 doubles a pair) stay in the L1 cache
+/// Pairs per batch of the kernel: its results (9 doubles a pair) stay in the L1 cache
 /// between the loop that makes them and the one that adds them to the bodies.
 constexpr std::size_t kPairBatch = 128;
 static_assert(kPairBlock % kPairBatch == 0, "a block is whole batches");
