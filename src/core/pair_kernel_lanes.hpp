@@ -74,13 +74,21 @@ inline PairLanes pairGeometry(const BodyRecordWindow& window, const std::uint32_
   using namespace lanes;
   const double* __restrict rec = window.data();
   const std::uint32_t mask = window.mask();
-  // The gather: b - a for positions and (negated) velocities, r_a, and the spin sum.
+  // The gather: b - a for positions and (negated) velocities, r_a, and the spin sum, as
+  // fma(a, T, b S) with S = 1 but in the radius lane (0) and T = -1 but in the radius and
+  // spin lanes (1). Each lane is the one rounding of the subtraction or addition, or r_a
+  // exactly: b 1 is b, fma(a, -1, b) is fl(b - a) (+0.0 for a = b, signed zeros included,
+  // as the subtraction), fma(a, 1, b) is fl(a + b), and fma(a, 1, b 0) is a for a radius
+  // (positive and finite). Two operations a row where a subtraction, a masked addition
+  // and a masked move were three.
+  const __m512d keep_b = _mm512_setr_pd(1, 1, 1, 1, 1, 1, 0, 1);
+  const __m512d take_a = _mm512_setr_pd(-1, -1, -1, -1, -1, -1, 1, 1);
+  static_assert(kLaneRadius == 6 && kLaneSpin == 7, "the lanes of keep_b and take_a");
   __m512d rows[8];
   for (std::size_t l = 0; l < 8; ++l) {
     const __m512d ra = _mm512_load_pd(rec + kRecordDoubles * (pi[k + l] & mask));
     const __m512d rb = _mm512_load_pd(rec + kRecordDoubles * (pj[k + l] & mask));
-    const __m512d d = _mm512_mask_add_pd(_mm512_sub_pd(rb, ra), 1u << kLaneSpin, ra, rb);
-    rows[l] = _mm512_mask_mov_pd(d, 1u << kLaneRadius, ra);
+    rows[l] = _mm512_fmadd_pd(ra, take_a, _mm512_mul_pd(rb, keep_b));
   }
   transpose8x8(rows);
   auto radius = [&](std::size_t l) { return rec[kRecordDoubles * (pj[k + l] & mask) + kLaneRadius]; };
