@@ -128,17 +128,26 @@ inline std::int64_t pairLaw(const PairLanes& g, const double* __restrict gamma, 
   const __mmask8 correct = c.correct ? 0xFF : 0;
   const __mmask8 onset = contact & was_apart & correct & less(zero, approach);
   const __mmask8 edge = static_cast<__mmask8>(~contact) & was_loaded & correct & less(approach, zero);
-  const __m512d speed = absOf(approach);
-  // The time since the contact's edge enters only the lanes of an onset or an edge (below,
-  // every use of it is masked by one of the two). Most groups of eight have neither and skip
-  // its division: the kernel's samples gather after its square root and divisions (perf, on
-  // the Zen 4 VM, bench/RESULTS.md session 18).
-  __m512d since = c.dt;
-  if ((onset | edge) != 0) since = minOf(absOf(delta) / maxOf(speed, _mm512_set1_pd(1e-300)), c.dt);
-  const __m512d s = since - c.half_dt;
-  const __m512d edge_force = c.edge_scale * speed * s * s;
-  const __m512d elastic = c.kn * delta + keep(onset, edge_force);
-  const __m512d dashpot_speed = pick(onset, vn * (_mm512_set1_pd(0.5) + since * c.inv_dt), vn);
+  // The contact edges (an onset or a loaded contact's end within the step) enter only their
+  // own lanes, every use masked by onset or edge. Most groups of eight have neither and skip
+  // that part of the law: the time since the edge (a division), the edge impulse and the
+  // onset's dashpot. Without an onset, c ? x : 0.0 is +0.0 and the selects keep the plain
+  // values, so each lane has the operations of the full form and its bits.
+  __m512d elastic, dashpot_speed, edge_fx = zero, edge_fy = zero;
+  if ((onset | edge) != 0) {
+    const __m512d speed = absOf(approach);
+    const __m512d since = minOf(absOf(delta) / maxOf(speed, _mm512_set1_pd(1e-300)), c.dt);
+    const __m512d s = since - c.half_dt;
+    const __m512d edge_force = c.edge_scale * speed * s * s;
+    elastic = c.kn * delta + keep(onset, edge_force);
+    dashpot_speed = pick(onset, vn * (_mm512_set1_pd(0.5) + since * c.inv_dt), vn);
+    const __m512d fe = negate(edge_force);
+    edge_fx = keep(edge, fe * nx);
+    edge_fy = keep(edge, fe * ny);
+  } else {
+    elastic = c.kn * delta + zero;
+    dashpot_speed = vn;
+  }
   const __m512d total = elastic + _mm512_loadu_pd(gamma + k) * dashpot_speed;
   const __m512d fn = keep(contact, maxOf(zero, total));
   const __mmask8 pushing = less(zero, fn);
@@ -146,7 +155,6 @@ inline std::int64_t pairLaw(const PairLanes& g, const double* __restrict gamma, 
   const __m512i state = _mm512_maskz_mov_epi64(
       contact, _mm512_mask_blend_epi64(pushing, _mm512_set1_epi64(kPairClipped), _mm512_set1_epi64(kPairLoaded)));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(touching + k), _mm512_maskz_cvtepi64_epi8(0xFF, state));
-  const __m512d fe = negate(edge_force);
   __m512d fx = negate(fn) * nx, fy = negate(fn) * ny;
   _mm512_store_pd(out.normal + k, fn);
   _mm512_store_pd(out.normal_dissipation + k, keep(contact, (fn - elastic) * vn * c.dt));
@@ -172,8 +180,8 @@ inline std::int64_t pairLaw(const PairLanes& g, const double* __restrict gamma, 
     _mm512_store_pd(out.torque_b + k, zero);
     _mm512_store_pd(out.slip_dissipation + k, zero);
   }
-  _mm512_store_pd(out.fx + k, pick(contact, fx, keep(edge, fe * nx)));
-  _mm512_store_pd(out.fy + k, pick(contact, fy, keep(edge, fe * ny)));
+  _mm512_store_pd(out.fx + k, pick(contact, fx, edge_fx));
+  _mm512_store_pd(out.fy + k, pick(contact, fy, edge_fy));
   return std::popcount(static_cast<unsigned>(contact));
 }
 
