@@ -45,23 +45,30 @@ struct PairForces {
 };
 
 #if defined(__AVX512F__)
-/// Pairs k to k + 7 of a batch, transposed so that rows[l] holds pair k + l's whole
-/// contribution: (fx, fy, r_a F_t, |F_n|) to a in its low half, (-fx, -fy, r_b F_t, |F_n|)
-/// to b in its high half, each one 32-byte addition to a body's sums. b - f is b + (-f) in
-/// IEEE arithmetic, and without friction the torque lanes add +0.0 to +0.0.
+/// Pairs k to k + 3 of a batch as eight 32-byte contributions: sides[2 l] to body a of pair
+/// k + l, (fx, fy, r_a F_t, |F_n|), and sides[2 l + 1] to its body b, (-fx, -fy, r_b F_t,
+/// |F_n|): two 4x4 transposes in 256-bit registers, eight shuffles each. b - f is b + (-f)
+/// in IEEE arithmetic, and without friction the torque lanes add +0.0 to +0.0. One 8x8
+/// transpose of eight pairs in 512-bit registers (24 shuffles and 8 extractions of a high
+/// half) was slower: Zen 4 runs a 512-bit shuffle as two 256-bit halves, and every addition
+/// to a body is 256 bits wide anyway (the reference run 1.089x faster this way,
+/// bench/RESULTS.md, session 20).
 template <class Batch>
-inline void transposedContributions(const Batch& batch, std::size_t k, __m512d (&rows)[8]) {
-  const __m512d fx = _mm512_load_pd(batch.fx + k), fy = _mm512_load_pd(batch.fy + k);
-  const __m512d normal = _mm512_load_pd(batch.normal + k);
-  rows[0] = fx;
-  rows[1] = fy;
-  rows[2] = _mm512_load_pd(batch.torque_a + k);
-  rows[3] = normal;
-  rows[4] = negate(fx);
-  rows[5] = negate(fy);
-  rows[6] = _mm512_load_pd(batch.torque_b + k);
-  rows[7] = normal;
-  transpose8x8(rows);
+inline void sidesOfFourPairs(const Batch& batch, std::size_t k, __m256d (&sides)[8]) {
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d fx = _mm256_load_pd(batch.fx + k), fy = _mm256_load_pd(batch.fy + k);
+  const __m256d normal = _mm256_load_pd(batch.normal + k);
+  auto transpose = [](__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* out) {
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    out[2] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    out[4] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    out[6] = _mm256_permute2f128_pd(t1, t3, 0x31);
+  };
+  transpose(fx, fy, _mm256_load_pd(batch.torque_a + k), normal, sides);
+  transpose(_mm256_xor_pd(fx, sign), _mm256_xor_pd(fy, sign), _mm256_load_pd(batch.torque_b + k), normal,
+            sides + 1);
 }
 #endif
 
@@ -80,18 +87,18 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
   ContactSums* __restrict sums = p.sums;
   std::size_t k = 0;
 #if defined(__AVX512F__)
-  if (count >= 8) {
-    // Eight pairs at a time (transposedContributions): each body's sums take a pair's
-    // contribution in one 32-byte read, add and write, the same additions as the loop below.
+  if (count >= 4) {
+    // Four pairs at a time (sidesOfFourPairs): each body's sums take a pair's contribution
+    // in one 32-byte read, add and write, the same additions as the loop below.
     auto at = [sums](std::uint32_t body) { return reinterpret_cast<double*>(sums + body); };
-    for (; k + 8 <= count; k += 8) {
-      __m512d rows[8];
-      transposedContributions(batch, k, rows);
-      for (std::size_t l = 0; l < 8; ++l) {
+    for (; k + 4 <= count; k += 4) {
+      __m256d sides[8];
+      sidesOfFourPairs(batch, k, sides);
+      for (std::size_t l = 0; l < 4; ++l) {
         double* a = at(pi[k + l]);
-        _mm256_store_pd(a, _mm256_add_pd(_mm256_load_pd(a), lowerHalf(rows[l])));
+        _mm256_store_pd(a, _mm256_add_pd(_mm256_load_pd(a), sides[2 * l]));
         double* b = at(pj[k + l]);
-        _mm256_store_pd(b, _mm256_add_pd(_mm256_load_pd(b), upperHalf(rows[l])));
+        _mm256_store_pd(b, _mm256_add_pd(_mm256_load_pd(b), sides[2 * l + 1]));
       }
     }
   }
@@ -121,8 +128,8 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
                                   std::uint32_t shared_limit, std::vector<DeferredForce>& deferred) {
   std::size_t k = 0;
 #if defined(__AVX512F__)
-  if (count >= 8) {
-    // Eight pairs at a time as in scatterBatch, without a branch per side (the sides kept
+  if (count >= 4) {
+    // Four pairs at a time as in scatterBatch, without a branch per side (the sides kept
     // and the sides added mix near the limit, in no pattern). Every side is written to the
     // next free entry of `deferred`, which moves on only for a side kept; and every side is
     // added to a body's sums, the body's own or, for a side kept, a slot of `spare` (one a
@@ -136,7 +143,7 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
     const std::uint32_t* __restrict pj = q.j + begin;
     alignas(32) ContactSums spare[16];
     std::size_t used = deferred.size();
-    deferred.resize(used + 2 * (count - count % 8));  // room for every side of the groups
+    deferred.resize(used + 2 * (count - count % 4));  // room for every side of the groups
     DeferredForce* const kept = deferred.data();
     auto add = [&](std::uint32_t body, ContactSums* spare_slot, __m256d sums) {
       const bool keep = body <= shared_limit;
@@ -147,12 +154,12 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
       double* to = reinterpret_cast<double*>(keep ? spare_slot : p.sums + body);
       _mm256_store_pd(to, _mm256_add_pd(_mm256_load_pd(to), sums));
     };
-    for (; k + 8 <= count; k += 8) {
-      __m512d rows[8];
-      transposedContributions(batch, k, rows);
-      for (std::size_t l = 0; l < 8; ++l) {
-        add(pi[k + l], spare + l, lowerHalf(rows[l]));
-        add(pj[k + l], spare + 8 + l, upperHalf(rows[l]));
+    for (; k + 4 <= count; k += 4) {
+      __m256d sides[8];
+      sidesOfFourPairs(batch, k, sides);
+      for (std::size_t l = 0; l < 4; ++l) {
+        add(pi[k + l], spare + l, sides[2 * l]);
+        add(pj[k + l], spare + 8 + l, sides[2 * l + 1]);
       }
     }
     deferred.resize(used);
