@@ -36,6 +36,11 @@ if(CRATER_NATIVE)
   check_cxx_compiler_flag(-mprefer-vector-width=512 CRATER_HAS_PREFER_512)
   if(CRATER_HAS_PREFER_512)
     add_compile_options(-mprefer-vector-width=512)
+    # Except the pass over the bodies: its loop reads the 32-byte contact sums of each body,
+    # and with 512-bit vectors GCC takes them apart by 512-bit permutes, which Zen 4 runs as
+    # two halves; with 256-bit ones the reference run went 1.012x faster (40 rounds,
+    # quartiles 1.006-1.024, bench/RESULTS.md session 20). Changes no result.
+    set_source_files_properties(src/core/world_motion.cpp PROPERTIES COMPILE_OPTIONS -mprefer-vector-width=256)
   endif()
 endif()
 
