@@ -41,10 +41,6 @@ inline void transpose8x8(__m512d (&rows)[8]) {
   rows[7] = joinHalves<0xEE>(s3, s7);
 }
 
-/// Lanes 0-3 and lanes 4-7 (masked forms: GCC bug 105593; GCC's cast is an extract too).
-inline __m256d lowerHalf(__m512d v) { return _mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xF, v, 0); }
-inline __m256d upperHalf(__m512d v) { return _mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xF, v, 1); }
-
 /// The lane-wise maximum of 16 unsigned 32-bit integers (masked form: GCC bug 105593).
 inline __m512i maxU32(__m512i a, __m512i b) { return _mm512_mask_max_epu32(a, 0xFFFF, a, b); }
 
