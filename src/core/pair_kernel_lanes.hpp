@@ -55,7 +55,7 @@ inline __m512d pick(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blend
 
 /// The geometry of eight pairs, from their bodies' records to the normal, the overlap and
 /// the relative speeds: the part of the law whose square root and division the rest waits
-/// on. evaluatePairBatch computes it one group ahead, so that those latencies pass while
+/// on. evaluatePairGroups computes it one group ahead, so that those latencies pass while
 /// the group before goes through the law (software pipelining; the same operations).
 struct PairLanes {
   __m512d nx, ny;      ///< unit normal from a towards b
