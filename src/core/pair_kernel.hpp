@@ -347,7 +347,29 @@ inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t cou
   // std::max(top, v) is (top < v ? v : top): a NaN ratio is passed over.
   alignas(64) double ratio[kPairBatch];
   double batch_top = 0.0;
-  for (k = 0; k < count; ++k) {
+  k = 0;
+#if defined(__AVX512F__)
+  // Eight divisions a vector (GCC 12 left this loop scalar, and on two threads every
+  // block's first batch comes here: 5 % of a step). max(v, top) is (v > top ? v : top),
+  // std::max's choice, so a NaN is passed over and each lane is the largest of its ratios,
+  // never NaN nor -0.0: the lanes' maximum is the loop's, exactly.
+  {
+    __m512d top = _mm512_setzero_pd();
+    for (; k < count; k += 8) {
+      const std::size_t left = count - k;
+      const auto mask = static_cast<__mmask8>(left >= 8 ? 0xFF : (1u << left) - 1);
+      const __m512d v = _mm512_maskz_div_pd(mask, _mm512_maskz_load_pd(mask, r.overlap + k),
+                                                 _mm512_maskz_load_pd(mask, r.smaller_radius + k));
+      _mm512_store_pd(ratio + k, v);
+      top = _mm512_mask_max_pd(top, 0xFF, v, top);  // GCC 12's unmasked form warns (bug 105593)
+    }
+    // Through memory: GCC 12's _mm512_reduce_max_pd warns of an uninitialised register.
+    alignas(64) double lanes[8];
+    _mm512_store_pd(lanes, top);
+    for (const double lane : lanes) batch_top = std::max(batch_top, lane);
+  }
+#endif
+  for (; k < count; ++k) {
     ratio[k] = r.overlapRatio(k);
     batch_top = std::max(batch_top, ratio[k]);
   }

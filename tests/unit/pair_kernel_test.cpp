@@ -276,7 +276,10 @@ TEST(PairKernel, BatchStatisticsAddInTheirDefinedOrder) {
       const double scale = std::pow(10.0, -20.0 * u(rng));
       batch.normal_dissipation[k] = k % 5 == 0 ? -0.0 : (u(rng) - 0.2) * scale;
       batch.slip_dissipation[k] = k % 3 == 0 ? 0.0 : u(rng) * scale;
-      batch.smaller_radius[k] = k % 31 == 5 ? std::nan("") : (k % 37 == 6 ? 1e-120 : 1e-3 * (0.5 + u(rng)));
+      // A tiny radius in every other batch only: its ratio is the batch's largest, and the
+      // others' largest falls on any lane.
+      const bool tiny = count % 2 == 0 && k % 37 == 6;
+      batch.smaller_radius[k] = k % 31 == 5 ? std::nan("") : (tiny ? 1e-120 : 1e-3 * (0.5 + u(rng)));
       batch.overlap[k] = k % 7 == 0 ? 0.0 : (k % 29 == 3 ? std::nan("") : 1e-4 * u(rng));
     }
     double largest = 0.0;
