@@ -150,12 +150,19 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
   }
   computed_.assign(static_cast<std::size_t>(team), 0);
   // The kernel and the statistics of block c, exactly as the serial loop's block gathers
-  // them, each batch into `batch`, then use(begin, count, batch).
-  auto runBlock = [&](const BodyArrays& bodies, std::size_t c, PairBatch& batch, auto&& use) {
+  // them, each batch into `batch`, then use(begin, count, batch). The block's worst overlap
+  // starts from `from`: the step's so far, or, down a range, the range's so far (then a
+  // block that does not raise it repeats an earlier block's, which the ordered reduction in
+  // setForces passes over, and only a batch that may raise it divides out its ratios).
+  PairBlockStats step_so_far;
+  step_so_far.worst = worst_so_far;
+  step_so_far.worst_pair = n;
+  auto runBlock = [&](const BodyArrays& bodies, std::size_t c, PairBatch& batch, auto&& use,
+                      const PairBlockStats& from) {
     const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
     PairBlockStats s;
-    s.worst = worst_so_far;
-    s.worst_pair = n;
+    s.worst = from.worst;
+    s.worst_pair = from.worst_pair;
     for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
       const std::size_t count = std::min(kPairBatch, block_end - begin);
       s.contacts += evaluatePairBatch<kFriction>(bodies, q, begin, count, law, dt, batch);
@@ -191,11 +198,15 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       }
     };
     PairBatch batch;
+    PairBlockStats so_far = step_so_far;
     const std::size_t end = first_block_[r + 1];
     std::size_t c = first_block_[r];
     if (team == 2) {
       // The front, block by block, until it meets what the helper took.
-      for (; help_.claims[r].takeFront(c); ++computed_[thread]) runBlock(mine, c, batch, scatter);
+      for (; help_.claims[r].takeFront(c); ++computed_[thread]) {
+        runBlock(mine, c, batch, scatter, so_far);
+        so_far = blocks_[c];
+      }
       // The helper's blocks [c, end), in order, each once it has written them.
       for (; c < end; ++c) {
         const std::size_t slot = end - 1 - c;
@@ -208,7 +219,10 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
         }
       }
     } else {
-      for (; c < end; ++c, ++computed_[thread]) runBlock(mine, c, batch, scatter);
+      for (; c < end; ++c, ++computed_[thread]) {
+        runBlock(mine, c, batch, scatter, so_far);
+        so_far = blocks_[c];
+      }
     }
     if (t == 1) range1_kept_all.store(true, std::memory_order_release);
   };
@@ -227,9 +241,12 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       if (!results) results = std::make_unique_for_overwrite<PairForces[]>(kBatchesPerBlock);
       PairForces* const out = results.get();
       const std::size_t first_pair = c * kPairBlock;
-      runBlock(mine, c, batch, [&](std::size_t begin, std::size_t count, const PairBatch& done) {
-                 out[(begin - first_pair) / kPairBatch].copyFrom(done, count);
-               });
+      runBlock(
+          mine, c, batch,
+          [&](std::size_t begin, std::size_t count, const PairBatch& done) {
+            out[(begin - first_pair) / kPairBatch].copyFrom(done, count);
+          },
+          step_so_far);
       help_.ready[r][slot].store(call, std::memory_order_release);
       ++computed_[thread];
       helped.fetch_add(1, std::memory_order_relaxed);
