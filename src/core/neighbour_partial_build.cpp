@@ -26,6 +26,11 @@ namespace {
 // Below this many list entries the merge stays on one thread.
 constexpr std::size_t kThreadedMergeMin = 4096;
 
+// Room a list grows into before its arrays move: an eighth more entries. A list that grows
+// by one entry past its capacity would otherwise be copied whole (and, at twice its size,
+// into memory not yet touched).
+std::size_t withHeadroom(std::size_t n) { return n + n / 8 + 64; }
+
 }  // namespace
 
 bool NeighbourSearch::buildMoved(const Particles& p) {
@@ -146,12 +151,23 @@ void NeighbourSearch::mergeFound(const Particles& p, PairList& list, bool wall_l
   });
   for (std::size_t c = 0; c < used; ++c) piece_out_[c + 1] += piece_out_[c];
   out.keep_history = wall_list ? wall_law_.frictional() : body_law_.frictional();
+  if (out.capacity() < piece_out_[used]) out.reserve(withHeadroom(piece_out_[used]));
   out.resize(piece_out_[used]);
   forEachChunk(threads_, used, 1, [&](std::size_t c, std::size_t, std::size_t) {
     mergeRange(p, list, c * piece, std::min(n, (c + 1) * piece), piece_found_[c], piece_found_[c + 1],
                wall_list, out, piece_out_[c], piece_out_[c + 1]);
   });
   std::swap(out, list);
+}
+
+void NeighbourSearch::prepareMergeBuffer() {
+  const std::size_t room = withHeadroom(small_pairs_.size());
+  if (small_pairs_.capacity() < room) small_pairs_.reserve(room);
+  merged_.keep_history = small_pairs_.keep_history;
+  if (merged_.capacity() < room) {
+    merged_.clear();
+    merged_.resize(room);  // writes every page once
+  }
 }
 
 void NeighbourSearch::mergeRange(const Particles& p, const PairList& list, std::size_t k,

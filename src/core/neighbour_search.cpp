@@ -80,6 +80,7 @@ void NeighbourSearch::start(const Particles& p, const Walls& walls, const Contac
   large_skin_ = settings.large_skin > 0 ? settings.large_skin : 1.0 * max_small_radius;
   cell_size_ = 2.0 * max_small_radius + skin_;
   rebuildAll(p);
+  prepareMergeBuffer();
 }
 
 NeighbourState NeighbourSearch::exportState() const {
@@ -122,6 +123,7 @@ void NeighbourSearch::restore(NeighbourState s, const Walls& walls, const Contac
   small_drift_at_large_build_ = s.small_drift_at_large_build;
   carried_drift_ = s.carried_drift;
   stats_ = s.stats;
+  prepareMergeBuffer();
 }
 
 void NeighbourSearch::rebuildAll(const Particles& p) {

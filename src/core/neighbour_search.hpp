@@ -95,6 +95,11 @@ class NeighbourSearch {
     return moved_.capacity() + movers_.capacity() * sizeof(std::uint32_t) +
            found_keys_.capacity() * sizeof(std::uint64_t);
   }
+  /// Bytes of the partial builds' second body list (the merge's buffer), kept between builds.
+  std::size_t mergeBufferBytes() const {
+    return merged_.capacity() * (2 * sizeof(std::uint32_t) + sizeof(double) + sizeof(std::uint8_t)) +
+           merged_.xi.capacity() * sizeof(double);
+  }
   const PairList& largePairs() const { return large_pairs_; }
   const PairList& smallWallPairs() const { return small_walls_; }
   const PairList& largeWallPairs() const { return large_walls_; }
@@ -126,6 +131,11 @@ class NeighbourSearch {
   /// On several threads, each merges a piece of the list (the same list either way). The
   /// merged list is built in `out`, then swapped with `list`.
   void mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out);
+  /// Gives the body list and the merge's buffer room for kMergeHeadroom more entries and
+  /// writes the buffer's pages once, so that the partial builds of a run neither reallocate
+  /// nor fault in memory while it steps (on two threads a partial build at 64k grains took
+  /// 2.6 times as long while the buffer was new: bench/RESULTS.md).
+  void prepareMergeBuffer();
   /// mergeFound for list entries [k, k_end) and found keys [f, f_end), written to `out`
   /// from entry w; [w, w_limit) is exactly what they leave.
   void mergeRange(const Particles& p, const PairList& list, std::size_t k, std::size_t k_end,

@@ -36,6 +36,16 @@ struct PairList {
     xi.resize(keep_history ? n : 0);
     touching.resize(n);
   }
+  /// Room for n entries in every array (xi only with history), without changing the size.
+  void reserve(std::size_t n) {
+    i.reserve(n);
+    j.reserve(n);
+    gamma.reserve(n);
+    if (keep_history) xi.reserve(n);
+    touching.reserve(n);
+  }
+  /// Entries the arrays have room for.
+  std::size_t capacity() const { return i.capacity(); }
   void push(std::uint32_t a, std::uint32_t b, double dashpot) {
     i.push_back(a);
     j.push_back(b);

@@ -175,8 +175,10 @@ BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, d
     pairs += static_cast<double>(list->size());
     pair_bytes += pairListBytes(*list);
   }
-  // Scratch that grows with the pairs: the blocks one thread computes for the other.
+  // Scratch that grows with the pairs: the blocks one thread computes for the other, and
+  // the partial builds' second body list.
   pair_bytes += static_cast<double>(world.helpBufferBytes());
+  pair_bytes += static_cast<double>(world.neighbours().mergeBufferBytes());
   f.pairs_per_particle = pairs / n;
   f.state_bytes_per_particle = body_bytes / n;
   f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;
