@@ -126,6 +126,34 @@ TEST(NeighbourSearch, PartialBuildsKeepTheListsComplete) {
   EXPECT_GT(search.stats().partial_builds, 2 * search.stats().small_builds);
 }
 
+// The partial builds merge into a second list and swap the two. Both have their room from
+// the start, so a list that grows a little (here a few grains drift into the crowd) neither
+// moves its arrays nor asks for memory while the run steps.
+TEST(NeighbourSearch, PartialBuildsGrowIntoRoomGivenAtTheStart) {
+  Rng rng(11);
+  const double box = 0.05;
+  Particles p = randomSet(rng, 1500, box, false);
+  NeighbourSearch search;
+  const ContactLaw law = test::makeLaw(0.5, 0.5);
+  search.start(p, test::boxWalls(box, box, true, true, true, false), law, law, NeighbourSettings{});
+  const std::size_t start_pairs = search.bodyPairs().size();
+  const std::size_t buffer = search.mergeBufferBytes();
+  EXPECT_GE(buffer, start_pairs * (2 * sizeof(std::uint32_t) + 2 * sizeof(double) + 1)) << "no room given";
+  std::set<const std::uint32_t*> seen = {search.bodyPairs().i.data()};
+  for (int round = 0; round < 60; ++round) {
+    for (std::size_t k = 0; k < 30; ++k) {  // drift towards the middle
+      p.x[k] += 0.02e-3 * (box / 2 > p.x[k] ? 1.0 : -1.0);
+      p.y[k] += 0.02e-3 * (box / 2 > p.y[k] ? 1.0 : -1.0);
+    }
+    search.update(p);
+    seen.insert(search.bodyPairs().i.data());
+  }
+  ASSERT_GT(search.stats().partial_builds, 10);
+  EXPECT_EQ(search.stats().small_builds, 1);
+  EXPECT_GT(search.bodyPairs().size(), start_pairs) << "the list was meant to grow";
+  EXPECT_EQ(seen.size(), 2u) << "the two lists' arrays moved";
+}
+
 TEST(NeighbourSearch, HistoryOfTouchingPairsSurvivesRebuilds) {
   Particles p;
   p.add({.x = 0.0, .radius = 1e-3}, 1e-3);
