@@ -48,8 +48,12 @@ struct WallPairResult {
   Kind kind = kNone;  ///< nothing; the contact edge's spring alone (fx, fy); a contact
 };
 
-/// Below this many body-wall pairs a piece, addWallForces stays on one thread.
-constexpr std::size_t kWallPiece = 256;
+/// Below this many body-wall pairs a piece, addWallForces stays on one thread. A pair takes
+/// about 10 ns; a team's wake-up and join, and the reads of bodies another core moved, took
+/// longer than a thousand of them on a VM whose two vCPUs are 185 ns apart (the reference
+/// bed at 64k grains has about a thousand wall pairs: on one thread the step was 2 % faster,
+/// bench/RESULTS.md).
+constexpr std::size_t kWallPiece = 2048;
 
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
 /// The pairs' forces are evaluated on up to `threads` threads (pieces of at least

@@ -111,14 +111,16 @@ TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
   stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 800, 200);
 }
 
-// 1,400 grains along the floor of a box 1.4 m wide, every one a body-wall pair, so that the
-// wall forces are evaluated on the threads too (kWallPiece pairs a piece at least): some
+// A row of grains along the floor of a box, every one a body-wall pair, more than three
+// pieces' worth, so that the wall forces are evaluated on the threads too (kWallPiece pairs
+// a piece at least): some
 // pressed into the floor, most just above it, all falling onto it at different speeds,
 // sliding and spinning, so that contacts begin, slide (the slider's history) and part (the
 // edge impulse) at different steps.
 std::unique_ptr<World> makeFloorRow(double friction, int threads) {
   WorldConfig config = test::makeConfig(test::makeLaw(0.5, friction), 0.02, /*gravity=*/true);
-  config.walls = test::boxWalls(1.402, 0.05, true, true, true, false);
+  const int grains = static_cast<int>(3 * kWallPiece) + 200;
+  config.walls = test::boxWalls(grains * 1.0e-3 + 2.0e-3, 0.05, true, true, true, false);
   config.threads = threads;
   auto world = std::make_unique<World>(config);
   std::uint64_t state = 77;
@@ -126,7 +128,7 @@ std::unique_ptr<World> makeFloorRow(double friction, int threads) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
   };
-  for (int k = 0; k < 1400; ++k) {
+  for (int k = 0; k < grains; ++k) {
     const double r = 0.45e-3 + 0.05e-3 * uniform();
     const double lift = 0.999 + 0.003 * uniform();  // some pressed in, most just above
     world->add({.x = 1.0e-3 + k * 1.0e-3, .y = lift * r, .vx = 0.5 * (uniform() - 0.5),
