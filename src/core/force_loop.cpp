@@ -98,7 +98,7 @@ void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, 
 // The second half, serial and in list order: what the one loop this was before added, in
 // the order it added it.
 template <bool kFriction>
-void addWallResults(Particles& p, const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
+void addWallResultsInOrder(Particles& p, const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const WallPairResult& r = results[k];
     const std::uint32_t a = pairs.i[k];
@@ -131,7 +131,7 @@ void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLa
   forEachChunk(threads, n, piece, [&](std::size_t begin, std::size_t end, std::size_t) {
     evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, begin, end, results.data());
   });
-  addWallResults<kFriction>(p, pairs, results.data(), stats);
+  addWallResultsInOrder<kFriction>(p, pairs, results.data(), stats);
 }
 
 }  // namespace
@@ -153,6 +153,28 @@ void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const Cont
     wallLoop<true>(p, pairs, walls, law, dt, stats, threads, results);
   } else {
     wallLoop<false>(p, pairs, walls, law, dt, stats, threads, results);
+  }
+}
+
+void evaluateWallForcesOfBodies(const Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                                double dt, std::size_t first_body, std::size_t end_body,
+                                std::vector<WallPairResult>& results) {
+  // The list is sorted by (body, wall): the bodies' pairs are one run of it.
+  const auto first = static_cast<std::size_t>(std::lower_bound(pairs.i.begin(), pairs.i.end(), first_body) - pairs.i.begin());
+  const auto end = static_cast<std::size_t>(std::lower_bound(pairs.i.begin() + static_cast<long>(first), pairs.i.end(), end_body) - pairs.i.begin());
+  if (law.frictional()) {
+    evaluateWallPairs<true>(p, pairs, walls, law, dt, first, end, results.data());
+  } else {
+    evaluateWallPairs<false>(p, pairs, walls, law, dt, first, end, results.data());
+  }
+}
+
+void addWallResults(Particles& p, const PairList& pairs, const ContactLaw& law,
+                    const std::vector<WallPairResult>& results, ForceStats& stats) {
+  if (law.frictional()) {
+    addWallResultsInOrder<true>(p, pairs, results.data(), stats);
+  } else {
+    addWallResultsInOrder<false>(p, pairs, results.data(), stats);
   }
 }
 

@@ -63,6 +63,17 @@ void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const Cont
                    double dt, ForceStats& stats, int threads = 1,
                    std::vector<WallPairResult>* scratch = nullptr);
 
+/// addWallForces in two halves, for a caller that evaluates the pairs on threads of its own
+/// (the threaded pair forces, each thread on the wall pairs of its own bodies). First the
+/// forces of the pairs whose body lies in [first_body, end_body) into `results` (sized to
+/// the list), from the bodies' state alone; then, once every pair's is there, what
+/// addWallForces adds to the bodies and to `stats`, in list order: the same bits.
+void evaluateWallForcesOfBodies(const Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                                double dt, std::size_t first_body, std::size_t end_body,
+                                std::vector<WallPairResult>& results);
+void addWallResults(Particles& p, const PairList& pairs, const ContactLaw& law,
+                    const std::vector<WallPairResult>& results, ForceStats& stats);
+
 /// Elastic energy stored in the touching pairs of a list [J].
 double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law);
 double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls& walls,

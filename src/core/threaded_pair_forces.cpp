@@ -129,7 +129,8 @@ void waitFor(const Ready& ready) {
 
 template <bool kFriction>
 void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
-                                  double dt, double worst_so_far, bool sums_zero) {
+                                  double dt, double worst_so_far, bool sums_zero,
+                                  const std::function<void(std::size_t, std::size_t)>& own_bodies) {
   const BodyArrays p(particles);
   const PairArrays q(pairs);
   const std::size_t n = pairs.size();
@@ -252,6 +253,9 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       helped.fetch_add(1, std::memory_order_relaxed);
     }
   };
+  auto ownBodies = [&](int t) {
+    own_bodies(body_border_[static_cast<std::size_t>(t)], body_border_[static_cast<std::size_t>(t) + 1]);
+  };
   for (BodyRecordWindow& window : windows_) window.invalidate();  // the bodies have moved
   // With two ranges on two threads, range 0's thread adds range 1's kept additions as soon
   // as both are ready, while range 1 goes on: no serial pass after the team. Otherwise (a
@@ -271,6 +275,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     }
     const double start = omp_get_wtime();
     for (int t = me; t < team; t += got) ownRange(t, thread);
+    for (int t = me; t < team && own_bodies; t += got) ownBodies(t);
     if (team == 2 && got == 2) {
       // Range 1's kept additions first if they are ready (they are, unless range 1's
       // thread is far behind): thread 0 is then done with them before it helps, and the
@@ -295,6 +300,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     for (int t = 0; t < team; ++t) zeroShare(t);
   }
   for (int t = 0; t < team; ++t) ownRange(t, static_cast<std::size_t>(t));
+  for (int t = 0; t < team && own_bodies; ++t) ownBodies(t);
 #endif
   helped_ = helped.load(std::memory_order_relaxed);
   // What each range kept comes after every earlier range's additions: range by range.
@@ -305,7 +311,8 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                                    ForceStats& stats, std::int64_t list_generation, int threads,
-                                   bool sums_zero) {
+                                   bool sums_zero,
+                                   const std::function<void(std::size_t, std::size_t)>& own_bodies) {
   const std::size_t n = pairs.size();
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
                                                              static_cast<std::size_t>(std::max(threads, 1))));
@@ -318,9 +325,9 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
   blocks_.resize(chunkCount(n, kPairBlock));
   const double worst_so_far = stats.max_overlap_ratio;
   if (law.frictional()) {
-    evaluate<true>(p, pairs, law, dt, worst_so_far, sums_zero);
+    evaluate<true>(p, pairs, law, dt, worst_so_far, sums_zero, own_bodies);
   } else {
-    evaluate<false>(p, pairs, law, dt, worst_so_far, sums_zero);
+    evaluate<false>(p, pairs, law, dt, worst_so_far, sums_zero, own_bodies);
   }
   // The blocks in order, as the serial loop meets them.
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;

@@ -23,6 +23,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -43,9 +44,13 @@ class ThreadedPairForces {
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
   /// `sums_zero`: the sums are zero already (the pass over the bodies cleared them), so the
   /// fill is left out.
+  /// `own_bodies(first, end)`, if set, is called on each thread, once its pairs are done,
+  /// for the bodies [first, end) of its range (bodyBorders), to do work of those bodies that
+  /// reads their state and not the sums (the wall pairs' forces): every body once.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                  ForceStats& stats, std::int64_t list_generation, int threads,
-                 bool sums_zero = false);
+                 bool sums_zero = false,
+                 const std::function<void(std::size_t, std::size_t)>& own_bodies = {});
   /// Where each thread's bodies begin (and, last, the number of bodies) at the latest call:
   /// the bodies of its pairs, so that a pass over the bodies split the same way finds them
   /// in the thread's cache. Empty before the first call.
@@ -72,7 +77,7 @@ class ThreadedPairForces {
  private:
   template <bool kFriction>
   void evaluate(Particles& p, PairList& pairs, const ContactLaw& law, double dt, double worst,
-                bool sums_zero);
+                bool sums_zero, const std::function<void(std::size_t, std::size_t)>& own_bodies);
   /// The largest j of every block of the list (a new list, or a new team).
   void indexBlocks(const PairList& pairs, int team, std::size_t bodies);
   /// Borders of the ranges from the threads' weights, and what each range must keep.

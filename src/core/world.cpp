@@ -123,10 +123,18 @@ void World::sortSpatially() {
 void World::computeForces(bool drifted) {
   Particles& p = particles_;
   ForceStats stats;
+  PairList& wall_pairs = neighbours_.smallWallPairs();
   if (config_.threads > 1) {
-    // Sets the arrays, zero fill included, to what the serial lines below would give.
+    // Sets the arrays, zero fill included, to what the serial lines below would give. Each
+    // thread evaluates the wall pairs of its own bodies too, whose state it just moved;
+    // they are added below, after the large bodies' pairs, as on one thread.
+    wall_results_.resize(wall_pairs.size());
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().smallGeneration(), config_.threads, drifted);
+                              neighbours_.stats().smallGeneration(), config_.threads, drifted,
+                              [&](std::size_t first, std::size_t end) {
+                                evaluateWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_,
+                                                           first, end, wall_results_);
+                              });
   } else {
     // The drift has cleared them (kickAndDrift); else torques too, +0.0 without friction.
     if (!drifted) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
@@ -134,8 +142,11 @@ void World::computeForces(bool drifted) {
   }
   // The few pairs of large bodies and walls stay serial, after the body pairs.
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
-  addWallForces(p, neighbours_.smallWallPairs(), config_.walls, config_.wall_law, dt_, stats, config_.threads,
-                &wall_results_);
+  if (config_.threads > 1) {
+    addWallResults(p, wall_pairs, config_.wall_law, wall_results_, stats);
+  } else {
+    addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, 1, &wall_results_);
+  }
   addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, 1, &wall_results_);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
