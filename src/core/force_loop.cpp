@@ -123,14 +123,9 @@ void addWallResultsInOrder(Particles& p, const PairList& pairs, const WallPairRe
 
 template <bool kFriction>
 void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
-              ForceStats& stats, int threads, std::vector<WallPairResult>& results) {
-  const std::size_t n = pairs.size();
-  results.resize(n);
-  // A piece a thread, no smaller than kWallPiece pairs (a team costs a wake-up).
-  const std::size_t piece = std::max(kWallPiece, chunkCount(n, static_cast<std::size_t>(std::max(threads, 1))));
-  forEachChunk(threads, n, piece, [&](std::size_t begin, std::size_t end, std::size_t) {
-    evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, begin, end, results.data());
-  });
+              ForceStats& stats, std::vector<WallPairResult>& results) {
+  results.resize(pairs.size());
+  evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, 0, pairs.size(), results.data());
   addWallResultsInOrder<kFriction>(p, pairs, results.data(), stats);
 }
 
@@ -146,13 +141,13 @@ void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double 
 }
 
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats, int threads, std::vector<WallPairResult>* scratch) {
+                   double dt, ForceStats& stats, std::vector<WallPairResult>* scratch) {
   std::vector<WallPairResult> own;
   std::vector<WallPairResult>& results = scratch != nullptr ? *scratch : own;
   if (law.frictional()) {
-    wallLoop<true>(p, pairs, walls, law, dt, stats, threads, results);
+    wallLoop<true>(p, pairs, walls, law, dt, stats, results);
   } else {
-    wallLoop<false>(p, pairs, walls, law, dt, stats, threads, results);
+    wallLoop<false>(p, pairs, walls, law, dt, stats, results);
   }
 }
 

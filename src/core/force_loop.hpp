@@ -48,20 +48,15 @@ struct WallPairResult {
   Kind kind = kNone;  ///< nothing; the contact edge's spring alone (fx, fy); a contact
 };
 
-/// Below this many body-wall pairs a piece, addWallForces stays on one thread. A pair takes
-/// about 10 ns; a team's wake-up and join, and the reads of bodies another core moved, took
-/// longer than a thousand of them on a VM whose two vCPUs are 185 ns apart (the reference
-/// bed at 64k grains has about a thousand wall pairs: on one thread the step was 2 % faster,
-/// bench/RESULTS.md).
-constexpr std::size_t kWallPiece = 2048;
-
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
-/// The pairs' forces are evaluated on up to `threads` threads (pieces of at least
-/// kWallPiece pairs), then added in list order on this one: the same bits on any number.
-/// `scratch` keeps the per-pair results between calls (else they are allocated).
+/// Each pair's force is evaluated from its body's state, then all are added in list order.
+/// A threaded step evaluates them on its threads instead (evaluateWallForcesOfBodies), each
+/// thread the pairs of its own bodies within the pair forces' team: a team of their own (a
+/// wake-up, a join and the reads of bodies the other vCPU had moved) cost more than the
+/// thousand pairs of the 64k bed take, bench/RESULTS.md. `scratch` keeps the per-pair
+/// results between calls (else they are allocated).
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats, int threads = 1,
-                   std::vector<WallPairResult>* scratch = nullptr);
+                   double dt, ForceStats& stats, std::vector<WallPairResult>* scratch = nullptr);
 
 /// addWallForces in two halves, for a caller that evaluates the pairs on threads of its own
 /// (the threaded pair forces, each thread on the wall pairs of its own bodies). First the

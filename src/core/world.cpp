@@ -145,9 +145,9 @@ void World::computeForces(bool drifted) {
   if (config_.threads > 1) {
     addWallResults(p, wall_pairs, config_.wall_law, wall_results_, stats);
   } else {
-    addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, 1, &wall_results_);
+    addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, &wall_results_);
   }
-  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, 1, &wall_results_);
+  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &wall_results_);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
   // A fixed or driven body is held by a constraint that does the opposite of the contact

@@ -111,16 +111,15 @@ TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
   stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 800, 200);
 }
 
-// A row of grains along the floor of a box, every one a body-wall pair, more than three
-// pieces' worth, so that the wall forces are evaluated on the threads too (kWallPiece pairs
-// a piece at least): some
+// 1,400 grains along the floor of a box 1.4 m wide, every one a body-wall pair, so that
+// every thread's range of bodies has wall pairs to evaluate: some
 // pressed into the floor, most just above it, all falling onto it at different speeds,
 // sliding and spinning, so that contacts begin, slide (the slider's history) and part (the
 // edge impulse) at different steps.
 std::unique_ptr<World> makeFloorRow(double friction, int threads) {
   WorldConfig config = test::makeConfig(test::makeLaw(0.5, friction), 0.02, /*gravity=*/true);
-  const int grains = static_cast<int>(3 * kWallPiece) + 200;
-  config.walls = test::boxWalls(grains * 1.0e-3 + 2.0e-3, 0.05, true, true, true, false);
+  const int grains = 1400;
+  config.walls = test::boxWalls(1.402, 0.05, true, true, true, false);
   config.threads = threads;
   auto world = std::make_unique<World>(config);
   std::uint64_t state = 77;
@@ -144,7 +143,7 @@ TEST(ThreadedWorld, WallForcesOnThreadsAreTheSerialBits) {
     const auto serial = makeFloorRow(friction, 1);
     const auto two = makeFloorRow(friction, 2);
     const auto three = makeFloorRow(friction, 3);
-    ASSERT_GT(serial->neighbours().smallWallPairs().size(), 3 * kWallPiece);
+    ASSERT_GE(serial->neighbours().smallWallPairs().size(), 1400u);
     std::int64_t most = 0;  // contacts at the comparisons
     for (int k = 0; k < 300; ++k) {
       serial->step();
