@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/pair_kernel.hpp"
-#include "core/parallel_chunks.hpp"
 #include "core/pair_scatter.hpp"
 
 namespace crater {
