@@ -15,3 +15,7 @@ if(TARGET crater_view AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view_bench.cpp)
   target_link_libraries(view_bench PRIVATE crater_view PkgConfig::CRATER_HTTPLIB ${bench_layers}
                         benchmark::benchmark)
 endif()
+# A reading of the machine, not of Crater: how far apart its first two CPUs are.
+find_package(Threads REQUIRED)
+add_executable(vcpu_probe vcpu_probe.cpp)
+target_link_libraries(vcpu_probe PRIVATE Threads::Threads crater_warnings)

@@ -2,6 +2,7 @@
 // [--set KEY=VALUE]...:
 // throughput of the performance reference problem at several sizes and thread counts.
 #include <algorithm>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -274,6 +275,13 @@ int benchCommand(int argc, char** argv) {
                 f.pairs_per_particle, f.state_bytes_per_particle, f.bytes_per_pair,
                 f.rss_bytes_per_particle, 100.0 * f.steal_share);
   }
+  double merge_low = std::numeric_limits<double>::infinity(), merge_high = 0.0;
+  for (const BenchFigures& f : best) {
+    merge_low = std::min(merge_low, f.merge_bytes_per_pair);
+    merge_high = std::max(merge_high, f.merge_bytes_per_pair);
+  }
+  std::printf("B/pair leaves out the partial builds' second body list (the merge's buffer): %.1f to %.1f B a pair more\n",
+              merge_low, merge_high);
   printScaling(best, speeds, beds.size(), threads);
   if (slice > 0) printCleanScaling(clean, beds.size(), threads);
   return 0;

@@ -175,13 +175,12 @@ BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, d
     pairs += static_cast<double>(list->size());
     pair_bytes += pairListBytes(*list);
   }
-  // Scratch that grows with the pairs: the blocks one thread computes for the other, and
-  // the partial builds' second body list.
+  // Scratch that grows with the pairs: the blocks one thread computes for the other.
   pair_bytes += static_cast<double>(world.helpBufferBytes());
-  pair_bytes += static_cast<double>(world.neighbours().mergeBufferBytes());
   f.pairs_per_particle = pairs / n;
   f.state_bytes_per_particle = body_bytes / n;
   f.bytes_per_pair = pairs > 0 ? pair_bytes / pairs : 0.0;
+  f.merge_bytes_per_pair = pairs > 0 ? static_cast<double>(world.neighbours().mergeBufferBytes()) / pairs : 0.0;
   // The growth only: a case that reuses memory an earlier, larger one freed adds none,
   // and the process may give pages back on the way (which once printed as negative bytes).
   f.rss_bytes_per_particle = std::max(0.0, rss_added) / n;

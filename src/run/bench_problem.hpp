@@ -37,6 +37,9 @@ struct BenchFigures {
   double pairs_per_particle = 0.0;        ///< in the neighbour lists
   double state_bytes_per_particle = 0.0;  ///< body arrays and per-body list data [B]
   double bytes_per_pair = 0.0;            ///< a neighbour-list entry with its history [B]
+  /// the partial builds' second body list (the merge's buffer, with its room), per pair of
+  /// all the lists [B]: kept between builds, not in bytes_per_pair
+  double merge_bytes_per_pair = 0.0;
   double rss_bytes_per_particle = 0.0;    ///< resident memory the run added, per body [B]
   /// Share of the machine's CPU time (all CPUs) that its hypervisor took while the case was
   /// timed (/proc/stat's steal): above a percent or so, the host was busy and the timing
