@@ -99,15 +99,19 @@ void World::start() {
 }
 
 void World::sortSpatially() {
-  // Neighbours in space become neighbours in memory: bodies ordered by rows of cells about
-  // one grain high, then by x. With bodies in creation order (a random deposition), every
-  // pair of the force loop is a cache miss once the bodies outgrow the cache.
+  // Neighbours in space become neighbours in memory: bodies ordered by rows one grain high
+  // (two median radii), then by x. With bodies in creation order (a random deposition),
+  // every pair of the force loop is a cache miss once the bodies outgrow the cache. Rows two
+  // grains high (until session 21) made a pair reach twice as far down the list: the same
+  // speed on one thread, but the bodies that two threads' ranges share at their border are
+  // a row's worth, and at 64k grains two threads were 10 % slower (bench/RESULTS.md).
+  // Rows of one radius were 1 % slower again.
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (n < 2) return;
   std::vector<double> radii(p.radius);
   std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
-  const double row_height = 4.0 * radii[n / 2];
+  const double row_height = 2.0 * radii[n / 2];
   const double y0 = *std::min_element(p.y.begin(), p.y.end());
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t k = 0; k < n; ++k) order[k] = k;
