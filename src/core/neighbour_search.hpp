@@ -96,10 +96,7 @@ class NeighbourSearch {
            found_keys_.capacity() * sizeof(std::uint64_t);
   }
   /// Bytes of the partial builds' second body list (the merge's buffer), kept between builds.
-  std::size_t mergeBufferBytes() const {
-    return merged_.capacity() * (2 * sizeof(std::uint32_t) + sizeof(double) + sizeof(std::uint8_t)) +
-           merged_.xi.capacity() * sizeof(double);
-  }
+  std::size_t mergeBufferBytes() const { return merged_.bytesKept(); }
   const PairList& largePairs() const { return large_pairs_; }
   const PairList& smallWallPairs() const { return small_walls_; }
   const PairList& largeWallPairs() const { return large_walls_; }
@@ -131,8 +128,8 @@ class NeighbourSearch {
   /// On several threads, each merges a piece of the list (the same list either way). The
   /// merged list is built in `out`, then swapped with `list`.
   void mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out);
-  /// Gives the body list and the merge's buffer room for kMergeHeadroom more entries and
-  /// writes the buffer's pages once, so that the partial builds of a run neither reallocate
+  /// Gives the body list and the merge's buffer room for an eighth more entries and writes
+  /// the buffer's pages once, so that the partial builds of a run neither reallocate
   /// nor fault in memory while it steps (on two threads a partial build at 64k grains took
   /// 2.6 times as long while the buffer was new: bench/RESULTS.md).
   void prepareMergeBuffer();

@@ -46,6 +46,11 @@ struct PairList {
   }
   /// Entries the arrays have room for.
   std::size_t capacity() const { return i.capacity(); }
+  /// Bytes the arrays hold, their room included.
+  std::size_t bytesKept() const {
+    return (i.capacity() + j.capacity()) * sizeof(std::uint32_t) + (gamma.capacity() + xi.capacity()) * sizeof(double) +
+           touching.capacity() * sizeof(std::uint8_t);
+  }
   void push(std::uint32_t a, std::uint32_t b, double dashpot) {
     i.push_back(a);
     j.push_back(b);
