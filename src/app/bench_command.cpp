@@ -2,9 +2,9 @@
 // [--set KEY=VALUE]...:
 // throughput of the performance reference problem at several sizes and thread counts.
 #include <algorithm>
-#include <limits>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>

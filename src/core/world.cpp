@@ -151,7 +151,7 @@ void World::computeForces(bool drifted) {
   } else {
     addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, &wall_results_);
   }
-  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &wall_results_);
+  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &large_wall_results_);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
   // A fixed or driven body is held by a constraint that does the opposite of the contact

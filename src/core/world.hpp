@@ -185,7 +185,10 @@ class World {
   ThreadedPairForces threaded_pairs_;
   BodyRecordWindow pair_window_;  ///< scratch of the serial pair loop's gather  ///< scratch of threads > 1, rebuilt from the lists
   std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the threaded pass over the bodies
-  std::vector<WallPairResult> wall_results_;  ///< scratch of the body-wall forces (addWallForces)
+  std::vector<WallPairResult> wall_results_;  ///< scratch of the small bodies' wall forces
+  /// The large bodies' own: one scratch for both lists was resized between their lengths,
+  /// and the small list's entries written anew, twice a step.
+  std::vector<WallPairResult> large_wall_results_;
 };
 
 }  // namespace crater
