@@ -202,9 +202,13 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     PairBlockStats so_far = step_so_far;
     const std::size_t end = first_block_[r + 1];
     std::size_t c = first_block_[r];
+    // Counted here and stored once: the threads' counts share a cache line, and a store to
+    // it a block took the line from the other vCPU's cache every block (bench/RESULTS.md,
+    // session 22).
+    std::size_t computed = 0;
     if (team == 2) {
       // The front, block by block, until it meets what the helper took.
-      for (; help_.claims[r].takeFront(c); ++computed_[thread]) {
+      for (; help_.claims[r].takeFront(c); ++computed) {
         runBlock(mine, c, batch, scatter, so_far);
         so_far = blocks_[c];
       }
@@ -220,11 +224,12 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
         }
       }
     } else {
-      for (; c < end; ++c, ++computed_[thread]) {
+      for (; c < end; ++c, ++computed) {
         runBlock(mine, c, batch, scatter, so_far);
         so_far = blocks_[c];
       }
     }
+    computed_[thread] += computed;
     if (t == 1) range1_kept_all.store(true, std::memory_order_release);
   };
   // Thread `thread`, its own range done, computes range t's last blocks into the buffers.
