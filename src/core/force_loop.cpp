@@ -94,8 +94,41 @@ void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, 
   }
 }
 
-// The second half, serial and in list order: what the one loop this was before added, in
-// the order it added it.
+// The second half's forces alone, for results [first, end), in list order: what the one
+// loop adds to the bodies, in the order it adds it.
+template <bool kFriction>
+void addWallResultsToBodies(Particles& p, const PairList& pairs, const WallPairResult* results,
+                            std::size_t first, std::size_t end) {
+  for (std::size_t k = first; k < end; ++k) {
+    const WallPairResult& r = results[k];
+    const std::uint32_t a = pairs.i[k];
+    if (r.kind == WallPairResult::kNone) continue;
+    if (r.kind == WallPairResult::kEdge) {
+      p.sums[a].fx += r.fx;
+      p.sums[a].fy += r.fy;
+      continue;
+    }
+    if constexpr (kFriction) p.sums[a].torque += r.torque;
+    p.sums[a].fx += r.fx;
+    p.sums[a].fy += r.fy;
+    p.sums[a].contact_force += r.normal;
+  }
+}
+
+// The second half's statistics alone, in list order: what the one loop adds to `stats`.
+template <bool kFriction>
+void addWallResultStats(const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const WallPairResult& r = results[k];
+    if (r.kind != WallPairResult::kContact) continue;
+    if constexpr (kFriction) stats.slip_dissipation += r.slip_dissipation;
+    stats.normal_dissipation += r.normal_dissipation;
+    ++stats.contacts;
+    stats.note(r.overlap_ratio, pairs.i[k], -1 - static_cast<std::int64_t>(pairs.j[k]));
+  }
+}
+
+// The second half, serial and in list order: the forces and the statistics in one loop.
 template <bool kFriction>
 void addWallResultsInOrder(Particles& p, const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -150,25 +183,27 @@ void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const Cont
   }
 }
 
-void evaluateWallForcesOfBodies(const Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                                double dt, std::size_t first_body, std::size_t end_body,
-                                std::vector<WallPairResult>& results) {
+void addWallForcesOfBodies(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
+                           double dt, std::size_t first_body, std::size_t end_body,
+                           std::vector<WallPairResult>& results) {
   // The list is sorted by (body, wall): the bodies' pairs are one run of it.
   const auto first = static_cast<std::size_t>(std::lower_bound(pairs.i.begin(), pairs.i.end(), first_body) - pairs.i.begin());
   const auto end = static_cast<std::size_t>(std::lower_bound(pairs.i.begin() + static_cast<long>(first), pairs.i.end(), end_body) - pairs.i.begin());
   if (law.frictional()) {
     evaluateWallPairs<true>(p, pairs, walls, law, dt, first, end, results.data());
+    addWallResultsToBodies<true>(p, pairs, results.data(), first, end);
   } else {
     evaluateWallPairs<false>(p, pairs, walls, law, dt, first, end, results.data());
+    addWallResultsToBodies<false>(p, pairs, results.data(), first, end);
   }
 }
 
-void addWallResults(Particles& p, const PairList& pairs, const ContactLaw& law,
-                    const std::vector<WallPairResult>& results, ForceStats& stats) {
+void addWallStats(const PairList& pairs, const ContactLaw& law, const std::vector<WallPairResult>& results,
+                  ForceStats& stats) {
   if (law.frictional()) {
-    addWallResultsInOrder<true>(p, pairs, results.data(), stats);
+    addWallResultStats<true>(pairs, results.data(), stats);
   } else {
-    addWallResultsInOrder<false>(p, pairs, results.data(), stats);
+    addWallResultStats<false>(pairs, results.data(), stats);
   }
 }
 

@@ -258,8 +258,19 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       helped.fetch_add(1, std::memory_order_relaxed);
     }
   };
+  // Range t's bodies past its shared limit have all their additions once the range is
+  // done (no other range touches them); its bodies up to the limit (the band) once its kept
+  // additions are in.
+  auto pastBand = [&](int t) {
+    const auto r = static_cast<std::size_t>(t);
+    const auto past = static_cast<std::size_t>(shared_limit_[r] + 1);
+    return std::clamp(past, body_border_[r], body_border_[r + 1]);
+  };
   auto ownBodies = [&](int t) {
-    own_bodies(body_border_[static_cast<std::size_t>(t)], body_border_[static_cast<std::size_t>(t) + 1]);
+    if (own_bodies) own_bodies(pastBand(t), body_border_[static_cast<std::size_t>(t) + 1]);
+  };
+  auto bandBodies = [&](int t) {
+    if (own_bodies) own_bodies(body_border_[static_cast<std::size_t>(t)], pastBand(t));
   };
   for (BodyRecordWindow& window : windows_) window.invalidate();  // the bodies have moved
   // With two ranges on two threads, range 0's thread adds range 1's kept additions as soon
@@ -280,13 +291,14 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     }
     const double start = omp_get_wtime();
     for (int t = me; t < team; t += got) ownRange(t, thread);
-    for (int t = me; t < team && own_bodies; t += got) ownBodies(t);
+    for (int t = me; t < team; t += got) ownBodies(t);
     if (team == 2 && got == 2) {
       // Range 1's kept additions first if they are ready (they are, unless range 1's
       // thread is far behind): thread 0 is then done with them before it helps, and the
       // help evens out what they cost.
       if (me == 0 && range1_kept_all.load(std::memory_order_acquire)) {
         addDeferred<kFriction>(p, deferred_[1]);
+        bandBodies(1);
         kept_added = true;
       }
       helpRange(1 - me, thread);
@@ -294,6 +306,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
       if (me == 0 && !kept_added) {
         waitFor([&] { return range1_kept_all.load(std::memory_order_acquire); });
         addDeferred<kFriction>(p, deferred_[1]);
+        bandBodies(1);
         kept_added = true;
       }
     } else if (me < team) {
@@ -305,12 +318,13 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     for (int t = 0; t < team; ++t) zeroShare(t);
   }
   for (int t = 0; t < team; ++t) ownRange(t, static_cast<std::size_t>(t));
-  for (int t = 0; t < team && own_bodies; ++t) ownBodies(t);
+  for (int t = 0; t < team; ++t) ownBodies(t);
 #endif
   helped_ = helped.load(std::memory_order_relaxed);
   // What each range kept comes after every earlier range's additions: range by range.
   if (!kept_added) {
     for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);
+    for (int t = 0; t < team; ++t) bandBodies(t);
   }
 }
 

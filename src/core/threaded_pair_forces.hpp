@@ -44,9 +44,12 @@ class ThreadedPairForces {
   /// `pairs` is rebuilt (the neighbour search's build counter): the split is remade then.
   /// `sums_zero`: the sums are zero already (the pass over the bodies cleared them), so the
   /// fill is left out.
-  /// `own_bodies(first, end)`, if set, is called on each thread, once its pairs are done,
-  /// for the bodies [first, end) of its range (bodyBorders), to do work of those bodies that
-  /// reads their state and not the sums (the wall pairs' forces): every body once.
+  /// `own_bodies(first, end)`, if set, is called for every body once, for runs [first, end)
+  /// of one range's bodies (bodyBorders), as soon as the bodies' sums hold all their pairs'
+  /// additions, and mostly on the thread of their range: to add more forces to them (the
+  /// wall pairs') after the pairs', as a serial loop would. A range's bodies past what the
+  /// ranges before it touch are handed over when its pairs are done; the others (the band
+  /// at its start) once its kept additions are in, by the thread that adds those.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                  ForceStats& stats, std::int64_t list_generation, int threads,
                  bool sums_zero = false,

@@ -128,29 +128,29 @@ void World::computeForces(bool drifted) {
   Particles& p = particles_;
   ForceStats stats;
   PairList& wall_pairs = neighbours_.smallWallPairs();
+  // Each body gets its body pairs' forces, then its walls', then the large bodies' pairs'
+  // (the large bodies' walls last), and the statistics come in that order too.
   if (config_.threads > 1) {
     // Sets the arrays, zero fill included, to what the serial lines below would give. Each
-    // thread evaluates the wall pairs of its own bodies too, whose state it just moved;
-    // they are added below, after the large bodies' pairs, as on one thread.
+    // thread adds the wall pairs of its own bodies too, whose state it just moved, once
+    // their body pairs are in: so the bodies along the bed's sides and floor no longer have
+    // their sums taken to one thread and back each step. Their statistics come below.
     wall_results_.resize(wall_pairs.size());
     threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
                               neighbours_.stats().smallGeneration(), config_.threads, drifted,
                               [&](std::size_t first, std::size_t end) {
-                                evaluateWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_,
-                                                           first, end, wall_results_);
+                                addWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_,
+                                                      first, end, wall_results_);
                               });
+    addWallStats(wall_pairs, config_.wall_law, wall_results_, stats);
   } else {
     // The drift has cleared them (kickAndDrift); else torques too, +0.0 without friction.
     if (!drifted) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
-  }
-  // The few pairs of large bodies and walls stay serial, after the body pairs.
-  addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
-  if (config_.threads > 1) {
-    addWallResults(p, wall_pairs, config_.wall_law, wall_results_, stats);
-  } else {
     addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, &wall_results_);
   }
+  // The few pairs of large bodies stay serial.
+  addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
   addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &large_wall_results_);
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,57 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     ASSERT_EQ(borders.size(), shares.size() + 1);
     const double first = static_cast<double>(borders[1]) / static_cast<double>(threaded.size());
     EXPECT_NEAR(first, shares[0], 0.1);
+    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
+  }
+}
+
+// The bodies are handed to own_bodies (where the wall pairs' forces are added) each once,
+// and only when their sums hold every pair's addition: the serial loop's final bits. A body
+// handed over early, before the kept additions of the band at a range's start, would have
+// its wall forces added out of the serial order.
+TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
+  const auto world = makeBed(120);
+  const ContactLaw& law = world->config().body_law;
+  const double dt = world->dt();
+  const PairList& list = world->neighbours().bodyPairs();
+  ASSERT_GE(list.size(), 24 * kPairBlock);
+
+  Particles serial = world->particles();
+  PairList serial_pairs = list;
+  ForceStats serial_stats;
+  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
+  addPairForces(serial, serial_pairs, law, dt, serial_stats);
+  const std::size_t n = serial.size();
+
+  const std::vector<std::vector<double>> splits = {
+      {0.5, 0.5}, {0.97, 0.03}, {0.03, 0.97}, {0.2, 0.3, 0.5}, {0.45, 0.1, 0.45}};
+  for (const std::vector<double>& shares : splits) {
+    SCOPED_TRACE(testing::Message() << shares.size() << " threads, first share " << shares[0]);
+    Particles threaded = world->particles();
+    PairList threaded_pairs = list;
+    ForceStats stats;
+    ThreadedPairForces forces;
+    forces.setShares(shares);
+    std::vector<std::atomic<int>> handed(n);
+    std::vector<ContactSums> seen(n);
+    forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1,
+                     static_cast<int>(shares.size()), /*sums_zero=*/false,
+                     [&](std::size_t first, std::size_t end) {
+                       ASSERT_LE(first, end);
+                       ASSERT_LE(end, n);
+                       for (std::size_t b = first; b < end; ++b) {
+                         handed[b].fetch_add(1, std::memory_order_relaxed);
+                         seen[b] = threaded.sums[b];
+                       }
+                     });
+    std::size_t wrong_count = 0, early = 0;
+    for (std::size_t b = 0; b < n; ++b) {
+      wrong_count += handed[b].load() != 1;
+      early += !(seen[b] == serial.sums[b]);
+    }
+    EXPECT_EQ(wrong_count, 0u) << "bodies not handed over exactly once";
+    EXPECT_EQ(early, 0u) << "bodies handed over before all their pairs were added";
+    // Handing over changes nothing else.
     expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
   }
 }
