@@ -99,26 +99,34 @@ void World::start() {
 }
 
 void World::sortSpatially() {
-  // Neighbours in space become neighbours in memory: bodies ordered by rows one grain high
-  // (two median radii), then by x. With bodies in creation order (a random deposition),
-  // every pair of the force loop is a cache miss once the bodies outgrow the cache. Rows two
-  // grains high (until session 21) made a pair reach twice as far down the list: the same
-  // speed on one thread, but the bodies that two threads' ranges share at their border are
-  // a row's worth, and at 64k grains two threads were 10 % slower (bench/RESULTS.md).
-  // Rows of one radius were 1 % slower again.
+  // Neighbours in space become neighbours in memory: bodies ordered by strips one grain
+  // wide (two median radii), then along the strip. With bodies in creation order (a random
+  // deposition), every pair of the force loop is a cache miss once the bodies outgrow the
+  // cache. The strips run across the bed's shorter side: a pair then reaches the fewest
+  // bodies down the list, and the bodies that two threads' ranges share at their border
+  // (the strip after the border) are the fewest. A bed wider than deep is ordered column by
+  // column, bottom to top: at 64k grains (640 wide, 100 deep) the shared band fell from
+  // about 700 bodies to 200, and two threads ran 10 % faster (bench/RESULTS.md, session 22).
+  // Strips two grains wide (until session 21) made the band twice as wide again; strips of
+  // one radius were 1 % slower.
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (n < 2) return;
   std::vector<double> radii(p.radius);
   std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
-  const double row_height = 2.0 * radii[n / 2];
-  const double y0 = *std::min_element(p.y.begin(), p.y.end());
+  const double strip_width = 2.0 * radii[n / 2];
+  const auto [x_low, x_high] = std::minmax_element(p.x.begin(), p.x.end());
+  const auto [y_low, y_high] = std::minmax_element(p.y.begin(), p.y.end());
+  const bool columns = *x_high - *x_low > *y_high - *y_low;
+  const std::vector<double>& across = columns ? p.x : p.y;  // which strip
+  const std::vector<double>& along = columns ? p.y : p.x;   // where in it
+  const double start = columns ? *x_low : *y_low;
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t k = 0; k < n; ++k) order[k] = k;
-  auto row = [&](std::uint32_t k) { return std::floor((p.y[k] - y0) / row_height); };
+  auto strip = [&](std::uint32_t k) { return std::floor((across[k] - start) / strip_width); };
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const double ra = row(a), rb = row(b);
-    return ra < rb || (ra == rb && p.x[a] < p.x[b]);
+    const double sa = strip(a), sb = strip(b);
+    return sa < sb || (sa == sb && along[a] < along[b]);
   });
   p.permute(order);
   for (std::uint32_t k = 0; k < n; ++k) index_of_id_[p.id[k]] = k;
