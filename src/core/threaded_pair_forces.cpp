@@ -141,13 +141,17 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
     std::fill(p.sums + from, p.sums + to, ContactSums{});
   };
-  // Two ranges: their blocks are taken through the claims, so that the thread done first can
-  // take the other's last ones.
+  // Two ranges: their last blocks are taken through the claims, so that the thread done
+  // first can take the other's. The helper takes none below a range's help floor, so the
+  // owner runs the blocks before it without a claim: an atomic a block waits for every
+  // store before it to reach the cache, and the scatter's stores are many.
   const std::int64_t call = ++help_.call;
+  auto helpFloor = [&](std::size_t r) {
+    const std::size_t end = first_block_[r + 1];
+    return end - std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
+  };
   if (team == 2) {
-    for (std::size_t t = 0; t < 2; ++t) {
-      help_.claims[t].reset(first_block_[t], first_block_[t + 1]);
-    }
+    for (std::size_t t = 0; t < 2; ++t) help_.claims[t].reset(helpFloor(t), first_block_[t + 1]);
   }
   computed_.assign(static_cast<std::size_t>(team), 0);
   // The kernel and the statistics of block c, exactly as the serial loop's block gathers
@@ -207,7 +211,12 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     // session 22).
     std::size_t computed = 0;
     if (team == 2) {
-      // The front, block by block, until it meets what the helper took.
+      // The front, block by block: first the blocks no helper takes, then through the
+      // claims until it meets what the helper took.
+      for (const std::size_t floor = helpFloor(r); c < floor; ++c, ++computed) {
+        runBlock(mine, c, batch, scatter, so_far);
+        so_far = blocks_[c];
+      }
       for (; help_.claims[r].takeFront(c); ++computed) {
         runBlock(mine, c, batch, scatter, so_far);
         so_far = blocks_[c];
@@ -237,11 +246,10 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
   auto helpRange = [&](int t, std::size_t thread) {
     const auto r = static_cast<std::size_t>(t);
     const std::size_t end = first_block_[r + 1];
-    const std::size_t most = std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
     const BodyArrays mine = windowOf(thread);
     PairBatch batch;
-    // The back block while the helped ones stay within `most`.
-    for (std::size_t c = 0; help_.claims[r].takeBack(c, end - most);) {
+    // The back block while it lies above the help floor.
+    for (std::size_t c = 0; help_.claims[r].takeBack(c, helpFloor(r));) {
       const std::size_t slot = end - 1 - c;
       std::unique_ptr<PairForces[]>& results = help_.results[r][slot];
       if (!results) results = std::make_unique_for_overwrite<PairForces[]>(kBatchesPerBlock);
