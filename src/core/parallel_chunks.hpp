@@ -85,6 +85,9 @@ inline std::size_t rangeChunkCount(const std::vector<std::size_t>& borders, std:
   return count;
 }
 
+/// forEachRangeShared's other threads take no more than 1/kStealShare of a range's pieces.
+constexpr std::size_t kStealShare = 4;
+
 /// Calls body(begin, end, slot) once for every piece of `chunk` items of the ranges of
 /// `borders` (ascending, borders.size() - 1 ranges), slot in [0, rangeChunkCount(borders,
 /// chunk)), for work that may run in any order and on any thread (each item's update its
@@ -92,7 +95,8 @@ inline std::size_t rangeChunkCount(const std::vector<std::size_t>& borders, std:
 /// start, so that a split chosen by the caller holds (the threaded pair forces place theirs
 /// by the threads' speeds, and the pass over the bodies follows it, so that each thread
 /// meets the bodies of its own pairs). Once its range is done, a thread takes the pieces
-/// left at the ends of the others: one slower in a step no longer keeps the rest waiting.
+/// left at the ends of the others, within their last 1/kStealShare: one slower in a step
+/// no longer keeps the rest waiting.
 /// `descending`: each range's thread takes its pieces from the range's end instead, and the
 /// others from its start (the same pieces and slots, in the other order). `body` must not
 /// throw.
@@ -110,19 +114,27 @@ void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chu
   };
 #ifdef _OPENMP
   if (team > 1) {
+    // Others take only a range's last pieces, from its floor on: the owner does the pieces
+    // before it without a claim (an atomic a piece waits for the piece's many stores to
+    // reach the cache, bench/RESULTS.md, session 22).
+    auto floor = [&](std::size_t t) {
+      const std::size_t count = first[t + 1] - first[t];
+      return count - std::min(count, std::max<std::size_t>(1, count / kStealShare));
+    };
     const std::unique_ptr<RangeClaims[]> claims(new RangeClaims[team]);
-    for (std::size_t t = 0; t < team; ++t) claims[t].reset(0, first[t + 1] - first[t]);
+    for (std::size_t t = 0; t < team; ++t) claims[t].reset(floor(t), first[t + 1] - first[t]);
 #pragma omp parallel num_threads(static_cast<int>(team))
     {
       const auto got = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       std::size_t c = 0;
       for (std::size_t t = me; t < team; t += got) {
+        for (std::size_t own = 0; own < floor(t); ++own) piece(t, own);
         while (claims[t].takeFront(c)) piece(t, c);
       }
       for (std::size_t k = 1; k < team; ++k) {
         const std::size_t t = (me + k) % team;
-        while (claims[t].takeBack(c)) piece(t, c);
+        while (claims[t].takeBack(c, floor(t))) piece(t, c);
       }
     }
     return;

@@ -1,9 +1,11 @@
 // forEachRangeShared: every piece of every range is handed out exactly once, with its own
 // slot, whatever the borders and the team, also when one thread is slow and the others
-// take the pieces left at the end of its range; and each range's thread meets its own
-// pieces in order, up the range or (descending) down it.
+// take the pieces left at the end of its range (no more than its last 1/kStealShare);
+// and each range's thread meets its own pieces in order, up the range or (descending)
+// down it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -48,7 +50,16 @@ void expectEachOnce(const std::vector<std::size_t>& borders, std::size_t chunk, 
 #ifdef _OPENMP
     const bool mine = begin >= borders[static_cast<std::size_t>(omp_get_thread_num())] &&
                       begin < borders[static_cast<std::size_t>(omp_get_thread_num()) + 1];
-    if (!mine) stolen.fetch_add(1);
+    if (!mine) {
+      stolen.fetch_add(1);
+      // Taken from the end of the owner's walk, within its last 1/kStealShare.
+      std::size_t t = 0;
+      while (begin >= borders[t + 1]) ++t;
+      const std::size_t count = chunkCount(borders[t + 1] - borders[t], chunk);
+      const std::size_t index = (begin - borders[t]) / chunk;
+      const std::size_t walked = descending ? count - 1 - index : index;
+      EXPECT_GE(walked, count - std::max<std::size_t>(1, count / kStealShare)) << "range " << t;
+    }
     if (mine && omp_get_num_threads() == static_cast<int>(ranges)) {
       const std::lock_guard<std::mutex> hold(own_lock);
       own[static_cast<std::size_t>(omp_get_thread_num())].push_back(begin);
