@@ -6,7 +6,8 @@
 // which IEEE defines as b + (-f)), a gets r_a F_t and b gets r_b F_t in torque, both get
 // |F_n| in contact force. A thread that owns a range of pairs adds straight to the bodies
 // no earlier range can touch, and keeps its contributions to the others (DeferredForce) to
-// be added after every earlier range, in pair order: the serial order, whatever the split.
+// be added after every earlier range, in pair order: the serial order, whatever the split
+// (the contributions that are all zero need no keeping: scatterBatchDeferring).
 #pragma once
 
 #include <algorithm>
@@ -121,7 +122,10 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
 
 /// scatterBatch for a thread's range of pairs: contributions to bodies up to `shared_limit`
 /// (the largest body an earlier range touches) go to `deferred`, in pair order, a's before
-/// b's; the rest are added at once. The same operations on every body as scatterBatch.
+/// b's; the rest are added at once. The same operations on every body as scatterBatch, less
+/// the kept contributions whose four numbers are all +-0 (an apart pair's): a sum starts at
+/// +0.0 and adding numbers to it never makes it -0.0, so adding +-0 to it changes no bit.
+/// Half the kept contributions are such, and every one kept crosses to the other vCPU.
 template <bool kFriction, class Batch>
 inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                   std::size_t count, const Batch& batch,
@@ -145,12 +149,15 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
     std::size_t used = deferred.size();
     deferred.resize(used + 2 * (count - count % 4));  // room for every side of the groups
     DeferredForce* const kept = deferred.data();
+    const __m256d zero = _mm256_setzero_pd();
     auto add = [&](std::uint32_t body, ContactSums* spare_slot, __m256d sums) {
       const bool keep = body <= shared_limit;
+      // Not equal, or unordered: a NaN is kept.
+      const bool nonzero = _mm256_movemask_pd(_mm256_cmp_pd(sums, zero, _CMP_NEQ_UQ)) != 0;
       DeferredForce& entry = kept[used];
       entry.body = body;
       _mm256_storeu_pd(&entry.fx, sums);
-      used += keep;
+      used += keep & nonzero;
       double* to = reinterpret_cast<double*>(keep ? spare_slot : p.sums + body);
       _mm256_store_pd(to, _mm256_add_pd(_mm256_load_pd(to), sums));
     };
@@ -165,12 +172,15 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
     deferred.resize(used);
   }
 #endif
+  // Zero (+0 or -0, as != says) in all four numbers.
+  auto zero = [](const DeferredForce& d) { return !(d.fx != 0.0 || d.fy != 0.0 || d.torque != 0.0 || d.normal != 0.0); };
   for (; k < count; ++k) {
     const std::uint32_t a = q.i[begin + k], b = q.j[begin + k];
     const double ta = kFriction ? batch.torque_a[k] : 0.0;
     const double tb = kFriction ? batch.torque_b[k] : 0.0;
     if (a <= shared_limit) {
-      deferred.push_back({a, batch.fx[k], batch.fy[k], ta, batch.normal[k]});
+      const DeferredForce d{a, batch.fx[k], batch.fy[k], ta, batch.normal[k]};
+      if (!zero(d)) deferred.push_back(d);
     } else {
       ContactSums& s = p.sums[a];
       s.fx += batch.fx[k];
@@ -179,7 +189,8 @@ inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std:
       s.contact_force += batch.normal[k];
     }
     if (b <= shared_limit) {
-      deferred.push_back({b, -batch.fx[k], -batch.fy[k], tb, batch.normal[k]});
+      const DeferredForce d{b, -batch.fx[k], -batch.fy[k], tb, batch.normal[k]};
+      if (!zero(d)) deferred.push_back(d);
     } else {
       ContactSums& s = p.sums[b];
       s.fx -= batch.fx[k];

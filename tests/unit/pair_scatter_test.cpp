@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -131,7 +133,8 @@ TEST(PairScatter, WithoutFrictionTheTorquesStayZero) {
 }
 
 /// The definition of scatterBatchDeferring: pair by pair, a then b, a side whose body is at
-/// most `limit` kept in order, the others added.
+/// most `limit` kept in order unless its four numbers are all +-0 (then it changes no sum),
+/// the others added.
 void referenceDeferring(Particles& p, const PairList& pairs, std::size_t begin, std::size_t count,
                         const PairBatch& batch, std::uint32_t limit, std::vector<DeferredForce>& kept) {
   for (std::size_t k = 0; k < count; ++k) {
@@ -140,7 +143,8 @@ void referenceDeferring(Particles& p, const PairList& pairs, std::size_t begin, 
     const DeferredForce to_b{b, -batch.fx[k], -batch.fy[k], batch.torque_b[k], batch.normal[k]};
     for (const DeferredForce& d : {to_a, to_b}) {
       if (d.body <= limit) {
-        kept.push_back(d);
+        const bool zero = d.fx == 0.0 && d.fy == 0.0 && d.torque == 0.0 && d.normal == 0.0;
+        if (!zero) kept.push_back(d);
       } else {
         ContactSums& s = p.sums[d.body];
         s.fx += d.fx;
@@ -181,6 +185,27 @@ TEST(PairScatter, DeferringKeepsTheSidesUpToTheLimitInOrderAndAddsTheRest) {
       ASSERT_EQ(bits(kept[k].torque), bits(want_kept[k].torque)) << "entry " << k;
       ASSERT_EQ(bits(kept[k].normal), bits(want_kept[k].normal)) << "entry " << k;
     }
+  }
+}
+
+// A side that is not a number is kept, whatever its other numbers: a NaN must reach the
+// body's sums, where the run's checks stop it.
+TEST(PairScatter, DeferringKeepsASideThatIsNotANumber) {
+  for (const std::size_t count : {3u, 8u}) {  // the scalar loop alone, and groups of four
+    Case c = randomCase(600, 5);
+    ASSERT_GE(c.pairs.size(), count);
+    PairBatch batch;
+    for (std::size_t k = 0; k < count; ++k) {
+      batch.fx[k] = batch.fy[k] = batch.torque_a[k] = batch.torque_b[k] = batch.normal[k] = 0.0;
+    }
+    batch.fy[1] = std::numeric_limits<double>::quiet_NaN();
+    std::vector<DeferredForce> kept;
+    const std::uint32_t limit = c.pairs.j[count - 1];  // every side of the batch is kept or zero
+    scatterBatchDeferring<true>(BodyArrays(c.bodies), PairArrays(c.pairs), 0, count, batch, limit, kept);
+    ASSERT_EQ(kept.size(), 2u) << count << " pairs";
+    EXPECT_EQ(kept[0].body, c.pairs.i[1]);
+    EXPECT_EQ(kept[1].body, c.pairs.j[1]);
+    EXPECT_TRUE(std::isnan(kept[0].fy) && std::isnan(kept[1].fy));
   }
 }
 
