@@ -56,6 +56,7 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   while (count(box.xmax - box.xmin) * count(box.ymax - box.ymin) > static_cast<double>(max_cells)) h *= 1.5;
   nx_ = static_cast<int>(count(box.xmax - box.xmin));
   ny_ = static_cast<int>(count(box.ymax - box.ymin));
+  column_major_ = nx_ > ny_;
   x0_ = box.xmin;
   y0_ = box.ymin;
   inv_h_ = 1.0 / h;

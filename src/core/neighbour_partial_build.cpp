@@ -231,8 +231,8 @@ void NeighbourSearch::findAllPartners(const Particles& p, std::uint32_t m,
   const int cy = grid_.rowOf(p.y[m]);
   const int x_lo = std::max(0, cx - 1), x_hi = std::min(grid_.columns() - 1, cx + 1);
   const int y_lo = std::max(0, cy - 1), y_hi = std::min(grid_.rows() - 1, cy + 1);
-  for (int gy = y_lo; gy <= y_hi; ++gy) {
-    for (const std::uint32_t* it = grid_.begin(x_lo, gy); it != grid_.end(x_hi, gy); ++it) {
+  grid_.forEachRun(x_lo, x_hi, y_lo, y_hi, [&](const std::uint32_t* from, const std::uint32_t* to) {
+    for (const std::uint32_t* it = from; it != to; ++it) {
       const std::uint32_t b = *it;
       const double dx = p.x[b] - p.x[m];
       const double dy = p.y[b] - p.y[m];
@@ -241,7 +241,7 @@ void NeighbourSearch::findAllPartners(const Particles& p, std::uint32_t m,
         keys.push_back(PairList::key(std::min(m, b), std::max(m, b)));
       }
     }
-  }
+  });
 }
 
 }  // namespace crater

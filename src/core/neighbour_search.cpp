@@ -218,16 +218,16 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
   const int x_lo = std::max(0, cx - 1), x_hi = std::min(grid_.columns() - 1, cx + 1);
   const int y_lo = std::max(0, cy - 1), y_hi = std::min(grid_.rows() - 1, cy + 1);
   std::size_t candidates = 0;
-  for (int gy = y_lo; gy <= y_hi; ++gy) {
-    candidates += static_cast<std::size_t>(grid_.end(x_hi, gy) - grid_.begin(x_lo, gy));
-  }
+  grid_.forEachRun(x_lo, x_hi, y_lo, y_hi, [&](const std::uint32_t* from, const std::uint32_t* to) {
+    candidates += static_cast<std::size_t>(to - from);
+  });
   out.resize(first + candidates);
   std::uint32_t* const kept = out.data() + first;
   std::size_t n = 0;
   const double xa = p.x[a], ya = p.y[a], ra = p.radius[a];
-  for (int gy = y_lo; gy <= y_hi; ++gy) {
-    // The cells of a row are contiguous in the grid: one run of bodies from x_lo to x_hi.
-    for (const std::uint32_t* it = grid_.begin(x_lo, gy); it != grid_.end(x_hi, gy); ++it) {
+  // A row's (or a column's) cells are contiguous in the grid: one run of bodies each.
+  grid_.forEachRun(x_lo, x_hi, y_lo, y_hi, [&](const std::uint32_t* from, const std::uint32_t* to) {
+    for (const std::uint32_t* it = from; it != to; ++it) {
       const std::uint32_t b = *it;
       const double dx = p.x[b] - xa;
       const double dy = p.y[b] - ya;
@@ -235,7 +235,7 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
       kept[n] = b;
       n += (b > a) & (dx * dx + dy * dy < reach * reach);
     }
-  }
+  });
   out.resize(first + n);
   std::sort(out.begin() + static_cast<long>(first), out.end());
 }

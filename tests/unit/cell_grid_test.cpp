@@ -2,9 +2,11 @@
 // every cell the same bodies in the same order (the order the neighbour search meets them
 // in, which fixes the order of the pair list and so the bits of a run). Checked on a bed
 // with a far-flung grain (the grid widens its cells to its budget) and on a subset of the
-// bodies out of index order, each against a brute-force binning of its own.
+// bodies out of index order, each against a brute-force binning of its own; and the runs
+// of cells a search walks cover exactly the cells asked for.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -86,6 +88,42 @@ TEST(CellGrid, ThreadsKeepTheOrderOfAnyMemberList) {
     if (k % 2 == 1) members.push_back(static_cast<std::uint32_t>(k));
   }
   expectSameGridOnThreads(c, members, 1.6e-3, 4 * members.size());
+}
+
+// forEachRun gives, for any block of cells, their bodies and no others: cell by cell, in
+// the order the grid stores them (row by row, or column by column in a grid wider than
+// high, whose bodies are sorted in columns).
+void expectRunsCoverBlocks(const Cloud& c, bool column_major) {
+  std::vector<std::uint32_t> all(c.x.size());
+  for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
+  CellGrid g;
+  g.build(c.x, c.y, all, 1.6e-3, 4 * all.size(), 1);
+  ASSERT_EQ(g.columnMajor(), column_major);
+  const int nx = g.columns(), ny = g.rows();
+  for (const auto& [x_lo, x_hi, y_lo, y_hi] : std::vector<std::array<int, 4>>{
+           {0, 1, 0, 1}, {0, 2, 0, 2}, {nx / 2, nx / 2 + 2, ny / 3, ny / 3 + 2}, {nx - 3, nx - 1, ny - 2, ny - 1},
+           {1, nx - 2, 0, 0}, {0, 0, 1, ny - 2}}) {
+    std::vector<std::uint32_t> got, want;
+    g.forEachRun(x_lo, x_hi, y_lo, y_hi, [&](const std::uint32_t* from, const std::uint32_t* to) {
+      got.insert(got.end(), from, to);
+    });
+    auto cell = [&](int cx, int cy) { want.insert(want.end(), g.begin(cx, cy), g.end(cx, cy)); };
+    if (column_major) {
+      for (int cx = x_lo; cx <= x_hi; ++cx) for (int cy = y_lo; cy <= y_hi; ++cy) cell(cx, cy);
+    } else {
+      for (int cy = y_lo; cy <= y_hi; ++cy) for (int cx = x_lo; cx <= x_hi; ++cx) cell(cx, cy);
+    }
+    EXPECT_EQ(got, want) << "cells [" << x_lo << ", " << x_hi << "] x [" << y_lo << ", " << y_hi << "]";
+    EXPECT_FALSE(want.empty());
+  }
+}
+
+TEST(CellGrid, RunsCoverEveryBlockOfCellsRowByRowOrColumnByColumn) {
+  const Cloud wide = randomCloud(20000, 3);  // 0.3 m x 0.1 m
+  expectRunsCoverBlocks(wide, /*column_major=*/true);
+  Cloud tall = wide;
+  std::swap(tall.x, tall.y);
+  expectRunsCoverBlocks(tall, /*column_major=*/false);
 }
 
 }  // namespace
