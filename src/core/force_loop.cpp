@@ -128,37 +128,14 @@ void addWallResultStats(const PairList& pairs, const WallPairResult* results, Fo
   }
 }
 
-// The second half, serial and in list order: the forces and the statistics in one loop.
-template <bool kFriction>
-void addWallResultsInOrder(Particles& p, const PairList& pairs, const WallPairResult* results, ForceStats& stats) {
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const WallPairResult& r = results[k];
-    const std::uint32_t a = pairs.i[k];
-    if (r.kind == WallPairResult::kNone) continue;
-    if (r.kind == WallPairResult::kEdge) {
-      p.sums[a].fx += r.fx;
-      p.sums[a].fy += r.fy;
-      continue;
-    }
-    if constexpr (kFriction) {
-      p.sums[a].torque += r.torque;
-      stats.slip_dissipation += r.slip_dissipation;
-    }
-    p.sums[a].fx += r.fx;
-    p.sums[a].fy += r.fy;
-    p.sums[a].contact_force += r.normal;
-    stats.normal_dissipation += r.normal_dissipation;
-    ++stats.contacts;
-    stats.note(r.overlap_ratio, a, -1 - static_cast<std::int64_t>(pairs.j[k]));
-  }
-}
-
 template <bool kFriction>
 void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
               ForceStats& stats, std::vector<WallPairResult>& results) {
   results.resize(pairs.size());
   evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, 0, pairs.size(), results.data());
-  addWallResultsInOrder<kFriction>(p, pairs, results.data(), stats);
+  // The forces and the statistics touch nothing in common: two loops give one loop's bits.
+  addWallResultsToBodies<kFriction>(p, pairs, results.data(), 0, pairs.size());
+  addWallResultStats<kFriction>(pairs, results.data(), stats);
 }
 
 }  // namespace
