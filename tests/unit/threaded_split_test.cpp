@@ -32,18 +32,31 @@ std::unique_ptr<World> makeBed(int side = 60) {
   return world;
 }
 
+// What the serial loop gives a bed's body pairs, from zeroed sums: the reference.
+struct SerialForces {
+  Particles bodies;
+  PairList pairs;
+  ForceStats stats;
+};
+SerialForces serialForces(const World& world) {
+  SerialForces serial{world.particles(), world.neighbours().bodyPairs(), {}};
+  std::fill(serial.bodies.sums.begin(), serial.bodies.sums.end(), ContactSums{});
+  addPairForces(serial.bodies, serial.pairs, world.config().body_law, world.dt(), serial.stats);
+  return serial;
+}
+
 // Forces, torques and contact forces, the pairs' history and the statistics, bit for bit.
 void expectSerialBits(const Particles& threaded, const PairList& threaded_pairs, const ForceStats& stats,
-                      const Particles& serial, const PairList& serial_pairs, const ForceStats& serial_stats) {
-  EXPECT_EQ(threaded.sums, serial.sums);
-  EXPECT_EQ(threaded_pairs.xi, serial_pairs.xi);
-  EXPECT_EQ(threaded_pairs.touching, serial_pairs.touching);
-  EXPECT_EQ(stats.normal_dissipation, serial_stats.normal_dissipation);
-  EXPECT_EQ(stats.slip_dissipation, serial_stats.slip_dissipation);
-  EXPECT_EQ(stats.contacts, serial_stats.contacts);
-  EXPECT_EQ(stats.max_overlap_ratio, serial_stats.max_overlap_ratio);
-  EXPECT_EQ(stats.worst_i, serial_stats.worst_i);
-  EXPECT_EQ(stats.worst_j, serial_stats.worst_j);
+                      const SerialForces& serial) {
+  EXPECT_EQ(threaded.sums, serial.bodies.sums);
+  EXPECT_EQ(threaded_pairs.xi, serial.pairs.xi);
+  EXPECT_EQ(threaded_pairs.touching, serial.pairs.touching);
+  EXPECT_EQ(stats.normal_dissipation, serial.stats.normal_dissipation);
+  EXPECT_EQ(stats.slip_dissipation, serial.stats.slip_dissipation);
+  EXPECT_EQ(stats.contacts, serial.stats.contacts);
+  EXPECT_EQ(stats.max_overlap_ratio, serial.stats.max_overlap_ratio);
+  EXPECT_EQ(stats.worst_i, serial.stats.worst_i);
+  EXPECT_EQ(stats.worst_j, serial.stats.worst_j);
 }
 
 TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
@@ -53,11 +66,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
   const PairList& list = world->neighbours().bodyPairs();
   ASSERT_GE(list.size(), 6 * kPairBlock);  // room for skewed borders
 
-  Particles serial = world->particles();
-  PairList serial_pairs = list;
-  ForceStats serial_stats;
-  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
-  addPairForces(serial, serial_pairs, law, dt, serial_stats);
+  const SerialForces serial = serialForces(*world);
 
   const std::vector<std::vector<double>> splits = {
       {0.5, 0.5}, {0.05, 0.95}, {0.95, 0.05}, {0.2, 0.3, 0.5}, {0.6, 0.1, 0.3}};
@@ -75,7 +84,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     ASSERT_EQ(borders.size(), shares.size() + 1);
     const double first = static_cast<double>(borders[1]) / static_cast<double>(threaded.size());
     EXPECT_NEAR(first, shares[0], 0.1);
-    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
+    expectSerialBits(threaded, threaded_pairs, stats, serial);
   }
 }
 
@@ -90,12 +99,8 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
   const PairList& list = world->neighbours().bodyPairs();
   ASSERT_GE(list.size(), 24 * kPairBlock);
 
-  Particles serial = world->particles();
-  PairList serial_pairs = list;
-  ForceStats serial_stats;
-  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
-  addPairForces(serial, serial_pairs, law, dt, serial_stats);
-  const std::size_t n = serial.size();
+  const SerialForces serial = serialForces(*world);
+  const std::size_t n = serial.bodies.size();
 
   const std::vector<std::vector<double>> splits = {
       {0.5, 0.5}, {0.97, 0.03}, {0.03, 0.97}, {0.2, 0.3, 0.5}, {0.45, 0.1, 0.45}};
@@ -121,12 +126,12 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
     std::size_t wrong_count = 0, early = 0;
     for (std::size_t b = 0; b < n; ++b) {
       wrong_count += handed[b].load() != 1;
-      early += !(seen[b] == serial.sums[b]);
+      early += !(seen[b] == serial.bodies.sums[b]);
     }
     EXPECT_EQ(wrong_count, 0u) << "bodies not handed over exactly once";
     EXPECT_EQ(early, 0u) << "bodies handed over before all their pairs were added";
     // Handing over changes nothing else.
-    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
+    expectSerialBits(threaded, threaded_pairs, stats, serial);
   }
 }
 
@@ -140,11 +145,7 @@ TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
   const PairList& list = world->neighbours().bodyPairs();
   ASSERT_GE(list.size(), 24 * kPairBlock);  // room for more than one helped block
 
-  Particles serial = world->particles();
-  PairList serial_pairs = list;
-  ForceStats serial_stats;
-  std::fill(serial.sums.begin(), serial.sums.end(), ContactSums{});
-  addPairForces(serial, serial_pairs, law, dt, serial_stats);
+  const SerialForces serial = serialForces(*world);
 
   ThreadedPairForces forces;
   std::size_t helped = 0, most = 0;
@@ -157,7 +158,7 @@ TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
     forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1, 2);
     helped += forces.helpedBlocks();
     most = std::max(most, forces.helpedBlocks());
-    expectSerialBits(threaded, threaded_pairs, stats, serial, serial_pairs, serial_stats);
+    expectSerialBits(threaded, threaded_pairs, stats, serial);
     // Never more than a quarter of the long range.
     EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 4));
   }
