@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,27 @@ SerialForces serialForces(const World& world) {
   return serial;
 }
 
+// The threaded loop on a copy of the bed's bodies and pairs, its split set to `shares`;
+// `own_bodies(bodies, first, end)`, if set, sees each run of bodies handed over.
+struct ThreadedRun {
+  Particles bodies;
+  PairList pairs;
+  ForceStats stats;
+  std::vector<std::size_t> borders;  ///< bodyBorders of the call
+};
+ThreadedRun runSplit(const World& world, const std::vector<double>& shares,
+                     const std::function<void(const Particles&, std::size_t, std::size_t)>& own_bodies = {}) {
+  ThreadedRun run{world.particles(), world.neighbours().bodyPairs(), {}, {}};
+  ThreadedPairForces forces;
+  forces.setShares(shares);
+  std::function<void(std::size_t, std::size_t)> hand_over;
+  if (own_bodies) hand_over = [&](std::size_t first, std::size_t end) { own_bodies(run.bodies, first, end); };
+  forces.setForces(run.bodies, run.pairs, world.config().body_law, world.dt(), run.stats,
+                   /*list_generation=*/1, static_cast<int>(shares.size()), /*sums_zero=*/false, hand_over);
+  run.borders = forces.bodyBorders();
+  return run;
+}
+
 // Forces, torques and contact forces, the pairs' history and the statistics, bit for bit.
 void expectSerialBits(const Particles& threaded, const PairList& threaded_pairs, const ForceStats& stats,
                       const SerialForces& serial) {
@@ -61,30 +83,19 @@ void expectSerialBits(const Particles& threaded, const PairList& threaded_pairs,
 
 TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
   const auto world = makeBed();
-  const ContactLaw& law = world->config().body_law;
-  const double dt = world->dt();
-  const PairList& list = world->neighbours().bodyPairs();
-  ASSERT_GE(list.size(), 6 * kPairBlock);  // room for skewed borders
-
+  ASSERT_GE(world->neighbours().bodyPairs().size(), 6 * kPairBlock);  // room for skewed borders
   const SerialForces serial = serialForces(*world);
 
   const std::vector<std::vector<double>> splits = {
       {0.5, 0.5}, {0.05, 0.95}, {0.95, 0.05}, {0.2, 0.3, 0.5}, {0.6, 0.1, 0.3}};
   for (const std::vector<double>& shares : splits) {
     SCOPED_TRACE(testing::Message() << shares.size() << " threads, first share " << shares[0]);
-    Particles threaded = world->particles();
-    PairList threaded_pairs = list;
-    ForceStats stats;
-    ThreadedPairForces forces;
-    forces.setShares(shares);
-    forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1,
-                     static_cast<int>(shares.size()));
+    const ThreadedRun run = runSplit(*world, shares);
     // The split asked for is the split made: skewed shares give skewed body ranges.
-    const std::vector<std::size_t>& borders = forces.bodyBorders();
-    ASSERT_EQ(borders.size(), shares.size() + 1);
-    const double first = static_cast<double>(borders[1]) / static_cast<double>(threaded.size());
+    ASSERT_EQ(run.borders.size(), shares.size() + 1);
+    const double first = static_cast<double>(run.borders[1]) / static_cast<double>(run.bodies.size());
     EXPECT_NEAR(first, shares[0], 0.1);
-    expectSerialBits(threaded, threaded_pairs, stats, serial);
+    expectSerialBits(run.bodies, run.pairs, run.stats, serial);
   }
 }
 
@@ -94,11 +105,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
 // its wall forces added out of the serial order.
 TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
   const auto world = makeBed(120);
-  const ContactLaw& law = world->config().body_law;
-  const double dt = world->dt();
-  const PairList& list = world->neighbours().bodyPairs();
-  ASSERT_GE(list.size(), 24 * kPairBlock);
-
+  ASSERT_GE(world->neighbours().bodyPairs().size(), 24 * kPairBlock);
   const SerialForces serial = serialForces(*world);
   const std::size_t n = serial.bodies.size();
 
@@ -106,23 +113,16 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
       {0.5, 0.5}, {0.97, 0.03}, {0.03, 0.97}, {0.2, 0.3, 0.5}, {0.45, 0.1, 0.45}};
   for (const std::vector<double>& shares : splits) {
     SCOPED_TRACE(testing::Message() << shares.size() << " threads, first share " << shares[0]);
-    Particles threaded = world->particles();
-    PairList threaded_pairs = list;
-    ForceStats stats;
-    ThreadedPairForces forces;
-    forces.setShares(shares);
     std::vector<std::atomic<int>> handed(n);
     std::vector<ContactSums> seen(n);
-    forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1,
-                     static_cast<int>(shares.size()), /*sums_zero=*/false,
-                     [&](std::size_t first, std::size_t end) {
-                       ASSERT_LE(first, end);
-                       ASSERT_LE(end, n);
-                       for (std::size_t b = first; b < end; ++b) {
-                         handed[b].fetch_add(1, std::memory_order_relaxed);
-                         seen[b] = threaded.sums[b];
-                       }
-                     });
+    const ThreadedRun run = runSplit(*world, shares, [&](const Particles& bodies, std::size_t first, std::size_t end) {
+      ASSERT_LE(first, end);
+      ASSERT_LE(end, n);
+      for (std::size_t b = first; b < end; ++b) {
+        handed[b].fetch_add(1, std::memory_order_relaxed);
+        seen[b] = bodies.sums[b];
+      }
+    });
     std::size_t wrong_count = 0, early = 0;
     for (std::size_t b = 0; b < n; ++b) {
       wrong_count += handed[b].load() != 1;
@@ -131,7 +131,7 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
     EXPECT_EQ(wrong_count, 0u) << "bodies not handed over exactly once";
     EXPECT_EQ(early, 0u) << "bodies handed over before all their pairs were added";
     // Handing over changes nothing else.
-    expectSerialBits(threaded, threaded_pairs, stats, serial);
+    expectSerialBits(run.bodies, run.pairs, run.stats, serial);
   }
 }
 
