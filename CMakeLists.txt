@@ -81,6 +81,12 @@ crater_layer(crater_study study crater_run crater_scene crater_bed crater_io cra
 target_compile_definitions(crater_study PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 crater_layer(crater_sweep sweep crater_run crater_scene crater_bed crater_io crater_core Threads::Threads)
 target_compile_definitions(crater_sweep PRIVATE CRATER_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
+# The instruments of `crater bench` (the reference problem resized, thread pinning, interleaved
+# cases): only the bench command and its tests link them.
+crater_layer(crater_bench bench crater_run crater_scene crater_bed crater_io crater_core)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(crater_bench PRIVATE OpenMP::OpenMP_CXX)
+endif()
 # Optional: sweeps over MPI ranks (mpirun -np N crater sweep ...), when MPI is installed.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
@@ -96,7 +102,7 @@ endif()
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(crater ${app_sources})
-target_link_libraries(crater PRIVATE crater_run crater_scene crater_bed crater_io crater_analysis
+target_link_libraries(crater PRIVATE crater_bench crater_run crater_scene crater_bed crater_io crater_analysis
                       crater_core Threads::Threads crater_warnings)
 target_compile_definitions(crater PRIVATE CRATER_VERSION="${PROJECT_VERSION}"
                            CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

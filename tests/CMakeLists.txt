@@ -22,7 +22,7 @@ function(crater_test_family family)
                        ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
-set(all_layers crater_sweep crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
+set(all_layers crater_sweep crater_bench crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
 list(PREPEND all_layers crater_study)
 crater_test_family(unit ${all_layers})
 crater_test_family(validation ${all_layers})

@@ -13,8 +13,8 @@
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/errors.hpp"
-#include "core/thread_pinning.hpp"
-#include "run/bench_problem.hpp"
+#include "bench/thread_pinning.hpp"
+#include "bench/bench_problem.hpp"
 #include "scene/scene_reader.hpp"
 
 #ifndef CRATER_SOURCE_DIR

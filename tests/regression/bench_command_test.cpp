@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/thread_pinning.hpp"
+#include "bench/thread_pinning.hpp"
 #include "support/test_support.hpp"
 
 namespace crater {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "run/bench_problem.hpp"
+#include "bench/bench_problem.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/test_support.hpp"
 

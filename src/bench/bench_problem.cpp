@@ -1,4 +1,4 @@
-#include "run/bench_problem.hpp"
+#include "bench/bench_problem.hpp"
 
 #include <chrono>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "core/thread_pinning.hpp"
+#include "bench/thread_pinning.hpp"
 
 #include <algorithm>
 #include <atomic>
