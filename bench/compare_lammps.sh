@@ -29,7 +29,7 @@ cd "$work"
 scene="$here/scenes/bench/reference.yaml"
 
 # The bed at t = 0 (prepared once and cached), as a LAMMPS data file. Preparing it is a
-# settling run of its own (31 min on session 12's 2 GHz Xeon): its progress stays on stderr.
+# settling run of its own (5 to 30 minutes on a 2-vCPU VM): its progress stays on stderr.
 echo "compare_lammps: the bed (settled on first use, then read from the cache)"
 "$crater" run "$scene" --out start --set time.end=1e-12 >/dev/null
 python3 "$here/bench/lammps/make_data.py" start/final_state.csv data.reference
