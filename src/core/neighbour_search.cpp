@@ -6,7 +6,6 @@
 #include "core/errors.hpp"
 #include "core/pair_kernel.hpp"
 #include "core/parallel_chunks.hpp"
-#include "core/world_state.hpp"
 
 namespace crater {
 namespace {

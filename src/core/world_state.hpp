@@ -12,19 +12,6 @@
 
 namespace crater {
 
-/// The neighbour lists as built, their reference positions and their contact history. The
-/// cell grid is not here: every list build bins the bodies afresh.
-struct NeighbourState {
-  double skin = 0.0, large_skin = 0.0, cell_size = 0.0;  ///< [m]
-  std::vector<std::uint32_t> small, large;
-  std::vector<char> is_large;
-  PairList small_pairs, large_pairs, small_walls, large_walls;
-  std::vector<double> small_ref_x, small_ref_y, large_ref_x, large_ref_y;  ///< [m]
-  double small_drift_at_large_build = 0.0;  ///< [m]
-  double carried_drift = 0.0;               ///< [m], NeighbourSearch::carriedDrift
-  NeighbourStats stats;
-};
-
 struct WorldState {
   Particles particles;                      ///< in their present (sorted) order
   std::vector<std::uint32_t> index_of_id;
