@@ -205,14 +205,23 @@ TEST(NeighbourSearch, CarriedDriftCatchesABodyThatTurnsBack) {
   checkAgainstBruteForce(p, search);
 }
 
+// A grain a kilometre away stretches the grid's bounding box 50,000-fold. With cells of the
+// cut-off (about 2 mm) that box would need some 4e6 cells, 16 MB; the grid widens its cells
+// instead, keeping to its budget of 4 cells a small body (at least 1024). So it holds at most
+// that many cell starts plus two indices a body (binned bodies and scratch), 4 bytes each:
+// (max(1024, 4 N) + 1 + 2 N) 4 B = 12 kB for N = 500. The lists stay complete.
 TEST(NeighbourSearch, FarFlungGrainCostsNoMemory) {
   Rng rng(3);
-  Particles p = randomSet(rng, 500, 0.02, false);
+  const std::size_t n = 500;
+  Particles p = randomSet(rng, static_cast<int>(n), 0.02, false);
   p.x[0] = 1.0e3;  // a grain a kilometre away
   NeighbourSearch search;
   const ContactLaw law = test::makeLaw(0.5, 0.5);
   search.start(p, Walls{}, law, law, NeighbourSettings{});
   checkAgainstBruteForce(p, search);
+  const std::size_t budget = (std::max<std::size_t>(1024, 4 * n) + 1 + 2 * n) * sizeof(std::uint32_t);
+  EXPECT_GT(search.gridBytes(), 0u);
+  EXPECT_LE(search.gridBytes(), budget);
 }
 
 }  // namespace
