@@ -1,6 +1,8 @@
 // The figure sheet (panels side by side on one scale, each with its time) and the VTK export.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -51,25 +53,88 @@ std::string slurp(const std::filesystem::path& path) {
   return text.str();
 }
 
+// The numbers of the DataArray called `name` in a .vtp text (empty if there is none).
+std::vector<double> dataArrayValues(const std::string& vtp, const std::string& name) {
+  const std::size_t tag = vtp.find("Name=\"" + name + "\"");
+  if (tag == std::string::npos) return {};
+  const std::size_t begin = vtp.find('>', tag) + 1;
+  const std::size_t end = vtp.find("</DataArray>", begin);
+  std::istringstream in(vtp.substr(begin, end - begin));
+  std::vector<double> values;
+  for (double v; in >> v;) values.push_back(v);
+  return values;
+}
+
+// Each field of each body, as the snapshot holds it: floats written with 9 significant
+// digits read back exactly; positions (doubles) are rounded to those digits, so within half a
+// unit of the ninth, 5e-9 relative.
+void expectFieldsOf(const Snapshot& s, const std::string& vtp) {
+  const std::size_t n = s.size();
+  const auto position = dataArrayValues(vtp, "position");
+  const auto velocity = dataArrayValues(vtp, "velocity");
+  const auto radius = dataArrayValues(vtp, "radius");
+  const auto omega = dataArrayValues(vtp, "omega");
+  const auto angle = dataArrayValues(vtp, "angle");
+  const auto force = dataArrayValues(vtp, "contact_force");
+  const auto kind = dataArrayValues(vtp, "kind");
+  const auto id = dataArrayValues(vtp, "id");
+  const auto connectivity = dataArrayValues(vtp, "connectivity");
+  const auto offsets = dataArrayValues(vtp, "offsets");
+  ASSERT_EQ(position.size(), 3 * n);
+  ASSERT_EQ(velocity.size(), 3 * n);
+  for (const auto* field : {&radius, &omega, &angle, &force, &kind, &id, &connectivity, &offsets}) {
+    ASSERT_EQ(field->size(), n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    SCOPED_TRACE(testing::Message() << "body " << i << " at t = " << s.time);
+    EXPECT_NEAR(position[3 * i], s.x[i], 5e-9 * std::abs(s.x[i]));
+    EXPECT_NEAR(position[3 * i + 1], s.y[i], 5e-9 * std::abs(s.y[i]));
+    EXPECT_EQ(position[3 * i + 2], 0.0);
+    EXPECT_EQ(static_cast<float>(velocity[3 * i]), s.vx[i]);
+    EXPECT_EQ(static_cast<float>(velocity[3 * i + 1]), s.vy[i]);
+    EXPECT_EQ(velocity[3 * i + 2], 0.0);
+    EXPECT_EQ(static_cast<float>(radius[i]), s.radius[i]);
+    EXPECT_EQ(static_cast<float>(omega[i]), s.omega[i]);
+    EXPECT_EQ(static_cast<float>(angle[i]), s.angle[i]);
+    EXPECT_EQ(static_cast<float>(force[i]), s.contact_force[i]);
+    EXPECT_EQ(kind[i], static_cast<double>(s.kind[i]));
+    EXPECT_EQ(id[i], static_cast<double>(s.id[i]));
+    EXPECT_EQ(connectivity[i], static_cast<double>(i));  // one vertex cell a body
+    EXPECT_EQ(offsets[i], static_cast<double>(i + 1));
+  }
+}
+
 TEST(VtkExport, SeriesOfPolyDataWithEveryField) {
+  std::vector<Snapshot> frames = fallingProjectile();
+  // Spins distinct per body and frame, so a field taken from the wrong body or frame shows.
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    for (std::size_t i = 0; i < frames[k].size(); ++i) {
+      frames[k].omega[i] = 10.0f * static_cast<float>(i) - 3.25f * static_cast<float>(k + 1);
+    }
+  }
   const auto dir = scratchDir("vtk_series");
-  const auto pvd = exportVtkSeries(fallingProjectile(), dir);
+  const auto pvd = exportVtkSeries(frames, dir);
   EXPECT_EQ(pvd.filename(), "bodies.pvd");
   const std::string collection = slurp(pvd);
   EXPECT_NE(collection.find("type=\"Collection\""), std::string::npos);
-  EXPECT_NE(collection.find("timestep=\"0.002\" part=\"0\" file=\"bodies_00002.vtp\""),
-            std::string::npos);
-  const std::string vtp = slurp(dir / "bodies_00000.vtp");
-  EXPECT_NE(vtp.find("NumberOfPoints=\"11\""), std::string::npos);
-  for (const char* field : {"\"position\"", "\"radius\"", "\"velocity\"", "\"omega\"",
-                            "\"contact_force\"", "\"kind\"", "\"id\"", "\"connectivity\""}) {
-    EXPECT_NE(vtp.find(field), std::string::npos) << field;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    SCOPED_TRACE(testing::Message() << "frame " << k);
+    char name[32];
+    std::snprintf(name, sizeof name, "bodies_%05zu.vtp", k);
+    std::ostringstream entry;
+    entry.precision(9);
+    entry << "timestep=\"" << frames[k].time << "\" part=\"0\" file=\"" << name << "\"";
+    EXPECT_NE(collection.find(entry.str()), std::string::npos) << entry.str();
+    const std::string vtp = slurp(dir / name);
+    EXPECT_NE(vtp.find("NumberOfPoints=\"11\""), std::string::npos);
+    const auto time = dataArrayValues(vtp, "TimeValue");
+    ASSERT_EQ(time.size(), 1u);
+    EXPECT_NEAR(time[0], frames[k].time, 1e-12);
+    expectFieldsOf(frames[k], vtp);
+    EXPECT_NE(vtp.find("</VTKFile>"), std::string::npos);
   }
-  // The projectile is body 10: kind 1, velocity (0, -3, 0).
-  EXPECT_NE(vtp.find("0 -3 0"), std::string::npos);
-  EXPECT_NE(vtp.find("</VTKFile>"), std::string::npos);
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos);
+  for (const auto& file : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(file.path().string().find(".tmp"), std::string::npos);
   }
 }
 
