@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -262,7 +264,66 @@ INSTANTIATE_TEST_SUITE_P(Table, BadSceneTest, ::testing::ValuesIn(kBadCases),
                            return "case" + std::to_string(row.index);
                          });
 
-TEST(SceneReader, TableCoversEnoughCases) { EXPECT_GE(kBadCases.size(), 25u); }
+// Splits "a, b, c" into its items.
+std::vector<std::string> commaList(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t comma = std::min(text.find(", ", from), text.size());
+    items.push_back(text.substr(from, comma - from));
+    from = comma + 2;
+  }
+  return items;
+}
+
+// The top-level keys the reader allows, as its own unknown-key message lists them.
+std::vector<std::string> allowedTopLevelKeys() {
+  const std::string message = errorOf("zebra: 1\n");
+  const std::size_t at = message.find("allowed: ");
+  if (at == std::string::npos) return {};
+  return commaList(message.substr(at + 9));
+}
+
+// The keys of the "Top level" table of docs/scene-keys.md (rows "| `key` | ...").
+std::vector<std::string> documentedTopLevelKeys() {
+  std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/docs/scene-keys.md");
+  std::vector<std::string> keys;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) inside = line == "## Top level";
+    if (inside && line.rfind("| `", 0) == 0) keys.push_back(line.substr(3, line.find('`', 3) - 3));
+  }
+  return keys;
+}
+
+// Whether `message` names `key` as the value at fault: "KEY:", "KEY." or "KEY[" right after
+// the location (": ") or a quote, as in "a.yaml:1:7: name: ..." or "unknown key 'time.endd'".
+bool namesKey(const std::string& message, const std::string& key) {
+  for (const char* before : {": ", "'"}) {
+    for (const char after : {':', '.', '['}) {
+      if (message.find(std::string(before) + key + after) != std::string::npos) return true;
+    }
+  }
+  return false;
+}
+
+// Every top-level key the reader allows is in the docs' table, and has a row in kBadCases
+// whose message (the reader's, not the row's expectation) names that key as the fault: a
+// key added without a bad-input row fails here. Rows are told apart by label.
+TEST(SceneReader, EveryTopLevelKeyHasABadCase) {
+  const std::vector<std::string> allowed = allowedTopLevelKeys();
+  ASSERT_GE(allowed.size(), 5u) << errorOf("zebra: 1\n");
+  EXPECT_EQ(documentedTopLevelKeys(), allowed) << "docs/scene-keys.md's top-level table";
+  std::vector<std::string> messages;
+  for (const BadCase& c : kBadCases) messages.push_back(errorOf(c.text, c.overrides));
+  for (const std::string& key : allowed) {
+    const bool covered = std::any_of(messages.begin(), messages.end(),
+                                     [&](const std::string& m) { return namesKey(m, key); });
+    EXPECT_TRUE(covered) << "no bad case names the key '" << key << "'";
+  }
+  std::set<std::string> labels;
+  for (const BadCase& c : kBadCases) EXPECT_TRUE(labels.insert(c.label).second) << "label twice: " << c.label;
+}
 
 TEST(SceneReader, MinimalSceneTakesEveryDefault) {
   const SceneDef scene = parseScene("name: tiny\n", "tiny.yaml");
