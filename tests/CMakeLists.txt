@@ -29,15 +29,45 @@ crater_test_family(validation ${all_layers})
 crater_test_family(regression ${all_layers})
 if(TARGET crater_mpi)
   target_compile_definitions(regression_tests PRIVATE CRATER_HAVE_MPI=1)
+elseif(CMAKE_DISABLE_FIND_PACKAGE_MPI)  # on purpose: the MPI test skips even under CI=true
+  target_compile_definitions(regression_tests PRIVATE CRATER_MPI_SWITCHED_OFF=1)
+endif()
+
+# A family this build leaves out is still a ctest test, `<family>.not_built`: it reports as
+# skipped, saying why (support/family_not_built.sh). Mode `required`: scripts/setup.sh
+# installs what the family needs, so under CI=true the stand-in fails instead; `optional`:
+# the family was switched off on purpose (scripts/sanitize.sh builds without the renderer).
+function(crater_family_not_built family mode reason)
+  add_test(NAME ${family}.not_built
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/family_not_built.sh ${family} ${mode} "${reason}")
+  set_tests_properties(${family}.not_built PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+if(NOT CRATER_WITH_RENDER)
+  set(crater_no_render optional "the renderer is switched off (CRATER_WITH_RENDER=OFF)")
+else()
+  set(crater_no_render required "the renderer was not configured (cmake/render.cmake: OSMesa, libpng, FreeType, FFmpeg)")
 endif()
 if(TARGET crater_render)
+  set(crater_no_view required "cpp-httplib was not found (Debian's libcpp-httplib-dev)")
+else()
+  set(crater_no_view ${crater_no_render})
+endif()
+
+if(TARGET crater_render)
   crater_test_family(golden crater_render ${all_layers})
+else()
+  crater_family_not_built(golden ${crater_no_render})
 endif()
 if(TARGET crater_view)
   crater_test_family(view crater_view PkgConfig::CRATER_HTTPLIB ${all_layers})
-  # The page in a real browser (Debian's chromium through Playwright): tests/browser/.
+  # The page in a real browser (Debian's chromium through Playwright): tests/browser/. The
+  # script exits 77 (skipped) where it cannot install chromium and Playwright, except under
+  # CI=true, where that fails.
   add_test(NAME browser.viewer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh
                    $<TARGET_FILE:crater> ${CMAKE_BINARY_DIR}/browser_test)
-  set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600)
+  set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+else()
+  crater_family_not_built(view ${crater_no_view})
+  crater_family_not_built(browser ${crater_no_view})
 endif()

@@ -99,8 +99,13 @@ TEST(StudyCommand, ConvergenceWritesTablesAndOrders) {
     EXPECT_NEAR(finest, (ln_err[1] - ln_err[2]) / (ln_dt[1] - ln_dt[2]), 1e-6);
   }
   EXPECT_NE(r.output.find("order"), std::string::npos) << r.output;
-  EXPECT_TRUE(r.output.find("plots written") != std::string::npos ||
-              r.output.find("plots skipped") != std::string::npos) << r.output;
+  // The plots need python3 with matplotlib (scripts/setup.sh installs it): without it the
+  // study says so, and the test is reported skipped after the tables' checks.
+  const bool plotted = r.output.find("plots written") != std::string::npos;
+  if (!plotted) {
+    EXPECT_NE(r.output.find("plots skipped"), std::string::npos) << r.output;
+  }
+  CRATER_NEEDS(plotted, "the convergence plots were not drawn; the study said:\n" + r.output);
 }
 
 TEST(StudyCommand, StabilityMapsStableAndUnstableSteps) {

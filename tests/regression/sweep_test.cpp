@@ -162,8 +162,10 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
 }
 
 TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
-#ifndef CRATER_HAVE_MPI
-  GTEST_SKIP() << "crater was built without MPI (Debian: libopenmpi-dev openmpi-bin)";
+#if defined(CRATER_MPI_SWITCHED_OFF)
+  GTEST_SKIP() << "MPI is switched off in this build (CMAKE_DISABLE_FIND_PACKAGE_MPI, as scripts/sanitize.sh does)";
+#elif !defined(CRATER_HAVE_MPI)
+  CRATER_NEEDS(false, "crater was built without MPI (Debian: libopenmpi-dev openmpi-bin)");
 #else
   const auto dir = test::freshDirectory("sweep-mpi");
   writeTinySweep(dir, 0.004);

@@ -32,6 +32,22 @@ std::int64_t runUntil(World& world, std::int64_t max_steps, Done done) {
   return k;
 }
 
+/// Whether the environment says CI=true, as CI services set it.
+bool underCi();
+
+/// Ends the running test where something it needs is missing: skipped, saying why (ctest
+/// reports it as skipped), or, under CI=true, failed, since scripts/setup.sh installs
+/// everything the suite needs and a CI machine must have it. For a test's body.
+#define CRATER_NEEDS(available, what)                                                          \
+  do {                                                                                         \
+    if (!(available)) {                                                                        \
+      if (::crater::test::underCi()) {                                                         \
+        FAIL() << what << " (CI=true: scripts/setup.sh installs it, so this test must run)";   \
+      }                                                                                        \
+      GTEST_SKIP() << what;                                                                    \
+    }                                                                                          \
+  } while (0)
+
 /// Result of running the crater program.
 struct ProgramResult {
   int exit_code = -1;
