@@ -12,6 +12,7 @@
 #include "study/dt_ladder.hpp"
 #include "study/stability_map.hpp"
 #include "support/test_support.hpp"
+#include "validation/reference_oscillator.hpp"
 
 namespace crater {
 namespace {
@@ -64,9 +65,13 @@ TEST(ConvergenceOrder, ElasticCollisionIsFourthOrderWithTheEdgeCorrections) {
   EXPECT_NEAR(restitutionOrder(1.0, Integrator::kSymplecticEuler, true), 4.0, 0.4);
 }
 
+const double kMass = kDensity * std::numbers::pi * kRadius * kRadius * 1.5e-3;  // [kg]
+
 // Overdamped contacts: e = 0.01 and 0.05 need zeta above 1 with the clipped force; the
-// rebound speed and the overlap time must match the clipped model at the default step.
-TEST(Overdamped, RestitutionAndOverlapTimeMatchTheClippedModel) {
+// rebound speed and the overlap time must match the independent reference at the default
+// step. measureCollisions reports errors against clippedCollision; adding clippedCollision's
+// own distance from the reference (reference_oscillator.hpp) bounds the error against it.
+TEST(Overdamped, RestitutionAndOverlapTimeMatchTheReference) {
   for (double e : {0.01, 0.05}) {
     CollisionSetup s;
     s.law = test::makeLaw(e, 0.5);
@@ -75,16 +80,21 @@ TEST(Overdamped, RestitutionAndOverlapTimeMatchTheClippedModel) {
     s.density = kDensity;
     s.dt_fraction = 0.02;
     const CollisionErrors c = measureCollisions(s);
+    const reference::OneContact ref = reference::clippedContact(s.law.kn, kMass, e, s.speed);
+    const ClippedCollision model = clippedCollision(s.law.zeta);
+    const double omega0 = std::sqrt(s.law.kn / kMass);
+    const double model_e = std::abs(model.restitution / e - 1.0);
+    const double model_overlap = std::abs(model.overlap_duration / omega0 / ref.overlap_time - 1.0);
     // Measured 0.13 % and 0.20 %, overlap time 0.13 % and 0.16 % (docs/accuracy.md).
-    EXPECT_LT(c.restitution.max_abs, 0.005) << "e = " << e;
-    EXPECT_LT(c.overlap_time.max_abs, 0.005) << "e = " << e;
+    EXPECT_LT(c.restitution.max_abs + model_e, 0.005) << "e = " << e;
+    EXPECT_LT(c.overlap_time.max_abs + model_overlap, 0.005) << "e = " << e;
   }
 }
 
 // The end of a contact: the force is clipped at zero, never attractive. The wall may only
 // push the disk up (v_y never decreases), and once the spring-dashpot sum reaches zero the
 // disk leaves at constant speed while it still overlaps the wall, for the rest of the
-// closed form's overlap time.
+// reference's overlap time.
 TEST(EndOfContact, NoAttractionAndFreePartingWhileStillOverlapping) {
   for (double e : {0.01, 0.3}) {
     const ContactLaw law = test::makeLaw(e, 0.0);
@@ -102,13 +112,11 @@ TEST(EndOfContact, NoAttractionAndFreePartingWhileStillOverlapping) {
       previous_vy = p.vy[0];
       return p.y[0] > kRadius + 1e-5 && p.vy[0] > 0;
     });
-    const ClippedCollision exact = clippedCollision(law.zeta);
-    const double mass = kDensity * std::numbers::pi * kRadius * kRadius * 1.5e-3;
-    const double omega0 = std::sqrt(law.kn / mass);
-    const double free_time = (exact.overlap_duration - exact.duration) / omega0;
-    EXPECT_NEAR(p.vy[0], exact.restitution, 0.01 * exact.restitution);
+    const reference::OneContact ref = reference::clippedContact(law.kn, kMass, e, 1.0);
+    const double free_time = ref.overlap_time - ref.contact_time;
+    EXPECT_NEAR(p.vy[0], e, 0.01 * e);
     ASSERT_GT(free_time / world.dt(), 3.0) << "the free parting must span several steps";
-    // Steps parting freely while overlapping: the closed form's share within two steps.
+    // Steps parting freely while overlapping: the reference's share within two steps.
     EXPECT_NEAR(free_overlapping_steps, free_time / world.dt(), 2.0) << "e = " << e;
   }
 }

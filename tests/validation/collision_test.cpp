@@ -1,11 +1,12 @@
-// Head-on collisions against the closed forms of the clipped spring-dashpot
-// (restitution_model.hpp): restitution within 0.5 %, contact time within 1 %.
+// Head-on collisions against the independent reference of the clipped spring-dashpot
+// (reference_oscillator.hpp, from k, m* and e only): restitution within 0.5 % of the e
+// asked, contact time within 1 % of the reference's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/restitution_model.hpp"
 #include "support/test_support.hpp"
+#include "validation/reference_oscillator.hpp"
 
 namespace crater {
 namespace {
@@ -58,7 +59,7 @@ Measured diskOnDisk(double e, double dt_fraction) {
   world.start();
   const Particles& p = world.particles();
   const double m_eff = 0.5 * p.mass[0];
-  const double gamma = law.dashpot(m_eff);
+  const double gamma = reference::clippedGamma(law.kn, m_eff, e);  // the clock's end of contact
   ContactClock clock;
   test::runUntil(world, 1000000, [&](const World& w) {
     const double delta = 2 * kRadius - (p.x[1] - p.x[0]);
@@ -76,7 +77,7 @@ Measured diskOnWall(double e, double dt_fraction) {
   world.add({.x = 0.005, .y = 1.05 * kRadius, .vy = -kSpeed, .radius = kRadius, .density = kDensity});
   world.start();
   const Particles& p = world.particles();
-  const double gamma = law.dashpot(p.mass[0]);
+  const double gamma = reference::clippedGamma(law.kn, p.mass[0], e);
   ContactClock clock;
   test::runUntil(world, 1000000, [&](const World& w) {
     const double delta = kRadius - p.y[0];
@@ -86,9 +87,10 @@ Measured diskOnWall(double e, double dt_fraction) {
   return {p.vy[0] / kSpeed, clock.duration()};
 }
 
+// The reference's clipped contact time at the law's k_n (contact_test's makeLaw).
 double expectedContactTime(double e, double effective_mass) {
   const ContactLaw law = test::makeLaw(e, 0.5);
-  return pairTimescale(law, effective_mass).contact_time;
+  return reference::clippedContact(law.kn, effective_mass, e, kSpeed).contact_time;
 }
 
 class HeadOn : public ::testing::TestWithParam<double> {};

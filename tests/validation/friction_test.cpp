@@ -4,14 +4,22 @@
 
 #include <cmath>
 
-#include "core/restitution_model.hpp"
 #include "support/test_support.hpp"
+#include "validation/reference_oscillator.hpp"
 
 namespace crater {
 namespace {
 
 constexpr double kRadius = 0.75e-3;
 constexpr double kDensity = 2500.0;
+
+const double kMass = kDensity * M_PI * kRadius * kRadius * 1.5e-3;  // [kg], 1.5 mm thick
+
+// J_el / m of a disk hitting the wall at v_n [m/s], from the reference (k_n of makeLaw).
+double elasticImpulsePerMass(double e, double vn) {
+  const double kn = test::makeLaw(e, 0.0).kn;
+  return reference::clippedContact(kn, kMass, e, vn).elastic_impulse / kMass;
+}
 
 struct ObliqueResult {
   double delta_vt = 0.0;     // change of the tangential velocity [m/s]
@@ -52,13 +60,12 @@ TEST(ObliqueImpact, TotalCapMatchesTheClosedForm) {
 }
 
 // Capped by the elastic force only (seed eq. 3), the impulse is the elastic one,
-// J_el = integral k delta dt, which the clipped model gives exactly.
+// J_el = integral k delta dt, from the independent reference (reference_oscillator.hpp).
 TEST(ObliqueImpact, ElasticCapMatchesTheClosedFormWithElasticImpulse) {
   for (double e : {0.3, 0.5, 0.9}) {
     const double mu = 0.3;
     const ObliqueResult r = obliqueImpact(e, mu, FrictionCap::kElastic, 50.0);
-    const ClippedCollision c = clippedCollision(dampingRatioForRestitution(e));
-    const double impulse = c.elastic_impulse * 1.0;  // per unit mass, v_n = 1 m/s
+    const double impulse = elasticImpulsePerMass(e, 1.0);  // [m/s], v_n = 1 m/s
     EXPECT_NEAR(r.delta_vt, -mu * impulse, 0.01 * mu * impulse) << "e = " << e;
     EXPECT_NEAR(r.delta_omega, -2.0 * mu * impulse / kRadius, 0.01 * 2.0 * mu * impulse / kRadius)
         << "e = " << e;
