@@ -91,6 +91,25 @@ TEST(Overdamped, RestitutionAndOverlapTimeMatchTheReference) {
   }
 }
 
+// The oblique cases of the convergence study (gross sliding with the elastic cap,
+// collision_cases.hpp): rebound angle and spin against Delta v_t = -mu J_el / m,
+// Delta omega = 2 Delta v_t / R, over eight onset phases at the default step t_c/50. J_el
+// comes from clippedCollision, pinned to the RK4 reference to 1e-8 (restitution_reference_test).
+// Measured largest errors: angle 4.3e-5, 1.4e-4, 8.4e-5 and spin 5.1e-4, 5.2e-4, 4.7e-4
+// for e = 0.1, 0.5, 0.9; a 2 % error in mu or J_el would show as 2e-2 in both.
+TEST(ObliqueStudyCase, ReboundAngleAndSpinErrorsAreSmallAtTheDefaultStep) {
+  for (double e : {0.1, 0.5, 0.9}) {
+    CollisionSetup s;
+    s.law = test::makeLaw(e, 0.5);
+    s.radius = kRadius;
+    s.density = kDensity;
+    s.dt_fraction = 0.02;
+    const CollisionErrors c = measureCollisions(s);
+    EXPECT_LT(c.rebound_angle.max_abs, 5e-4) << "e = " << e;
+    EXPECT_LT(c.spin.max_abs, 1e-3) << "e = " << e;
+  }
+}
+
 // The end of a contact: the force is clipped at zero, never attractive. The wall may only
 // push the disk up (v_y never decreases), and once the spring-dashpot sum reaches zero the
 // disk leaves at constant speed while it still overlaps the wall, for the rest of the
