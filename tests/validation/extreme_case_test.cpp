@@ -1,8 +1,8 @@
 // The extreme cases of scenes/extreme/: each either runs with the energy balance residual
-// below 1 % of the energy moved and no NaN or infinity in any output, or stops with exit 3
-// and a message naming the contact, its overlap and what k_n or dt would do. Never a
-// silent tunnelling, never a NaN in a file. And a single disk resting on a wall for a
-// million steps neither creeps nor jitters.
+// and the largest overlap within bounds of its own and no NaN or infinity in any output, or
+// stops with exit 3 and a message naming the contact, its overlap and what k_n or dt would
+// do. Never a silent tunnelling, never a NaN in a file. And a single disk resting on a wall
+// for a million steps neither creeps nor jitters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,9 +20,17 @@ namespace {
 
 const std::string kSource = CRATER_SOURCE_DIR;
 
+// A run that finishes must keep its energy balance residual (|residual| / energy moved,
+// summary.json) below max_residual and its largest overlap / smaller radius within
+// [min_overlap, max_overlap]. The bounds are each scene's measured value (docs/accuracy.md)
+// with a margin of 1.25-1.8x (residual) and 1.3-1.5x (overlap), far inside the 0.5 at
+// which the engine stops: a contact law, step or balance that moved either by half would
+// fail. The lower overlap bound makes sure the projectile reached the pile.
 struct ExtremeCase {
   const char* scene;
   bool runs;  // true: must finish; false: must stop with exit 3
+  double max_residual = 0.0;
+  double min_overlap = 0.0, max_overlap = 0.0;
 };
 
 class Extreme : public ::testing::TestWithParam<ExtremeCase> {};
@@ -48,8 +56,9 @@ TEST_P(Extreme, FinishesCleanlyOrStopsWithExitThreeAndAReason) {
   if (c.runs) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(summary["status"], "done");
-    EXPECT_LT(summary["energy_balance_residual_max"].get<double>(), 0.01) << c.scene;
-    EXPECT_LT(summary["max_overlap_ratio"].get<double>(), 0.5) << c.scene;
+    EXPECT_LT(summary["energy_balance_residual_max"].get<double>(), c.max_residual) << c.scene;
+    EXPECT_GT(summary["max_overlap_ratio"].get<double>(), c.min_overlap) << c.scene;
+    EXPECT_LT(summary["max_overlap_ratio"].get<double>(), c.max_overlap) << c.scene;
   } else {
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_EQ(summary["status"], "failed");
@@ -61,14 +70,27 @@ TEST_P(Extreme, FinishesCleanlyOrStopsWithExitThreeAndAReason) {
   }
 }
 
+// Measured (residual, overlap): kn_1e3 6.2e-4, 0.18; kn_1e9 4.5e-4, 2.6e-4; speed_300_stiff
+// 5.3e-4, 0.060; size_ratio_20 1.1e-4, 0.039; friction_0 2.8e-4, 0.021; friction_1 1.4e-3,
+// 0.028; restitution_001 8.3e-4, 0.012; restitution_1 7.2e-3, 0.028; zero_gravity 1.6e-4,
+// 0.015; dense_projectile 2.0e-4, 0.11. The two large residuals are the slider's: its work
+// is booked as mu F_cap times the cut of the tangential spring at the end of a step, first
+// order in dt, and with e = 1 friction is the only loss, so nothing else enlarges the energy
+// moved. restitution_1's residual halves with dt (3.9e-3 at t_c/100, 2.0e-3 at t_c/200) and
+// is 2.2e-5 with friction 0; its bound, 9e-3, is missed at t_c/33 (9.7e-3).
 INSTANTIATE_TEST_SUITE_P(
     Scenes, Extreme,
-    ::testing::Values(ExtremeCase{"kn_1e3", true}, ExtremeCase{"kn_1e9", true},
-                      ExtremeCase{"speed_300", false}, ExtremeCase{"speed_300_stiff", true},
-                      ExtremeCase{"size_ratio_20", true}, ExtremeCase{"friction_0", true},
-                      ExtremeCase{"friction_1", true}, ExtremeCase{"restitution_001", true},
-                      ExtremeCase{"restitution_1", true}, ExtremeCase{"zero_gravity", true},
-                      ExtremeCase{"dense_projectile", true}),
+    ::testing::Values(ExtremeCase{"kn_1e3", true, 1e-3, 0.09, 0.25},
+                      ExtremeCase{"kn_1e9", true, 7e-4, 1.3e-4, 4e-4},
+                      ExtremeCase{"speed_300", false},
+                      ExtremeCase{"speed_300_stiff", true, 8e-4, 0.03, 0.09},
+                      ExtremeCase{"size_ratio_20", true, 2e-4, 0.02, 0.06},
+                      ExtremeCase{"friction_0", true, 5e-4, 0.01, 0.03},
+                      ExtremeCase{"friction_1", true, 2e-3, 0.014, 0.04},
+                      ExtremeCase{"restitution_001", true, 1.2e-3, 0.006, 0.018},
+                      ExtremeCase{"restitution_1", true, 9e-3, 0.014, 0.04},
+                      ExtremeCase{"zero_gravity", true, 3e-4, 0.0075, 0.022},
+                      ExtremeCase{"dense_projectile", true, 3e-4, 0.05, 0.15}),
     [](const ::testing::TestParamInfo<ExtremeCase>& case_info) { return std::string(case_info.param.scene); });
 
 // A step too long for the speed must stop the run before it can tunnel, saying the dt.
