@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "run/world_setup.hpp"
+#include "scene/scene_reader.hpp"
 #include "support/test_support.hpp"
 #include "validation/reference_oscillator.hpp"
 
@@ -121,6 +124,18 @@ void expectGrossSliding(const ObliqueResult& r, double e, double mu_j, double ta
       << "tan(theta) = " << tan_theta;
   const double angle = std::atan2(tan_theta - mu_j, e);
   EXPECT_NEAR(r.rebound_angle, angle, tolerance * angle) << "tan(theta) = " << tan_theta;
+}
+
+// The sweeps below set the cap on the law; a scene sets it with contact.friction_cap
+// (default elastic, the seed's eq. 3), for the grains and the walls alike.
+TEST(ObliqueSweep, SceneKeySelectsTheCapOfBothLaws) {
+  const std::string scene = std::string(CRATER_SOURCE_DIR) + "/scenes/default.yaml";
+  const WorldConfig plain = worldConfigFor(readScene(scene));
+  EXPECT_EQ(plain.body_law.cap, FrictionCap::kElastic);
+  EXPECT_EQ(plain.wall_law.cap, FrictionCap::kElastic);
+  const WorldConfig total = worldConfigFor(readScene(scene, {"contact.friction_cap=total"}));
+  EXPECT_EQ(total.body_law.cap, FrictionCap::kTotal);
+  EXPECT_EQ(total.wall_law.cap, FrictionCap::kTotal);
 }
 
 // tan(theta) through the threshold 3 mu J_el / (m v_n) of the elastic cap (1.29 at e = 0.5,
