@@ -9,7 +9,7 @@ namespace crater {
 namespace {
 
 constexpr FileFormat kCheckpointFormat{
-    "CRCHKPT1", 2, "checkpoint",
+    "CRCHKPT1", 3, "checkpoint",
     "; it cannot be resumed: start the run again (crater run RUN_DIR/scene.yaml)"};
 
 constexpr std::uint64_t kMaxText = std::uint64_t{1} << 30;
@@ -34,10 +34,13 @@ void encodeTracker(BinaryWriter& out, const TrackerState& t) {
   const ProjectileOutcome& o = t.outcome;
   out.put<std::uint8_t>(o.impacted);
   out.put<std::uint8_t>(o.stopped);
+  out.put(static_cast<std::uint8_t>(o.stop_criterion));
   for (double v : {o.impact_time, o.impact_x, o.impact_speed, o.surface_y, o.max_depth,
-                   o.final_depth, o.final_x_offset, o.stop_time, t.slow_since}) {
+                   o.final_depth, o.final_x_offset, o.stop_time, o.rest_depth, t.slow_since,
+                   t.still_since, t.still_depth, t.last_time, t.last_depth}) {
     out.put(v);
   }
+  for (double v : o.depth_at) out.put(v);
 }
 
 TrackerState decodeTracker(BinaryReader& in) {
@@ -45,10 +48,15 @@ TrackerState decodeTracker(BinaryReader& in) {
   ProjectileOutcome& o = t.outcome;
   o.impacted = in.get<std::uint8_t>() != 0;
   o.stopped = in.get<std::uint8_t>() != 0;
+  const auto criterion = in.get<std::uint8_t>();
+  if (criterion > static_cast<std::uint8_t>(StopCriterion::kDepth)) throw std::out_of_range("stop criterion");
+  o.stop_criterion = static_cast<StopCriterion>(criterion);
   for (double* v : {&o.impact_time, &o.impact_x, &o.impact_speed, &o.surface_y, &o.max_depth,
-                    &o.final_depth, &o.final_x_offset, &o.stop_time, &t.slow_since}) {
+                    &o.final_depth, &o.final_x_offset, &o.stop_time, &o.rest_depth, &t.slow_since,
+                    &t.still_since, &t.still_depth, &t.last_time, &t.last_depth}) {
     *v = in.get<double>();
   }
+  for (double& v : o.depth_at) v = in.get<double>();
   return t;
 }
 

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "run/progress.hpp"
+#include "run/projectile_summary.hpp"
 #include "run/run_checkpoint.hpp"
 #include "run/run_outputs.hpp"
 #include "run/world_setup.hpp"
@@ -84,7 +85,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   std::optional<ProjectileTracker> tracker;
   if (projectile) {
     const ProjectileDef& def = scene.projectiles.front();
-    tracker.emplace(0.5 * def.diameter, built.surface_y, def.stop_speed, def.stop_hold);
+    tracker.emplace(def.diameter, built.surface_y, restCriteriaFor(def));
     if (resumed) tracker->restore(resumed->tracker);
   }
   RunLoopState loop = resumed ? resumed->loop : RunLoopState{};
@@ -260,12 +261,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   if (tracker) {
     const Particles& p = world.particles();
     const std::uint32_t k = world.indexOf(*projectile);
-    const ProjectileOutcome o = tracker->finish(world.time(), p.x[k], p.y[k]);
-    summary["projectile"] = {{"impacted", o.impacted},     {"impact_time", o.impact_time},
-                             {"impact_x", o.impact_x},     {"impact_speed", o.impact_speed},
-                             {"surface_y", o.surface_y},   {"max_depth", o.max_depth},
-                             {"final_depth", o.final_depth}, {"final_x_offset", o.final_x_offset},
-                             {"stopped", o.stopped},       {"stop_time", o.stop_time}};
+    summary["projectile"] = projectileSummary(tracker->finish(world.time(), p.x[k], p.y[k]));
   }
   closing([&] { writeFileAtomically(options.out_dir / "summary.json", summary.dump(2) + "\n"); });
   if (result.status == "done") {

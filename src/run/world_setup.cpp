@@ -55,4 +55,8 @@ BodySpec bodySpecFor(const BodyDef& b) {
   return s;
 }
 
+RestCriteria restCriteriaFor(const ProjectileDef& p) {
+  return {p.stop_speed, p.stop_hold, p.stop_depth_change, p.stop_depth_window};
+}
+
 }  // namespace crater

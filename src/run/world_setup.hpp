@@ -2,6 +2,7 @@
 // measured restitution is the one asked for), walls, integrator and step.
 #pragma once
 
+#include "analysis/projectile_tracker.hpp"
 #include "core/world.hpp"
 #include "scene/scene_def.hpp"
 
@@ -14,5 +15,8 @@ WorldConfig worldConfigFor(const SceneDef& scene);
 BodySpec bodySpecFor(const BodyDef& body);
 
 RotationMode rotationModeFor(const std::string& name);
+
+/// The projectile's rest criteria (projectile.stop_*).
+RestCriteria restCriteriaFor(const ProjectileDef& projectile);
 
 }  // namespace crater

@@ -98,6 +98,10 @@ struct ProjectileDef {
   double gap = 0.5e-3;
   double stop_speed = 0.05;   ///< projectile.stop_speed: at rest below this speed [m/s]
   double stop_hold = 2.0e-3;  ///< projectile.stop_hold: for this long [s]
+  /// projectile.stop_depth_change: or at rest while the depth stays within this fraction of
+  /// the diameter of its value at a window's start [-]; 0 = no depth criterion
+  double stop_depth_change = 0.0;
+  double stop_depth_window = 5.0e-3;  ///< projectile.stop_depth_window: for this long [s]
   bool end_at_stop = true;    ///< projectile.end_at_stop: end the run at the stop time
 
   bool operator==(const ProjectileDef&) const = default;

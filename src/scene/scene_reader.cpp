@@ -31,8 +31,10 @@ const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
                     "preparation", "settle_energy", "settle_max_time", "cache"};
 const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
-const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "rotation",   "x",
-                           "y",        "gap",     "stop_speed", "stop_hold", "end_at_stop"};
+const Keys kProjectileKeys{"diameter",          "density",           "velocity", "omega",
+                           "rotation",          "x",                 "y",        "gap",
+                           "stop_speed",        "stop_hold",         "stop_depth_change",
+                           "stop_depth_window", "end_at_stop"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
@@ -187,6 +189,8 @@ ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes) 
   map.number("gap", p.gap, Bound::nonNegative());
   map.number("stop_speed", p.stop_speed, Bound::nonNegative());
   map.number("stop_hold", p.stop_hold, Bound::nonNegative());
+  map.number("stop_depth_change", p.stop_depth_change, Bound::nonNegative());
+  map.number("stop_depth_window", p.stop_depth_window, Bound::nonNegative());
   map.flag("end_at_stop", p.end_at_stop);
   nodes.push_back({ref, map.get("x"), map.get("y")});
   return p;

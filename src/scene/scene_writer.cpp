@@ -109,6 +109,8 @@ void writeProjectile(YAML::Emitter& out, const ProjectileDef& p) {
   putNumber(out, "gap", p.gap);
   putNumber(out, "stop_speed", p.stop_speed);
   putNumber(out, "stop_hold", p.stop_hold);
+  putNumber(out, "stop_depth_change", p.stop_depth_change);
+  putNumber(out, "stop_depth_window", p.stop_depth_window);
   putFlag(out, "end_at_stop", p.end_at_stop);
   out << YAML::EndMap;
 }

@@ -31,7 +31,7 @@ BedImpactResult runBedImpact(const SceneDef& scene, const SceneWorld& bed) {
   world.start();
   const ProjectileDef& def = scene.projectiles.front();
   const std::uint32_t id = bed.projectile_ids.front();
-  ProjectileTracker tracker(0.5 * def.diameter, bed.surface_y, def.stop_speed, def.stop_hold);
+  ProjectileTracker tracker(def.diameter, bed.surface_y, restCriteriaFor(def));
   const Particles& p = world.particles();
   auto observe = [&] {
     const std::uint32_t k = world.indexOf(id);

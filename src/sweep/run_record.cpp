@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "run/projectile_summary.hpp"
 #include "scene/number_text.hpp"
 
 namespace crater {
@@ -56,13 +57,35 @@ Json at(const Json& summary, const std::string& path) {
   }
 }
 
+const std::string kDepthAtPrefix = "depth_at_";
+
+std::vector<std::string> summaryColumns() {
+  std::vector<std::string> columns = {"status",   "max_depth", "final_depth",   "final_x_offset",
+                                      "stop_time", "stopped",  "stop_criterion"};
+  for (const std::string& key : depthAtKeys()) columns.push_back(kDepthAtPrefix + key);
+  for (const char* c : {"impact_time", "impact_x", "impact_speed", "surface_y", "n_particles", "dt",
+                        "steps", "sim_time", "max_overlap_ratio", "energy_balance_residual",
+                        "wall_time_s", "particle_steps_per_s"}) {
+    columns.push_back(c);
+  }
+  return columns;
+}
+
+/// A column's value: depth_at_<key> is projectile.depth_at["<key>"] (its keys hold dots);
+/// another column is the summary's top-level figure, else the projectile's.
+Json columnValue(const Json& summary, const std::string& column) {
+  if (column.rfind(kDepthAtPrefix, 0) == 0) {
+    const Json depth_at = at(summary, "projectile.depth_at");
+    const std::string key = column.substr(kDepthAtPrefix.size());
+    return depth_at.is_object() && depth_at.contains(key) ? depth_at[key] : Json();
+  }
+  const Json top = at(summary, column);
+  return top.is_null() ? at(summary, "projectile." + column) : top;
+}
+
 }  // namespace
 
-const std::vector<std::string> kSummaryColumns = {
-    "status",          "max_depth",   "final_depth", "final_x_offset", "stop_time",
-    "stopped",         "impact_time", "impact_x",    "impact_speed", "surface_y",  "n_particles",
-    "dt",              "steps",       "sim_time",    "max_overlap_ratio",
-    "energy_balance_residual", "wall_time_s", "particle_steps_per_s"};
+const std::vector<std::string> kSummaryColumns = summaryColumns();
 
 std::filesystem::path runFolder(const std::filesystem::path& out_dir, const PlannedRun& run) {
   return out_dir / "runs" / run.name;
@@ -93,8 +116,7 @@ std::string tableRow(const std::filesystem::path& folder, const PlannedRun& run)
       continue;
     }
     if (!have) continue;
-    const Json top = at(summary, column);
-    row += cell(top.is_null() ? at(summary, "projectile." + column) : top);
+    row += cell(columnValue(summary, column));
   }
   return row;
 }

@@ -24,8 +24,9 @@ std::string tableHeader(const std::vector<std::string>& swept_columns);
 /// status "pending" with empty figures when it has no summary.
 std::string tableRow(const std::filesystem::path& folder, const PlannedRun& run);
 
-/// The summary figures in the table, after the swept columns. The last two (wall time,
-/// throughput) are the only ones that change between two identical sweeps.
+/// The summary figures in the table, after the swept columns; depth_at_<key> for each key
+/// of projectile.depth_at ("depth_at_0.001" ... "depth_at_rest"). The last two (wall
+/// time, throughput) are the only ones that change between two identical sweeps.
 extern const std::vector<std::string> kSummaryColumns;
 
 }  // namespace crater

@@ -53,6 +53,8 @@ void expectSameOutputs(const fs::path& a, const fs::path& b) {
   }
   EXPECT_GT(states, 100u);
   EXPECT_EQ(summaryOf(a)["state_hash"], summaryOf(b)["state_hash"]);
+  // The tracker's figures too: depths at fixed times, rest criterion, stop time.
+  EXPECT_EQ(summaryOf(a)["projectile"], summaryOf(b)["projectile"]);
 }
 
 // Waits until the run has flushed rows past the first half of its table (the tables are

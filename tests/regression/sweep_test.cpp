@@ -1,6 +1,8 @@
 // crater sweep end to end, on tiny beds and short runs: the table and the plots, beds
 // prepared once before the runs, resuming a killed sweep, and MPI against threads.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <signal.h>
 #include <sys/stat.h>
 
@@ -91,6 +93,13 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
   EXPECT_EQ(rows[0][2], "seed");
   EXPECT_EQ(rows[0][3], "status");
   EXPECT_EQ(rows[0][4], "max_depth");
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(at, rows[0].end()) << name;
+    return static_cast<std::size_t>(at - rows[0].begin());
+  };
+  const std::size_t speed = column("impact_speed"), at_1ms = column("depth_at_0.001"),
+                    at_5ms = column("depth_at_0.005");
   std::map<std::string, int> seen;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& row = rows[i];
@@ -99,8 +108,12 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
     // The table holds the run's own summary (a second path to the same figure).
     const auto s = nlohmann::json::parse(readFile(dir / "out" / "runs" / row[0] / "summary.json"));
     EXPECT_DOUBLE_EQ(std::stod(row[4]), s["projectile"]["max_depth"].get<double>()) << row[0];
-    EXPECT_DOUBLE_EQ(std::stod(s["projectile"]["impact_speed"].dump()), std::stod(row[11])) << row[0];
-    EXPECT_NEAR(std::stod(row[11]), std::stod(row[1]), 0.01) << "the swept speed reached the run";
+    EXPECT_DOUBLE_EQ(std::stod(s["projectile"]["impact_speed"].dump()), std::stod(row[speed])) << row[0];
+    EXPECT_NEAR(std::stod(row[speed]), std::stod(row[1]), 0.01) << "the swept speed reached the run";
+    // projectile.depth_at: 1 ms after impact is inside the 4 ms run, 5 ms is not (empty).
+    EXPECT_DOUBLE_EQ(std::stod(row[at_1ms]), s["projectile"]["depth_at"]["0.001"].get<double>()) << row[0];
+    EXPECT_TRUE(s["projectile"]["depth_at"]["0.005"].is_null()) << row[0];
+    EXPECT_EQ(row[at_5ms], "") << row[0];
     // Both beds were made before the parallel phase, so every run found its bed cached.
     EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << row[0];
   }

@@ -444,6 +444,8 @@ SceneDef fullScene() {
   p.gap = 1.0e-3;
   p.stop_speed = 0.02;
   p.stop_hold = 5.0e-3;
+  p.stop_depth_change = 0.02;
+  p.stop_depth_window = 4.0e-3;
   p.end_at_stop = false;
   s.projectiles = {p};
   s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, "locked"},
