@@ -6,9 +6,12 @@
 
 namespace crater {
 
-/// Splits [x0 - half_width, x0 + half_width] into columns one mean grain diameter wide,
-/// takes in each column the highest grain top (y + r) of the grains centred in it, and
-/// returns the median of those tops [m]. Returns NaN when no grain lies in the window.
+/// Splits [x0 - half_width, x0 + half_width] into floor(2 half_width / d) equal columns
+/// (at least one), d the mean diameter of the grains centred in the window (edges
+/// included), takes in each column the highest grain top (y + r) of the grains centred in
+/// it, and returns the median of the tops of the columns that hold a grain [m]; for an
+/// even count, the upper of the two middle tops. Returns NaN when no grain lies in the
+/// window.
 double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& r, double x0, double half_width);
 
