@@ -7,7 +7,8 @@
 KIND generic: max and final depth against --x, one curve per --group value.
 KIND penetration: the seed's figure 2: depth against impact speed with linear fits, log-log
   with power-law fits (exponent and its 95 % interval), the time to reach the deepest point,
-  and the competing laws (linear with offset, power law, Poncelet log) compared by residual.
+  and the competing laws (linear with offset, power law, Poncelet log) compared by AICc
+  with Akaike weights and a stated significance (scripts/sweep_stats.py).
 KIND spin: the seed's figures 3-4: trajectories under the surface, final x offset against
   omega, and the friction mechanism (spin lost against lateral velocity gained).
 
@@ -29,74 +30,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from sweep_stats import compare_models, line_fit, mean_se, poncelet_fit, power_fit  # noqa: E402
+
 DPI = 110
-
-
-# ---------------------------------------------------------------- statistics helpers
-def t975(dof):
-    """Two-sided 95 % quantile of Student's t (table to 30, then the Cornish-Fisher series)."""
-    table = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-             2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-             2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-    if dof < 1:
-        return float("nan")
-    if dof <= 30:
-        return table[dof - 1]
-    z = 1.959964
-    return z + (z ** 3 + z) / (4 * dof) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * dof ** 2)
-
-
-def line_fit(x, y):
-    """Least squares y = a + b x on every run; slope, intercept, their 95 % half-widths, R^2."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    n = len(x)
-    if n < 3 or np.ptp(x) == 0:
-        return None
-    coef, cov = np.polyfit(x, y, 1, cov="unscaled")
-    resid = y - np.polyval(coef, x)
-    s2 = float(resid @ resid) / (n - 2)
-    se = np.sqrt(np.diag(cov) * s2)
-    tq = t975(n - 2)
-    ss_tot = float(((y - y.mean()) ** 2).sum())
-    return {"slope": float(coef[0]), "slope_ci": float(tq * se[0]), "intercept": float(coef[1]),
-            "intercept_ci": float(tq * se[1]), "r2": 1 - float(resid @ resid) / ss_tot if ss_tot > 0 else 1.0,
-            "rms": math.sqrt(float(resid @ resid) / n), "n": n}
-
-
-def power_fit(x, y):
-    """log y = log A + n log x; the exponent n with its 95 % half-width; rms in y units."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    keep = (x > 0) & (y > 0)
-    fit = line_fit(np.log(x[keep]), np.log(y[keep]))
-    if fit is None:
-        return None
-    pred = math.exp(fit["intercept"]) * x[keep] ** fit["slope"]
-    return {"exponent": fit["slope"], "exponent_ci": fit["slope_ci"], "prefactor": math.exp(fit["intercept"]),
-            "rms": math.sqrt(float(((y[keep] - pred) ** 2).mean())), "n": fit["n"],
-            "x_min": float(x[keep].min()), "x_max": float(x[keep].max())}
-
-
-def poncelet_fit(v, d):
-    """d = A ln(1 + B v^2) (Poncelet drag m v' = -(F0 + c v^2): A = m/2c, B = c/F0).
-    B by a log grid, A by linear least squares at each B; rms in d units."""
-    v, d = np.asarray(v, float), np.asarray(d, float)
-    best = None
-    for b in np.logspace(-6, 2, 801):
-        g = np.log1p(b * v ** 2)
-        a = float(g @ d) / float(g @ g)
-        rms = math.sqrt(float(((d - a * g) ** 2).mean()))
-        if best is None or rms < best["rms"]:
-            best = {"A": a, "B": float(b), "rms": rms}
-    return best
-
-
-def mean_se(values):
-    a = np.asarray(values, float)
-    a = a[np.isfinite(a)]
-    if len(a) == 0:
-        return float("nan"), float("nan"), 0
-    se = a.std(ddof=1) / math.sqrt(len(a)) if len(a) > 1 else 0.0
-    return float(a.mean()), float(se), len(a)
 
 
 # ---------------------------------------------------------------- table reading
@@ -213,16 +149,20 @@ def plot_penetration(rows, args):
     time_to_max_depth(args.runs, rows)
     fits = {}
     md = ["## Fits of depth against impact speed", "",
-          "Linear fits d = a + b v and power laws d = A v^n on every run (not on the means), "
-          "95 % intervals from Student's t; rms = root-mean-square residual of the runs.", ""]
+          "Linear fits d = a + b v, power laws d = A v^n and Poncelet d = A ln(1 + B v²), each by "
+          "least squares in d on every run (not on the means); 95 % intervals from Student's t "
+          "(first order for the two nonlinear laws); rms = root-mean-square residual of the runs. "
+          "The laws are compared by AICc (n ln(RSS/n) + 2k + 2k(k+1)/(n-k-1), k = 3): the best is "
+          "significant only when every other law lies more than ΔAICc = 2 above it; w = Akaike "
+          "weights.", ""]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for quantity, title in [("max_depth", "maximum depth"), ("final_depth", "final depth")]:
         fig, (ax_lin, ax_log) = plt.subplots(1, 2, figsize=(11, 4.3))
         md += [f"### {title}", "",
                "| group | linear: slope [mm/(m/s)] | intercept [mm] | R² | rms [mm] | "
                "power law n (all v) | n (v ≤ 20 m/s) | n (v ≥ 30 m/s) | power rms [mm] | "
-               "Poncelet A [mm], B [s²/m²] | Poncelet rms [mm] |",
-               "|---|---|---|---|---|---|---|---|---|---|---|"]
+               "Poncelet A [mm] | B [s²/m²] | Poncelet rms [mm] | w linear, power, Poncelet | verdict |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for k, g in enumerate(groups_of(rows, args.group)):
             sub = [r for r in rows if args.group is None or r[args.group] == g]
             v = np.array([number(r[args.x]) for r in sub])
@@ -237,8 +177,10 @@ def plot_penetration(rows, args):
             low = power_fit(v[v <= 20], d[v <= 20])
             high = power_fit(v[v >= 30], d[v >= 30])
             pon = poncelet_fit(v, d)
+            comparison = compare_models({"linear": lin, "power": pw, "poncelet": pon})
             fits.setdefault(quantity, {})[str(g)] = {"linear": lin, "power": pw, "power_low": low,
-                                                     "power_high": high, "poncelet": pon}
+                                                     "power_high": high, "poncelet": pon,
+                                                     "comparison": comparison}
             ax_lin.errorbar(xs, np.array(means) * 1e3, yerr=np.array(ses) * 1e3, fmt="o", color=c,
                             capsize=3, label=name)
             vv = np.linspace(0, max(xs) * 1.02, 100)
@@ -253,12 +195,17 @@ def plot_penetration(rows, args):
                 ax_log.plot(vl, pw["prefactor"] * vl ** pw["exponent"] * 1e3, "-", color=c, lw=1,
                             label=f"v^n, n = {pw['exponent']:.2f} ± {pw['exponent_ci']:.2f}")
 
+            def weights(c):
+                return ", ".join(f"{c['weights'][k]:.2f}" for k in ("linear", "power", "poncelet")) if c else "–"
+
             def fmt_n(f):
                 return f"{f['exponent']:.3f} ± {f['exponent_ci']:.3f}" if f else "–"
             md.append(f"| {name} | {lin['slope'] * 1e3:.4f} ± {lin['slope_ci'] * 1e3:.4f} | "
                       f"{lin['intercept'] * 1e3:.2f} ± {lin['intercept_ci'] * 1e3:.2f} | {lin['r2']:.4f} | "
                       f"{lin['rms'] * 1e3:.3f} | {fmt_n(pw)} | {fmt_n(low)} | {fmt_n(high)} | "
-                      f"{pw['rms'] * 1e3:.3f} | {pon['A'] * 1e3:.3g}, {pon['B']:.3g} | {pon['rms'] * 1e3:.3f} |")
+                      f"{pw['rms'] * 1e3:.3f} | {pon['A'] * 1e3:.3g} ± {pon['A_ci'] * 1e3:.2g} | "
+                      f"{pon['B']:.3g} ± {pon['B_ci']:.2g} | {pon['rms'] * 1e3:.3f} | {weights(comparison)} | "
+                      f"{comparison['verdict'] if comparison else '–'} |")
         md.append("")
         ax_lin.plot([], [], "k:", lw=1, label="Poncelet fit A ln(1 + B v²)")
         ax_lin.set_xlim(left=0)

@@ -21,7 +21,7 @@ packages=(
   libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
   libcpp-httplib-dev
-  libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy
+  libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-pytest
   clang libclang-rt-dev llvm
 )
 missing=()

@@ -41,3 +41,9 @@ if(TARGET crater_view)
                    $<TARGET_FILE:crater> ${CMAKE_BINARY_DIR}/browser_test)
   set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600)
 endif()
+
+# The sweep statistics of scripts/sweep_stats.py and plot_sweep.py, by pytest (tests/python/):
+# skipped (exit 77) where pytest is missing, failed then under CI=true.
+add_test(NAME python.sweep_stats
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh)
+set_tests_properties(python.sweep_stats PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
