@@ -71,3 +71,9 @@ else()
   crater_family_not_built(view ${crater_no_view})
   crater_family_not_built(browser ${crater_no_view})
 endif()
+
+# The sweep statistics of scripts/sweep_stats.py and plot_sweep.py, by pytest (tests/python/):
+# skipped (exit 77) where pytest is missing, failed then under CI=true.
+add_test(NAME python.sweep_stats
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh)
+set_tests_properties(python.sweep_stats PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
