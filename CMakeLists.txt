@@ -75,6 +75,10 @@ endif()
 crater_layer(crater_bed bed crater_core crater_io crater_analysis)
 crater_layer(crater_io io crater_core nlohmann_json::nlohmann_json)
 crater_layer(crater_analysis analysis crater_core)
+# The radical tessellation of the structure measures (analysis/radical_tessellation.cpp) is
+# CGAL's regular triangulation, header-only; only that file includes CGAL.
+find_package(CGAL REQUIRED)
+target_link_libraries(crater_analysis PRIVATE CGAL::CGAL)
 crater_layer(crater_run run crater_scene crater_bed crater_io crater_analysis crater_core)
 target_compile_definitions(crater_run PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 crater_layer(crater_study study crater_run crater_scene crater_bed crater_io crater_analysis crater_core)

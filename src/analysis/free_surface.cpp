@@ -6,8 +6,8 @@
 
 namespace crater {
 
-double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>& y,
-                         const std::vector<double>& r, double x0, double half_width) {
+std::vector<double> columnTops(const std::vector<double>& x, const std::vector<double>& y,
+                               const std::vector<double>& r, double x0, double half_width) {
   double diameter_sum = 0.0;
   std::size_t inside = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
@@ -16,7 +16,7 @@ double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>
       ++inside;
     }
   }
-  if (inside == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (inside == 0) return {};
   const double column = diameter_sum / static_cast<double>(inside);
   const int columns = std::max(1, static_cast<int>(std::floor(2.0 * half_width / column)));
   const double width = 2.0 * half_width / columns;
@@ -30,9 +30,28 @@ double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>
   for (double t : top) {
     if (std::isfinite(t)) filled.push_back(t);
   }
+  return filled;
+}
+
+double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>& y,
+                         const std::vector<double>& r, double x0, double half_width) {
+  std::vector<double> filled = columnTops(x, y, r, x0, half_width);
+  if (filled.empty()) return std::numeric_limits<double>::quiet_NaN();
   const std::size_t mid = filled.size() / 2;
   std::nth_element(filled.begin(), filled.begin() + static_cast<long>(mid), filled.end());
   return filled[mid];
+}
+
+double surfaceRoughness(const std::vector<double>& x, const std::vector<double>& y,
+                        const std::vector<double>& r, double x0, double half_width) {
+  const std::vector<double> tops = columnTops(x, y, r, x0, half_width);
+  if (tops.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double mean = 0.0;
+  for (double t : tops) mean += t;
+  mean /= static_cast<double>(tops.size());
+  double square = 0.0;
+  for (double t : tops) square += (t - mean) * (t - mean);
+  return std::sqrt(square / static_cast<double>(tops.size()));
 }
 
 }  // namespace crater

@@ -12,4 +12,14 @@ namespace crater {
 double freeSurfaceHeight(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& r, double x0, double half_width);
 
+/// The column tops freeSurfaceHeight takes the median of, left to right, empty columns
+/// left out [m]; empty when no grain lies in the window.
+std::vector<double> columnTops(const std::vector<double>& x, const std::vector<double>& y,
+                               const std::vector<double>& r, double x0, double half_width);
+
+/// The roughness of the surface over the same window: the rms deviation of the column tops
+/// from their mean [m]. NaN when no grain lies in the window.
+double surfaceRoughness(const std::vector<double>& x, const std::vector<double>& y,
+                        const std::vector<double>& r, double x0, double half_width);
+
 }  // namespace crater
