@@ -61,7 +61,8 @@ Window bulkWindow(const DiskSet& disks, const BedSite& site) {
   double mean_d = 0.0;
   for (double r : disks.r) mean_d += 2.0 * r;
   mean_d /= static_cast<double>(std::max<std::size_t>(1, disks.size()));
-  const double m = kBulkMargin * mean_d;
+  // A bed too small for the full margin keeps a quarter of its width and height each side.
+  const double m = std::min({kBulkMargin * mean_d, 0.25 * site.walls.width, 0.25 * site.surface_y});
   return {m, site.walls.width - m, m, site.surface_y - m};
 }
 

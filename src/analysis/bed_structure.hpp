@@ -2,7 +2,7 @@
 // and rattlers, hexatic order, and the roughness of the surface under the impact point.
 //
 // The bulk window stays kBulkMargin mean grain diameters away from the side walls, the
-// floor and the free surface, where the walls order a mono bed into layers and the surface
+// floor and the free surface (less in beds too small for it: bulkWindow), where the walls order a mono bed into layers and the surface
 // leaves grains with few contacts. "Bulk grains" are those whose centres lie in the window.
 #pragma once
 
@@ -60,7 +60,8 @@ double diskAreaInWindow(double x, double y, double r, const Window& window);
 double packingFraction(const DiskSet& disks, const Window& window);
 
 /// The bulk window of a bed in `site`: [m, width - m] x [m, surface_y - m], m = kBulkMargin
-/// mean diameters.
+/// mean diameters, or a quarter of the width or of surface_y where that is less (test beds a
+/// few grains deep).
 Window bulkWindow(const DiskSet& disks, const BedSite& site);
 
 /// Every figure of the bed's structure; NaN figures where the bulk holds no grain.

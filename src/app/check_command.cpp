@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
+#include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
 #include "core/restitution_model.hpp"
+#include "run/bed_structure_report.hpp"
 #include "run/world_setup.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -28,14 +32,37 @@ double smallestDiameter(const SizeDistributionDef& s) {
 // bed (the figure in bench/RESULTS.md will replace it).
 constexpr double kNominalParticleStepsPerSecond = 2.0e7;
 
+// The prepared bed's structure, where the bed is in the cache or `prepare` asks for it.
+void printBedStructure(const SceneDef& scene, const WorldConfig& config, bool prepare) {
+  const std::filesystem::path cache = defaultBedCacheDir();
+  std::optional<PreparedBed> bed = cachedBed(scene.bed, config, scene.domain.width, cache);
+  if (!bed && prepare) bed = prepareBed(scene.bed, config, scene.domain.width, cache);
+  if (!bed) {
+    std::puts("  bed structure: the bed is not prepared yet (crater check --bed prepares it)");
+    return;
+  }
+  const double impact_x = scene.projectiles.empty() ? 0.5 * scene.domain.width
+                                                    : scene.projectiles.front().x.value_or(0.5 * scene.domain.width);
+  const BedStructure s = structureOfBed(*bed, scene, impact_x);
+  std::printf("  bed structure (%s bed; bulk %lld grains, %.0f mean diameters from walls, floor and surface):\n",
+              bed->from_cache ? "cached" : "prepared", static_cast<long long>(s.bulk_grains), kBulkMargin);
+  std::printf("    packing fraction %.4f, coordination Z = %.3f (rattlers %.1f %% excluded)\n",
+              s.packing_fraction, s.coordination, 100.0 * s.rattler_fraction);
+  std::printf("    |psi6| = %.3f, crystalline fraction %.1f %% (%s), surface roughness %.3g mm\n", s.psi6,
+              100.0 * s.crystalline_fraction, s.neighbour_rule.c_str(), 1e3 * s.surface_roughness);
+}
+
 }  // namespace
 
 int checkCommand(int argc, char** argv) {
-  const CommandLine line = parseCommandLine(argc, argv, 2, {}, {"--help"});
+  const CommandLine line = parseCommandLine(argc, argv, 2, {}, {"--help", "--bed"});
   if (line.has("--help")) {
-    std::puts("crater check SCENE.yaml [--set KEY=VALUE]...\n\nValidates the scene (exit 2 with the "
+    std::puts("crater check SCENE.yaml [--set KEY=VALUE]... [--bed]\n\nValidates the scene (exit 2 with the "
               "reason if it is bad) and prints the derived quantities: masses, contact time,\n"
-              "time step and its stability limit, restitution and damping, estimated steps and run time.");
+              "time step and its stability limit, restitution and damping, estimated steps and run time,\n"
+              "and the bed's structure (packing fraction, coordination, rattlers, psi6, crystalline\n"
+              "fraction, surface roughness) when the prepared bed is in the cache.\n"
+              "  --bed   prepare the bed (or take it from the cache) to print its structure");
     return 0;
   }
   if (line.positional.size() != 1) throw InputError("crater check takes one scene file");
@@ -92,6 +119,7 @@ int checkCommand(int argc, char** argv) {
   std::printf("  end time %.4g s: %.4g steps; at %.1e particle-steps/s, about %.3g s of run time\n",
               scene.time.end, steps, kNominalParticleStepsPerSecond,
               steps * static_cast<double>(bodies) / kNominalParticleStepsPerSecond);
+  if (scene.bed.present) printBedStructure(scene, config, line.has("--bed"));
   return 0;
 }
 

@@ -82,12 +82,27 @@ std::filesystem::path defaultBedCacheDir() {
   return std::filesystem::temp_directory_path() / "crater-beds";
 }
 
+namespace {
+
+std::filesystem::path bedCacheFile(const std::string& key, const std::filesystem::path& cache_dir) {
+  char name[40];
+  std::snprintf(name, sizeof name, "bed-%016llx.bin", static_cast<unsigned long long>(fnv1a(key)));
+  return cache_dir / name;
+}
+
+}  // namespace
+
+std::optional<PreparedBed> cachedBed(const BedDef& def, const WorldConfig& config, double width,
+                                     const std::filesystem::path& cache_dir) {
+  if (!def.cache) return std::nullopt;
+  const std::string key = bedCacheKey(def, config, width);
+  return loadBed(bedCacheFile(key, cache_dir), key);
+}
+
 PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double width,
                        const std::filesystem::path& cache_dir, const SettleProgress& progress) {
   const std::string key = bedCacheKey(def, config, width);
-  char name[40];
-  std::snprintf(name, sizeof name, "bed-%016llx.bin", static_cast<unsigned long long>(fnv1a(key)));
-  const std::filesystem::path file = cache_dir / name;
+  const std::filesystem::path file = bedCacheFile(key, cache_dir);
   if (def.cache) {
     if (auto cached = loadBed(file, key)) return *cached;
   }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,11 @@ using SettleProgress = std::function<void(double settle_time, double kinetic_rat
 /// or corrupt cache file, NumericalFailure if settling blows up.
 PreparedBed prepareBed(const BedDef& bed, const WorldConfig& config, double width,
                        const std::filesystem::path& cache_dir, const SettleProgress& progress = {});
+
+/// The bed of `bed` as cached in `cache_dir`, without preparing it; nullopt when it is not
+/// there (or bed.cache is false). Throws InputError for a corrupt cache file.
+std::optional<PreparedBed> cachedBed(const BedDef& bed, const WorldConfig& config, double width,
+                                     const std::filesystem::path& cache_dir);
 
 /// The text every cached bed is keyed by (all parameters, full precision).
 std::string bedCacheKey(const BedDef& bed, const WorldConfig& config, double width);

@@ -8,6 +8,7 @@
 #include "analysis/free_surface.hpp"
 #include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
+#include "run/bed_structure_report.hpp"
 #include "run/progress.hpp"
 #include "run/world_setup.hpp"
 
@@ -102,9 +103,6 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
                        progress.note(text);
                      });
     progress.done();
-    out.bed_json = bedJson(bed, bed.grains.size()).dump();
-  } else {
-    out.bed_json = "null";
   }
   out.world = std::make_unique<World>(config);
   World& world = *out.world;
@@ -129,11 +127,22 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     world.add(spec);
   }
   out.surface_y = std::numeric_limits<double>::quiet_NaN();
+  double impact_x = 0.5 * scene.domain.width;  // the first projectile's x, where there is one
   for (std::size_t k = 0; k < scene.projectiles.size(); ++k) {
     double surface = 0.0;
     const BodySpec spec = projectileSpec(scene.projectiles[k], scene, bed.grains, surface);
-    if (k == 0) out.surface_y = surface;
+    if (k == 0) {
+      out.surface_y = surface;
+      impact_x = spec.x;
+    }
     out.projectile_ids.push_back(world.add(spec));
+  }
+  if (scene.bed.present) {
+    Json json = bedJson(bed, bed.grains.size());
+    json["structure"] = bedStructureJson(structureOfBed(bed, scene, impact_x));
+    out.bed_json = json.dump();
+  } else {
+    out.bed_json = "null";
   }
   return out;
 }

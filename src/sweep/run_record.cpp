@@ -62,7 +62,8 @@ const std::vector<std::string> kSummaryColumns = {
     "status",          "max_depth",   "final_depth", "final_x_offset", "stop_time",
     "stopped",         "impact_time", "impact_x",    "impact_speed", "surface_y",  "n_particles",
     "dt",              "steps",       "sim_time",    "max_overlap_ratio",
-    "energy_balance_residual", "wall_time_s", "particle_steps_per_s"};
+    "energy_balance_residual", "packing_fraction", "coordination", "rattler_fraction", "psi6",
+    "crystalline_fraction", "surface_roughness", "wall_time_s", "particle_steps_per_s"};
 
 std::filesystem::path runFolder(const std::filesystem::path& out_dir, const PlannedRun& run) {
   return out_dir / "runs" / run.name;
@@ -93,8 +94,11 @@ std::string tableRow(const std::filesystem::path& folder, const PlannedRun& run)
       continue;
     }
     if (!have) continue;
-    const Json top = at(summary, column);
-    row += cell(top.is_null() ? at(summary, "projectile." + column) : top);
+    Json value = at(summary, column);
+    for (const char* section : {"projectile.", "bed.structure."}) {
+      if (value.is_null()) value = at(summary, section + column);
+    }
+    row += cell(value);
   }
   return row;
 }

@@ -24,7 +24,8 @@ std::string tableHeader(const std::vector<std::string>& swept_columns);
 /// status "pending" with empty figures when it has no summary.
 std::string tableRow(const std::filesystem::path& folder, const PlannedRun& run);
 
-/// The summary figures in the table, after the swept columns. The last two (wall time,
+/// The summary figures in the table, after the swept columns: each read from the summary's
+/// top level, else from its projectile, else from bed.structure. The last two (wall time,
 /// throughput) are the only ones that change between two identical sweeps.
 extern const std::vector<std::string> kSummaryColumns;
 

@@ -1,6 +1,7 @@
 // The crater program end to end: run folders, exit codes, messages.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "support/test_support.hpp"
@@ -31,6 +32,30 @@ TEST(Program, CheckPrintsDerivedQuantities) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("contact time t_c"), std::string::npos);
   EXPECT_NE(r.output.find("stability limit"), std::string::npos);
+}
+
+TEST(Program, CheckPrintsTheBedStructureOnceTheBedIsPrepared) {
+  const auto dir = test::freshDirectory("check-structure");
+  writeFile(dir / "tiny.yaml", R"(name: tiny
+domain: {width: 0.03, height: 0.06}
+bed: {size: {kind: mono, diameter: 1.5e-3}, count: 150, seed: 1}
+projectile: {diameter: 6.0e-3, velocity: [0, -5]}
+)");
+  ::setenv("CRATER_CACHE_DIR", (dir / "cache").c_str(), 1);
+  const auto before = runCrater("check tiny.yaml", dir);
+  const auto prepared = runCrater("check tiny.yaml --bed", dir);
+  const auto cached = runCrater("check tiny.yaml", dir);
+  ::unsetenv("CRATER_CACHE_DIR");
+  ASSERT_EQ(before.exit_code, 0) << before.output;
+  EXPECT_NE(before.output.find("bed is not prepared yet"), std::string::npos) << before.output;
+  ASSERT_EQ(prepared.exit_code, 0) << prepared.output;
+  EXPECT_NE(prepared.output.find("prepared bed"), std::string::npos) << prepared.output;
+  ASSERT_EQ(cached.exit_code, 0) << cached.output;
+  EXPECT_NE(cached.output.find("cached bed"), std::string::npos) << cached.output;
+  EXPECT_NE(cached.output.find("crystalline fraction"), std::string::npos) << cached.output;
+  // The same bed, so the same figures.
+  EXPECT_EQ(cached.output.substr(cached.output.find("packing fraction")),
+            prepared.output.substr(prepared.output.find("packing fraction")));
 }
 
 // Every shipped scene is valid (the README and the benchmarks rely on them).

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -101,6 +102,17 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
     EXPECT_DOUBLE_EQ(std::stod(row[4]), s["projectile"]["max_depth"].get<double>()) << row[0];
     EXPECT_DOUBLE_EQ(std::stod(s["projectile"]["impact_speed"].dump()), std::stod(row[11])) << row[0];
     EXPECT_NEAR(std::stod(row[11]), std::stod(row[1]), 0.01) << "the swept speed reached the run";
+    // The bed's structure, measured before the first step, reaches the table.
+    const auto& structure = s["bed"]["structure"];
+    EXPECT_EQ(structure["neighbour_rule"], "radical-voronoi");
+    for (const char* key : {"packing_fraction", "coordination", "rattler_fraction", "psi6",
+                            "crystalline_fraction", "surface_roughness"}) {
+      const auto column = static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), key) - rows[0].begin());
+      ASSERT_LT(column, row.size()) << key;
+      EXPECT_DOUBLE_EQ(std::stod(row[column]), structure[key].get<double>()) << key << " " << row[0];
+    }
+    EXPECT_GT(structure["packing_fraction"].get<double>(), 0.5);
+    EXPECT_LT(structure["packing_fraction"].get<double>(), 0.91);
     // Both beds were made before the parallel phase, so every run found its bed cached.
     EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << row[0];
   }
