@@ -31,7 +31,7 @@ add_library(crater_render STATIC ${crater_render_sources} ${crater_embedded_cpp}
 target_include_directories(crater_render PUBLIC ${crater_root}/src)
 target_link_libraries(crater_render
   PUBLIC crater_core
-  PRIVATE PkgConfig::CRATER_OSMESA PkgConfig::CRATER_FFMPEG PNG::PNG ZLIB::ZLIB
+  PRIVATE crater_analysis PkgConfig::CRATER_OSMESA PkgConfig::CRATER_FFMPEG PNG::PNG ZLIB::ZLIB
           Freetype::Freetype)
 if(TARGET crater_warnings)
   target_link_libraries(crater_render PRIVATE crater_warnings)

@@ -3,17 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/bond_order.hpp"
 #include "core/errors.hpp"
 
 namespace crater {
+namespace {
+
+// |psi6_bar| of every body, over the tessellation of all but the projectiles (0 for those).
+std::vector<double> orderValues(const Snapshot& s) {
+  DiskSet grains;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != BodyKind::kProjectile) grains.add(s.x[i], s.y[i], s.radius[i]);
+  }
+  const std::vector<double> order = localOrder(grains);
+  std::vector<double> values(s.size(), 0.0);
+  for (std::size_t i = 0, k = 0; i < s.size(); ++i) {
+    if (s.kind[i] != BodyKind::kProjectile) values[i] = order[k++];
+  }
+  return values;
+}
+
+}  // namespace
 
 ColourMode parseColourMode(const std::string& name) {
   if (name == "force") return ColourMode::kForce;
   if (name == "speed") return ColourMode::kSpeed;
   if (name == "size") return ColourMode::kSize;
   if (name == "photoelastic") return ColourMode::kPhotoelastic;
+  if (name == "order") return ColourMode::kOrder;
   throw InputError("unknown colour mode '" + name +
-                   "': choose force, speed, size or photoelastic");
+                   "': choose force, speed, size, photoelastic or order");
 }
 
 std::string colourModeLabel(ColourMode mode) {
@@ -22,6 +41,7 @@ std::string colourModeLabel(ColourMode mode) {
     case ColourMode::kSpeed: return "speed [m/s]";
     case ColourMode::kSize: return "diameter [mm]";
     case ColourMode::kPhotoelastic: return "photoelastic I/I0 [-]";
+    case ColourMode::kOrder: return "hexatic order |psi6| [-]";
   }
   return {};
 }
@@ -32,12 +52,13 @@ double bodyValue(ColourMode mode, const Snapshot& s, std::size_t i) {
     case ColourMode::kSpeed: return std::hypot(double{s.vx[i]}, double{s.vy[i]});
     case ColourMode::kSize: return 2.0e3 * s.radius[i];  // diameter [mm]
     case ColourMode::kPhotoelastic: return 0.0;
+    case ColourMode::kOrder: return orderValues(s)[i];
   }
   return 0.0;
 }
 
 std::pair<double, double> automaticRange(ColourMode mode, const Snapshot& s) {
-  if (mode == ColourMode::kPhotoelastic) return {0.0, 1.0};
+  if (mode == ColourMode::kPhotoelastic || mode == ColourMode::kOrder) return {0.0, 1.0};
   double low = HUGE_VAL, high = -HUGE_VAL;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] == BodyKind::kProjectile) continue;
@@ -72,8 +93,9 @@ std::pair<double, double> colourRange(ColourMode mode, const RenderSettings& set
 std::vector<Rgb8> bodyColours(ColourMode mode, const Colormap& colormap,
                               std::pair<double, double> range, const Snapshot& s) {
   std::vector<Rgb8> colours(s.size());
+  const std::vector<double> order = mode == ColourMode::kOrder ? orderValues(s) : std::vector<double>{};
   for (std::size_t i = 0; i < s.size(); ++i) {
-    colours[i] = colormap.map(bodyValue(mode, s, i), range.first, range.second);
+    colours[i] = colormap.map(order.empty() ? bodyValue(mode, s, i) : order[i], range.first, range.second);
   }
   return colours;
 }

@@ -11,20 +11,22 @@
 
 namespace crater {
 
-enum class ColourMode { kForce, kSpeed, kSize, kPhotoelastic };
+enum class ColourMode { kForce, kSpeed, kSize, kPhotoelastic, kOrder };
 
-/// "force", "speed", "size" or "photoelastic"; throws InputError naming the choices.
+/// "force", "speed", "size", "photoelastic" or "order"; throws InputError naming the choices.
 ColourMode parseColourMode(const std::string& name);
 
 /// The colour bar's title, unit included: "contact force: sum of |Fn| [N]".
 std::string colourModeLabel(ColourMode mode);
 
 /// The value that colours body i, in the mode's display unit: N, m/s, mm (diameter).
-/// Photoelastic has no single value per disk (it varies inside the disk) and gives 0.
+/// Photoelastic has no single value per disk (it varies inside the disk) and gives 0. Order
+/// is |psi6_bar| (analysis/bond_order.hpp) over the grains' radical tessellation, which this
+/// call builds: bodyColours builds it once for all bodies.
 double bodyValue(ColourMode mode, const Snapshot& snapshot, std::size_t i);
 
 /// The automatic range over the grains and other non-projectile bodies: [0, max] for force
-/// and speed, [min, max] for size (widened when all are equal), [0, 1] for photoelastic.
+/// and speed, [min, max] for size (widened when all are equal), [0, 1] for photoelastic and order.
 std::pair<double, double> automaticRange(ColourMode mode, const Snapshot& snapshot);
 
 /// The range in use: settings.range when given, else automatic.

@@ -147,7 +147,7 @@ struct FramesDef {
   double interval = 2.0e-3;            ///< output.frames.interval [s]
   int width = 1920;                    ///< output.frames.width [px]
   int height = 1080;                   ///< output.frames.height [px]
-  std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
+  std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic | order
   std::string colormap = "viridis";    ///< output.frames.colormap: viridis | inferno | magma | cividis
   bool force_chains = false;           ///< output.frames.force_chains: draw contact segments
   CameraDef camera;                    ///< output.frames.camera

@@ -47,7 +47,7 @@ const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
 const Keys kRotations{"free", "locked", "driven"};
 const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
 const Keys kFrictionCaps{"elastic", "total"};
-const Keys kColours{"force", "speed", "size", "photoelastic"};
+const Keys kColours{"force", "speed", "size", "photoelastic", "order"};
 const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
 const Keys kCameraModes{"domain", "window", "follow"};
 const Keys kPreparations{"ballistic"};

@@ -8,7 +8,7 @@
 namespace crater {
 namespace {
 
-const std::vector<std::string> kColourModes = {"force", "speed", "size", "photoelastic"};
+const std::vector<std::string> kColourModes = {"force", "speed", "size", "photoelastic", "order"};
 
 /// World coordinates the viewer accepts [m]: far beyond any scene, short of float trouble.
 constexpr double kWorldLimit = 1.0e4;

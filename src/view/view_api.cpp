@@ -45,7 +45,7 @@ std::string ViewApi::runJson() {
   json["run_dir"] = run_.dir().string();
   json["states"] = run_.refresh();
   json["mode"] = live_ ? "live" : "run";
-  json["colour_modes"] = {"force", "speed", "size", "photoelastic"};
+  json["colour_modes"] = {"force", "speed", "size", "photoelastic", "order"};
   json["colormaps"] = Colormap::names();
   json["max_frame_side"] = kMaxFrameSide;
   // The look the scene asks for its frames, as the page's starting choice.

@@ -45,6 +45,26 @@ TEST(Colormap, TablesAreMatplotlibs) {
   EXPECT_THROW(Colormap("jet"), InputError);
 }
 
+TEST(ColourModes, OrderIsOneInATriangularLatticeAndZeroInASquareOne) {
+  // 9 x 9 touching disks of radius 1 mm; the centre one has a full shell of neighbours.
+  const double r = 1.0e-3;
+  Snapshot triangular = emptyBox(0.03, 0.03), square = emptyBox(0.03, 0.03);
+  for (int j = 0; j < 9; ++j) {
+    for (int i = 0; i < 9; ++i) {
+      addBody(triangular, r * (1 + 2 * i + (j % 2)), r * (1 + std::sqrt(3.0) * j), r);
+      addBody(square, r * (1 + 2 * i), r * (1 + 2 * j), r);
+    }
+  }
+  const int centre = 4 * 9 + 4;
+  EXPECT_NEAR(bodyValue(ColourMode::kOrder, triangular, centre), 1.0, 1e-6);
+  EXPECT_NEAR(bodyValue(ColourMode::kOrder, square, centre), 0.0, 1e-6);
+  EXPECT_EQ(automaticRange(ColourMode::kOrder, square), (std::pair{0.0, 1.0}));
+  const Colormap viridis("viridis");
+  EXPECT_EQ(bodyColours(ColourMode::kOrder, viridis, {0.0, 1.0}, triangular)[centre], viridis.at(1.0));
+  EXPECT_EQ(bodyColours(ColourMode::kOrder, viridis, {0.0, 1.0}, square)[centre], viridis.at(0.0));
+  EXPECT_EQ(parseColourMode("order"), ColourMode::kOrder);
+}
+
 TEST(ColourModes, ValuesAndRanges) {
   Snapshot s = emptyBox(0.01, 0.01);
   addBody(s, 0.005, 0.005, 1.0e-3, BodyKind::kGrain, 3.0f, 4.0f);
