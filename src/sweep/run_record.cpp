@@ -65,22 +65,28 @@ std::vector<std::string> summaryColumns() {
   for (const std::string& key : depthAtKeys()) columns.push_back(kDepthAtPrefix + key);
   for (const char* c : {"impact_time", "impact_x", "impact_speed", "surface_y", "n_particles", "dt",
                         "steps", "sim_time", "max_overlap_ratio", "energy_balance_residual",
-                        "wall_time_s", "particle_steps_per_s"}) {
+                        "packing_fraction", "coordination", "rattler_fraction", "psi6",
+                        "crystalline_fraction", "surface_roughness", "wall_time_s",
+                        "particle_steps_per_s"}) {
     columns.push_back(c);
   }
   return columns;
 }
 
 /// A column's value: depth_at_<key> is projectile.depth_at["<key>"] (its keys hold dots);
-/// another column is the summary's top-level figure, else the projectile's.
+/// another column is the summary's top-level figure, else the projectile's, else the bed
+/// structure's.
 Json columnValue(const Json& summary, const std::string& column) {
   if (column.rfind(kDepthAtPrefix, 0) == 0) {
     const Json depth_at = at(summary, "projectile.depth_at");
     const std::string key = column.substr(kDepthAtPrefix.size());
     return depth_at.is_object() && depth_at.contains(key) ? depth_at[key] : Json();
   }
-  const Json top = at(summary, column);
-  return top.is_null() ? at(summary, "projectile." + column) : top;
+  Json value = at(summary, column);
+  for (const char* section : {"projectile.", "bed.structure."}) {
+    if (value.is_null()) value = at(summary, section + column);
+  }
+  return value;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -114,6 +115,16 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
     EXPECT_DOUBLE_EQ(std::stod(row[at_1ms]), s["projectile"]["depth_at"]["0.001"].get<double>()) << row[0];
     EXPECT_TRUE(s["projectile"]["depth_at"]["0.005"].is_null()) << row[0];
     EXPECT_EQ(row[at_5ms], "") << row[0];
+    // The bed's structure, measured before the first step, reaches the table.
+    const auto& structure = s["bed"]["structure"];
+    EXPECT_EQ(structure["neighbour_rule"], "radical-voronoi");
+    for (const char* key : {"packing_fraction", "coordination", "rattler_fraction", "psi6",
+                            "crystalline_fraction", "surface_roughness"}) {
+      const std::size_t at_key = column(key);
+      EXPECT_DOUBLE_EQ(std::stod(row[at_key]), structure[key].get<double>()) << key << " " << row[0];
+    }
+    EXPECT_GT(structure["packing_fraction"].get<double>(), 0.5);
+    EXPECT_LT(structure["packing_fraction"].get<double>(), 0.91);
     // Both beds were made before the parallel phase, so every run found its bed cached.
     EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << row[0];
   }
