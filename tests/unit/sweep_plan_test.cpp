@@ -2,6 +2,8 @@
 // gets, one bed per distinct bed key, and messages that say where the mistake is.
 #include <gtest/gtest.h>
 
+#include "bed/size_distribution.hpp"
+
 #include "core/errors.hpp"
 #include "scene/sweep_reader.hpp"
 #include "support/test_support.hpp"
@@ -93,6 +95,24 @@ TEST(SweepPlan, ShippedStudies) {
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   EXPECT_EQ(spin.runs.size(), 2u * 5u * 5u);
   EXPECT_EQ(firstRunOfEachBed(spin, all).size(), 10u);
+  // The structure sweep: the penetration study's bed, 1.5 mm mean diameter in every case:
+  // mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50 mix in ratio 1.4.
+  const RunPlan structure = buildRunPlan(readSweep(kScenes + "/reproduction/bed_structure_sweep.yaml"));
+  ASSERT_EQ(structure.runs.size(), 6u * 3u);
+  const double half_width[] = {0.02, 0.05, 0.10, 0.20};
+  for (std::size_t b = 0; b < 6; ++b) {
+    const BedDef& bed = structure.runs[3 * b].scene.bed;
+    EXPECT_NEAR(meanDiameter(bed.size), 1.5e-3, 1e-15) << b;
+    EXPECT_EQ(bed.count, pen.runs.back().scene.bed.count);
+    EXPECT_DOUBLE_EQ(structure.runs[3 * b].scene.domain.width, pen.runs.back().scene.domain.width);
+    if (b >= 1 && b <= 4) {
+      EXPECT_NEAR((bed.size.max - bed.size.min) / (bed.size.max + bed.size.min), half_width[b - 1], 1e-12);
+    }
+  }
+  const SizeDistributionDef& mix = structure.runs[15].scene.bed.size;
+  ASSERT_EQ(mix.diameters.size(), 2u);
+  EXPECT_NEAR(mix.diameters[1] / mix.diameters[0], 1.4, 1e-12);
+  EXPECT_EQ(mix.fractions, (std::vector<double>{0.5, 0.5}));
 }
 
 TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
