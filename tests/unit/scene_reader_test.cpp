@@ -107,7 +107,7 @@ const std::vector<BadCase> kBadCases = {
     {"friction cap", "contact: {friction_cap: elastik}\n", {},
      {"elastic | total", "did you mean 'elastic'?"}},
     {"colour", "output:\n  frames: {colour: red}\n", {},
-     {"output.frames.colour: must be one of force | speed | size | photoelastic, got 'red'"}},
+     {"output.frames.colour: must be one of force | speed | size | photoelastic | order, got 'red'"}},
     {"preparation", kBox + "bed: {preparation: poured}\n", {},
      {"bed.preparation: must be one of ballistic, got 'poured'"}},
     {"fractions sum", kBox + "bed:\n  size: {kind: discrete, diameters: [1e-3, 2e-3], "
