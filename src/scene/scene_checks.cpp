@@ -53,22 +53,6 @@ void checkDisksInside(const SceneDef& scene, const SceneNodes& nodes) {
   }
 }
 
-/// A projectile without y is placed `gap` above the bed's surface (or the floor, y = 0), so
-/// its centre is at least at gap + r, and it must still lie inside: gap + diameter <= height.
-void checkDroppedProjectilesFit(const SceneDef& scene, const SceneNodes& nodes) {
-  const double height = scene.domain.height;
-  for (std::size_t i = 0; i < scene.projectiles.size(); ++i) {
-    const ProjectileDef& p = scene.projectiles[i];
-    if (p.y || p.gap + p.diameter <= height) continue;
-    const NodeRef& at = nodes.projectiles[i].self;
-    at.failHere(at.key() + ": without y it is placed gap = " + formatNumber(p.gap) +
-                " m above the bed's surface (or the floor), so its top is at least at " +
-                formatApprox(p.gap + p.diameter) + " m, above domain.height = " +
-                formatNumber(height) + " m; lower " + at.key() + ".gap or give " + at.key() +
-                ".y");
-  }
-}
-
 /// The least mean squared diameter E[d^2] [m^2] the bed's grains can have (exact for mono,
 /// uniform in d and discrete number fractions; min^2 for the truncated normal).
 double leastMeanSquareDiameter(const SizeDistributionDef& size) {
@@ -84,6 +68,60 @@ double leastMeanSquareDiameter(const SizeDistributionDef& size) {
     return sum;
   }
   return size.min * size.min;
+}
+
+/// The least depth [m] a bed of `count` grains can have in a box `width` wide: its grains'
+/// area count * pi/4 * E[d^2] at the densest packing of disks, phi = pi / (2 sqrt 3) = 0.9069,
+/// spread over the width. 0 without a bed.
+double leastBedDepth(const SceneDef& scene) {
+  if (!scene.bed.present) return 0.0;
+  const double phi = std::numbers::pi / (2.0 * std::sqrt(3.0));
+  return static_cast<double>(scene.bed.count) * 0.25 * std::numbers::pi *
+         leastMeanSquareDiameter(scene.bed.size) / (phi * scene.domain.width);
+}
+
+/// A projectile without y is placed `gap` above the bed's surface (or the floor, y = 0), so
+/// its top is at least at least_bed_depth + gap + diameter, which must lie inside the box.
+void checkDroppedProjectilesFit(const SceneDef& scene, const SceneNodes& nodes) {
+  const double height = scene.domain.height;
+  const double bed = leastBedDepth(scene);
+  for (std::size_t i = 0; i < scene.projectiles.size(); ++i) {
+    const ProjectileDef& p = scene.projectiles[i];
+    if (p.y || bed + p.gap + p.diameter <= height) continue;
+    const NodeRef& at = nodes.projectiles[i].self;
+    const std::string below =
+        bed > 0.0 ? "the bed's surface, which lies at least " + formatApprox(bed) + " m up (" +
+                        std::to_string(scene.bed.count) + " grains at the densest packing, 0.907)"
+                  : "the bed's surface (or the floor)";
+    at.failHere(at.key() + ": without y it is placed gap = " + formatNumber(p.gap) + " m above " +
+                below + ", so its top is at least at " + formatApprox(bed + p.gap + p.diameter) +
+                " m, above domain.height = " + formatNumber(height) + " m; lower " + at.key() +
+                ".gap" + (bed > 0.0 ? " or bed.count, raise domain.height," : "") + " or give " +
+                at.key() + ".y");
+  }
+}
+
+/// The largest diameter the distribution can draw [m] (discrete: of the entries drawn).
+double largestDiameter(const SizeDistributionDef& size) {
+  if (size.kind == "mono") return size.diameter;
+  if (size.kind != "discrete") return size.max;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < size.diameters.size() && k < size.fractions.size(); ++k) {
+    if (size.fractions[k] > 0.0) largest = std::max(largest, size.diameters[k]);
+  }
+  return largest;
+}
+
+/// Every grain is deposited inside the box: the largest must fit in its width and height.
+void checkGrainsFit(const SceneDef& scene, const SceneNodes& nodes) {
+  if (!scene.bed.present || !nodes.bed) return;
+  const double largest = largestDiameter(scene.bed.size);
+  const double room = std::min(scene.domain.width, scene.domain.height);
+  if (largest <= room) return;
+  nodes.bed->failHere("bed.size: its largest grain (" + formatNumber(largest) +
+                      " m across) does not fit in the domain (" + formatNumber(scene.domain.width) +
+                      " x " + formatNumber(scene.domain.height) +
+                      " m); make the grains smaller or the domain larger");
 }
 
 /// The grains cover count * pi/4 * E[d^2]; no packing of disks is denser than the hexagonal
@@ -167,8 +205,9 @@ void checkScene(const SceneDef& scene, const SceneNodes& nodes) {
     }
   } else {
     checkDisksInside(scene, nodes);
-    checkDroppedProjectilesFit(scene, nodes);
+    checkGrainsFit(scene, nodes);
     checkBedFits(scene, nodes);
+    checkDroppedProjectilesFit(scene, nodes);
   }
   checkNoOverlaps(scene, nodes);
 }

@@ -32,6 +32,7 @@ struct SweepDef {
   std::string source_path;               ///< the sweep file as given
   std::string scene;                     ///< scene: the base scene, resolved next to the file
   std::vector<std::string> sets;         ///< set: KEY=VALUE applied to every run, in order
+  std::vector<std::string> set_where;    ///< "FILE:LINE:COL" of each sets entry, for messages
   std::vector<SweepAxisDef> axes;        ///< vary: the product, first axis slowest
   SweepPlotDef plot;
 };

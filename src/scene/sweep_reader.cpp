@@ -189,6 +189,7 @@ SweepDef readSweepTree(const NodeRef& root, const std::string& base_dir) {
     if (!sets->node().IsMap()) sets->fail("must be a map of KEY: VALUE, got " + sets->given());
     for (auto it = sets->node().begin(); it != sets->node().end(); ++it) {
       def.sets.push_back(it->first.Scalar() + "=" + valueText(it->second));
+      def.set_where.push_back(sets->whereOfKey(it->first, it->second));
     }
   }
   const auto vary = map.get("vary");

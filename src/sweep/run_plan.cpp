@@ -8,6 +8,25 @@
 #include "scene/scene_reader.hpp"
 
 namespace crater {
+namespace {
+
+/// "FILE:LINE:COL: vary[i]: " or "FILE:LINE:COL: set: " of the sweep entry whose --set the
+/// scene reader refused ("--set KEY: ..."), so the message points into the sweep file;
+/// empty when the fault is not one key's (a cross-field check of the base scene).
+std::string sweepEntryOf(const SweepDef& def, const std::string& message) {
+  auto names = [&](const std::string& key) { return message.starts_with("--set " + key + ":"); };
+  for (std::size_t a = 0; a < def.axes.size(); ++a) {
+    for (const std::string& key : def.axes[a].keys) {
+      if (names(key)) return def.axes[a].where + ": vary[" + std::to_string(a) + "]: ";
+    }
+  }
+  for (std::size_t k = 0; k < def.sets.size() && k < def.set_where.size(); ++k) {
+    if (names(def.sets[k].substr(0, def.sets[k].find('=')))) return def.set_where[k] + ": set: ";
+  }
+  return "";
+}
+
+}  // namespace
 
 RunPlan buildRunPlan(const SweepDef& def) {
   RunPlan plan;
@@ -39,7 +58,9 @@ RunPlan buildRunPlan(const SweepDef& def) {
     try {
       run.scene = readScene(def.scene, run.sets);
     } catch (const InputError& e) {
-      throw InputError(def.source_path + ": run " + run.name + ": " + e.what());
+      const std::string entry = sweepEntryOf(def, e.what());
+      throw InputError((entry.empty() ? def.source_path + ": " : entry) + "run " + run.name + ": " +
+                       e.what());
     }
     run.scene_yaml = writeScene(run.scene);
     if (run.scene.bed.present && run.scene.bed.cache) {

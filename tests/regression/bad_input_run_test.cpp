@@ -52,6 +52,24 @@ const BadRun kBadRuns[] = {
      "name: x\ndomain: {width: 0.08, height: 0.2}\nprojectile: {diameter: 8e-3, gap: 0.5}\n", "",
      "above domain.height = 0.2 m"},
     {"time step above the limit", "", "--set time.dt=1e-5", "above the stability limit"},
+    // Beds that cannot be deposited, refused before any grain is placed.
+    {"polydispersity w >= 1 (non-positive smallest diameter)",
+     "name: x\ndomain: {width: 0.08, height: 0.1}\nbed: {size: {kind: uniform, min: -3.0e-4, "
+     "max: 3.3e-3}, count: 100}\n", "", "bed.size.min: must be > 0, got -3.0e-4"},
+    {"size mix whose fractions do not sum to 1",
+     "name: x\ndomain: {width: 0.08, height: 0.1}\nbed: {size: {kind: discrete, diameters: "
+     "[1.0e-3, 1.4e-3], fractions: [0.5, 0.4]}, count: 100}\n", "", "must sum to 1 (within 1e-6), got a sum of 0.9"},
+    {"grain wider than the box",
+     "name: x\ndomain: {width: 0.08, height: 0.1}\nbed: {size: {kind: discrete, diameters: "
+     "[1.0e-3, 0.09], fractions: [0.5, 0.5]}, count: 2}\n", "",
+     "bed.size: its largest grain (0.09 m across) does not fit in the domain (0.08 x 0.1 m)"},
+    // 330 grains of 1.5 mm cover 5.832e-4 m^2: at least 5.832e-4 / (0.9069 * 0.02) = 0.03215 m
+    // deep, so a 20 mm projectile 0.5 mm above it reaches 0.05265 m, above the 0.05 m box.
+    {"bed too deep for the dropped projectile",
+     "name: x\ndomain: {width: 0.02, height: 0.05}\nbed: {size: {kind: mono, diameter: 1.5e-3}, "
+     "count: 330}\nprojectile: {diameter: 0.02}\n", "",
+     "lies at least 0.03215 m up (330 grains at the densest packing, 0.907), so its top is at "
+     "least at 0.05265 m, above domain.height = 0.05 m"},
 };
 
 TEST(BadInputRun, CheckAndRunExitTwoAndLeaveTheRunFolderAlone) {
@@ -76,6 +94,23 @@ TEST(BadInputRun, CheckAndRunExitTwoAndLeaveTheRunFolderAlone) {
     EXPECT_NE(run.output.find(c.expected), std::string::npos) << c.label << "\n" << run.output;
     EXPECT_EQ(contentsOf(out), before) << c.label << ": the old run folder changed";
   }
+}
+
+// A convergence sweep naming an unknown key fails with the sweep file's line and column,
+// the key and the allowed keys, before any run starts (no run folder is made).
+TEST(BadInputRun, ASweepWithAnUnknownKeyStopsBeforeAnyRun) {
+  const auto dir = test::freshDirectory("bad-input-sweep");
+  writeFile(dir / "conv.yaml", "name: conv\nscene: " + kSource + "/scenes/reproduction/penetration.yaml\n"
+            "vary:\n  - {key: bed.seed, column: seed, values: [1, 2, 3]}\n"
+            "  - {key: domain.widht, column: width, values: [0.144, 0.216]}\n");
+  const auto r = runCrater("sweep conv.yaml --out out --quiet", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("conv.yaml:5:5: vary[1]: run seed=1_width=0.144: --set domain.widht: "
+                          "unknown key 'domain.widht'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("allowed in domain: width, height"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "runs")) << "a run started";
 }
 
 }  // namespace

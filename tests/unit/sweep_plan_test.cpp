@@ -108,6 +108,10 @@ TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
   // A value the scene refuses names the run and the --set key.
   const std::string bad = errorOf("scene: default.yaml\nvary: [{key: contact.restitution, values: [0.5, 2]}]\n");
   EXPECT_NE(bad.find("run restitution=2: --set contact.restitution"), std::string::npos) << bad;
+  // ... and the axis (or set entry) in the sweep file it came from.
+  EXPECT_EQ(bad.rfind("s.yaml:2:8: vary[0]: run restitution=2: --set contact.restitution", 0), 0u) << bad;
+  const std::string set = errorOf("scene: default.yaml\nset:\n  time.ned: 0.01\nvary: [{key: bed.seed, values: [1]}]\n");
+  EXPECT_EQ(set.rfind("s.yaml:3:3: set: run seed=1: --set time.ned: unknown key 'time.ned'", 0), 0u) << set;
   EXPECT_NE(errorOf("scene: default.yaml\nvary: [{key: projectile.velocity, values: [[0, -5]]}]\n")
                 .find("'labels' is required"),
             std::string::npos);
