@@ -11,6 +11,9 @@ KIND penetration: the seed's figure 2: depth against impact speed with linear fi
   with Akaike weights and a stated significance (scripts/sweep_stats.py).
 KIND spin: the seed's figures 3-4: trajectories under the surface, final x offset against
   omega, and the friction mechanism (spin lost against lateral velocity gained).
+KIND convergence: each set-up (the values of --x) against the first one, per --group value,
+  paired by --ensemble (the same bed seed): the mean paired relative difference of the
+  depths and the x offset with its 95 % interval, and whether it lies within +-5 %.
 
 Every point is an ensemble over --ensemble (default: the column "seed" if there is one):
 mean and standard error (sample standard deviation / sqrt(n)). Depths are plotted in mm.
@@ -30,7 +33,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sweep_stats import compare_models, line_fit, mean_se, poncelet_fit, power_fit  # noqa: E402
+from sweep_stats import (compare_models, line_fit, mean_se, paired_relative_difference,  # noqa: E402
+                         poncelet_fit, power_fit)
 
 DPI = 110
 
@@ -435,12 +439,75 @@ def plot_spin(rows, args):
     return fits, "\n".join(md) + "\n"
 
 
+CONVERGENCE_QUANTITIES = [("max_depth", "max depth"), ("final_depth", "final depth"),
+                          ("depth_at_0.005", "depth 5 ms after impact"), ("final_x_offset", "final x offset")]
+
+
+def plot_convergence(rows, args):
+    """Set-ups against the first value of --x, paired by --ensemble within each --group."""
+    setups = list(dict.fromkeys(r[args.x] for r in rows))  # in the sweep file's order
+    reference, others = setups[0], setups[1:]
+    md = ["## Paired relative differences against the reference set-up", "",
+          f"Reference: {args.x} = {reference}. Per {args.ensemble or 'run'}: r = (other − reference) / "
+          "reference; mean ± 95 % half-width (Student's t, n − 1 degrees of freedom). Pass: the "
+          "interval lies within ±5 %.", "",
+          f"| {args.group or 'group'} | {args.x} | quantity | n | mean [%] | 95 % interval [%] | pass |",
+          "|---|---|---|---|---|---|---|"]
+    results = {}
+    fig, ax = plt.subplots(figsize=(max(5.0, 1.4 * len(others) * len(groups_of(rows, args.group))), 4))
+    labels, k = [], 0
+    for g in groups_of(rows, args.group):
+        sub = [r for r in rows if args.group is None or r[args.group] == g]
+        by = {(r[args.x], r.get(args.ensemble)): r for r in sub}
+        seeds = sorted({r.get(args.ensemble) for r in sub}, key=lambda s: sort_key(s or ""))
+        for other in others:
+            for j, (quantity, name) in enumerate(CONVERGENCE_QUANTITIES):
+                if quantity not in sub[0]:
+                    continue
+                pairs = [(number(by[(reference, s)][quantity]), number(by[(other, s)][quantity]))
+                         for s in seeds if (reference, s) in by and (other, s) in by]
+                p = paired_relative_difference([a for a, _ in pairs], [b for _, b in pairs])
+                results.setdefault(str(g), {}).setdefault(other, {})[quantity] = p
+                interval = (f"[{p['low'] * 100:.1f}, {p['high'] * 100:.1f}]" if p["n"] > 1 else "–")
+                verdict = ("pass" if p["passes"] else "FAIL") if p["n"] > 1 else "– (fewer than 2 pairs)"
+                md.append(f"| {g if g is not None else 'all'} | {other} | {name} | {p['n']} | "
+                          f"{p['mean'] * 100:.2f} | {interval} | {verdict} |")
+                if p["n"] > 1 and math.isfinite(p["ci"]):
+                    ax.errorbar([k + 0.15 * j], [p["mean"] * 100], yerr=[p["ci"] * 100], fmt="o", capsize=3,
+                                color=plt.rcParams["axes.prop_cycle"].by_key()["color"][j],
+                                label=name if k == 0 else None)
+            labels.append(f"{other}\n{label_of(args.group, g) if g is not None else ''}")
+            k += 1
+    ax.axhspan(-5, 5, color="0.9", zorder=0)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xticks(range(len(labels)))
+    ax.set_xticklabels(labels, fontsize=7)
+    ax.set_ylabel(f"paired relative difference against {reference} [%]")
+    ax.set_title("set-up convergence (95 % intervals; grey: ±5 %)")
+    if labels:
+        ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, "convergence.png"), args.quiet)
+    md.append("")
+    return {"reference": reference, "paired": results}, "\n".join(md) + "\n"
+
+
+def json_safe(value):
+    """The fits with NaN and infinities as null, so fits.json is strict JSON."""
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--table", required=True)
     p.add_argument("--runs", required=True)
     p.add_argument("--out", required=True)
-    p.add_argument("--kind", default="generic", choices=["generic", "penetration", "spin"])
+    p.add_argument("--kind", default="generic", choices=["generic", "penetration", "spin", "convergence"])
     p.add_argument("--x")
     p.add_argument("--group")
     p.add_argument("--ensemble")
@@ -459,14 +526,15 @@ def main():
         rest = [c for c in others if c != args.x]
         args.group = rest[0] if rest else None
     os.makedirs(args.out, exist_ok=True)
-    kind = {"generic": plot_generic, "penetration": plot_penetration, "spin": plot_spin}[args.kind]
+    kind = {"generic": plot_generic, "penetration": plot_penetration, "spin": plot_spin,
+            "convergence": plot_convergence}[args.kind]
     fits, md = kind(rows, args)
     header = (f"# Sweep analysis ({args.kind})\n\n{len(rows)} of {len(all_rows)} runs done; "
               f"x = {args.x}, groups = {args.group}, ensemble = {args.ensemble}.\n\n")
     with open(os.path.join(args.out, "analysis.md"), "w") as f:
         f.write(header + md)
     with open(os.path.join(args.out, "fits.json"), "w") as f:
-        json.dump(fits, f, indent=2)
+        json.dump(json_safe(fits), f, indent=2)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ struct SweepAxisDef {
 
 /// plot: which figures the plotting script draws from the table.
 struct SweepPlotDef {
-  std::string kind = "generic";  ///< plot.kind: generic | penetration | spin | none
+  std::string kind = "generic";  ///< plot.kind: generic | penetration | spin | convergence | none
   std::string x;                 ///< plot.x: column on the x axis (default: first axis)
   std::string group;             ///< plot.group: one curve per value (default: second axis)
   std::string ensemble;          ///< plot.ensemble: averaged over (default: "seed" if an axis)

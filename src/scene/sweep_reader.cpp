@@ -209,7 +209,7 @@ SweepDef readSweepTree(const NodeRef& root, const std::string& base_dir) {
   if (def.axes.empty()) vary->fail("must list at least one axis");
   if (const auto plot = map.get("plot")) {
     const MapReader p(*plot, kPlotKeys);
-    p.choice("kind", def.plot.kind, {"generic", "penetration", "spin", "none"});
+    p.choice("kind", def.plot.kind, {"generic", "penetration", "spin", "convergence", "none"});
     for (const auto& [key, out] : {std::pair{"x", &def.plot.x}, std::pair{"group", &def.plot.group},
                                    std::pair{"ensemble", &def.plot.ensemble}}) {
       const auto ref = p.get(key);

@@ -194,3 +194,34 @@ def test_plot_sweep_reports_the_comparison_of_a_penetration_table(tmp_path):
     assert fits["comparison"]["significant"]
     assert fits["poncelet"]["B"] == pytest.approx(PONCELET[1], rel=0.1)
     assert "significant" in (tmp_path / "plots" / "analysis.md").read_text()
+
+
+def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp_path):
+    pytest.importorskip("matplotlib")
+    import json
+    import subprocess
+    # Beds differ by up to 30 % from seed to seed; "wide" adds 1 % +- 0.3 % to each bed's
+    # depth (passes), "deep" adds 10 % (fails), in the sweep file's order study, wide, deep.
+    rng = np.random.default_rng(5)
+    base = {s: 10.0e-3 * (1 + 0.3 * rng.uniform(-1, 1)) for s in (1, 2, 3)}
+    factor = {"study": lambda: 1.0, "wide": lambda: 1.01 + 0.003 * rng.standard_normal(),
+              "deep": lambda: 1.10 + 0.003 * rng.standard_normal()}
+    lines = ["run,bed_size,speed,seed,status,max_depth,final_depth,final_x_offset"]
+    for setup in ("study", "wide", "deep"):
+        for speed in (35, 65):
+            for seed in (1, 2, 3):
+                d = base[seed] * speed / 35 * factor[setup]()
+                lines.append(f"{setup}-{speed}-{seed},{setup},{speed},{seed},done,{d!r},{d!r},0.001")
+    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
+    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
+                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), "--kind", "convergence",
+                    "--x", "bed_size", "--group", "speed", "--ensemble", "seed", "--quiet"], check=True)
+    fits = json.loads((tmp_path / "plots" / "fits.json").read_text())
+    assert fits["reference"] == "study"
+    for speed in ("35", "65"):
+        wide = fits["paired"][speed]["wide"]["max_depth"]
+        deep = fits["paired"][speed]["deep"]["max_depth"]
+        assert wide["n"] == 3 and wide["passes"] and wide["low"] <= 0.01 <= wide["high"]
+        assert deep["n"] == 3 and not deep["passes"] and deep["low"] <= 0.10 <= deep["high"]
+    assert "FAIL" in (tmp_path / "plots" / "analysis.md").read_text()

@@ -126,6 +126,39 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
   EXPECT_NE(readFile(dir / "out" / "plots" / "analysis.md").find("4 of 4 runs done"), std::string::npos);
 }
 
+// A tiny convergence sweep end to end: two time steps on the same three bed seeds; the
+// report's paired relative difference of max_depth is the mean of (fine - coarse) / coarse
+// over the seeds, recomputed here from sweep.csv.
+TEST(Sweep, ConvergenceReportPairsTheRunsBySeed) {
+  const auto dir = test::freshDirectory("sweep-convergence");
+  writeTinySweep(dir, 0.003);
+  writeFile(dir / "conv.yaml", R"(name: conv
+scene: tiny.yaml
+vary:
+  - {key: time.dt_fraction, column: dt_fraction, values: [0.05, 0.02]}
+  - {key: bed.seed, column: seed, values: [1, 2, 3]}
+plot: {kind: convergence, x: dt_fraction, ensemble: seed}
+)");
+  const auto r = sweepIn(dir, "sweep conv.yaml --jobs 2 --out out --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = csvRows(readFile(dir / "out" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 7u);
+  const std::size_t depth = static_cast<std::size_t>(
+      std::find(rows[0].begin(), rows[0].end(), "max_depth") - rows[0].begin());
+  std::map<std::string, std::map<std::string, double>> at;  // dt_fraction -> seed -> depth
+  for (std::size_t i = 1; i < rows.size(); ++i) at[rows[i][1]][rows[i][2]] = std::stod(rows[i][depth]);
+  double sum = 0.0;
+  for (const char* seed : {"1", "2", "3"}) sum += (at["0.02"][seed] - at["0.05"][seed]) / at["0.05"][seed];
+  const auto fits = nlohmann::json::parse(readFile(dir / "out" / "plots" / "fits.json"));
+  EXPECT_EQ(fits["reference"], "0.05");
+  const auto& paired = fits["paired"]["None"]["0.02"]["max_depth"];
+  EXPECT_EQ(paired["n"], 3);
+  EXPECT_NEAR(paired["mean"].get<double>(), sum / 3.0, 1e-12);
+  EXPECT_GT(paired["ci"].get<double>(), 0.0);
+  EXPECT_NE(readFile(dir / "out" / "plots" / "analysis.md").find("Paired relative differences"),
+            std::string::npos);
+}
+
 TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
   const auto dir = test::freshDirectory("sweep-resume");
   writeTinySweep(dir, 0.02);  // about a second per run

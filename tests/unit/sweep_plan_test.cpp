@@ -2,6 +2,9 @@
 // gets, one bed per distinct bed key, and messages that say where the mistake is.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include "core/errors.hpp"
 #include "scene/sweep_reader.hpp"
 #include "support/test_support.hpp"
@@ -93,6 +96,29 @@ TEST(SweepPlan, ShippedStudies) {
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   EXPECT_EQ(spin.runs.size(), 2u * 5u * 5u);
   EXPECT_EQ(firstRunOfEachBed(spin, all).size(), 10u);
+}
+
+// The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
+// three bed seeds (paired), and each (set-up, seed) has its own bed.
+TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
+  const struct {
+    const char* file;
+    std::size_t runs, beds;
+  } kFiles[] = {{"bed_size.yaml", 4 * 2 * 3, 4 * 3}, {"time_step.yaml", 2 * 3, 2 * 3},
+                {"stiffness.yaml", 2 * 3, 2 * 3}, {"spin_bed.yaml", 4 * 2 * 3, 4 * 3}};
+  for (const auto& f : kFiles) {
+    const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
+    std::vector<std::size_t> all(plan.runs.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
+    EXPECT_EQ(firstRunOfEachBed(plan, all).size(), f.beds) << f.file;
+    EXPECT_EQ(plan.def.plot.kind, "convergence") << f.file;
+    std::map<std::string, std::set<std::uint64_t>> seeds;  // set-up -> its bed seeds
+    for (const PlannedRun& run : plan.runs) seeds[run.labels.front()].insert(run.scene.bed.seed);
+    for (const auto& [setup, s] : seeds) {
+      EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3})) << f.file << " " << setup;
+    }
+  }
 }
 
 TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
