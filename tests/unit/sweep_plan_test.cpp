@@ -104,8 +104,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
     const char* file;
     std::size_t runs, beds;
-  } kFiles[] = {{"bed_size.yaml", 4 * 2 * 3, 4 * 3}, {"time_step.yaml", 2 * 3, 2 * 3},
-                {"stiffness.yaml", 2 * 3, 2 * 3}, {"spin_bed.yaml", 4 * 2 * 3, 4 * 3}};
+  } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
+                {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     std::vector<std::size_t> all(plan.runs.size());

@@ -2,7 +2,7 @@
 # against 4e6 N/m at 65 m/s, where overlaps reach a third of a grain radius, on the same three
 # bed seeds (dt = t_c/10 follows k_n; the beds are settled at each stiffness). Pass: the 95 %
 # interval of the paired relative difference in depth within +-5 %.
-#   crater sweep scenes/reproduction/convergence/stiffness.yaml --out runs/convergence-stiffness
+#   crater sweep scenes/reproduction/convergence/stiffness_sweep.yaml --out runs/convergence-stiffness
 name: convergence-stiffness
 scene: ../penetration.yaml
 set:

@@ -2,7 +2,7 @@
 # -1000 and +1000 rad/s (the largest drifts) on the study's bed (10 D wide, about 5 D deep)
 # and on beds 1.5x deeper, 1.5x wider and both, on the same three bed seeds. The report gives
 # the paired relative differences of the depths and of the final x offset; pass: within +-5 %.
-#   crater sweep scenes/reproduction/convergence/spin_bed.yaml --out runs/convergence-spin-bed
+#   crater sweep scenes/reproduction/convergence/spin_bed_sweep.yaml --out runs/convergence-spin-bed
 name: convergence-spin-bed
 scene: ../spin.yaml
 vary:

@@ -3,7 +3,7 @@
 # seeds. The beds are deposited alike (same seed) but settled at each run's own step, so the
 # paired difference is that of the whole set-up. Pass: the 95 % interval of the paired
 # relative difference in depth within +-5 %.
-#   crater sweep scenes/reproduction/convergence/time_step.yaml --out runs/convergence-time-step
+#   crater sweep scenes/reproduction/convergence/time_step_sweep.yaml --out runs/convergence-time-step
 name: convergence-time-step
 scene: ../penetration.yaml
 set:

@@ -3,7 +3,7 @@
 # on beds 1.5x wider, 1.5x deeper and both, on the same three bed seeds. The report
 # (plots/analysis.md) gives each set-up's paired relative difference in depth against the
 # study's with its 95 % interval; pass: within +-5 %.
-#   crater sweep scenes/reproduction/convergence/bed_size.yaml --out runs/convergence-bed-size
+#   crater sweep scenes/reproduction/convergence/bed_size_sweep.yaml --out runs/convergence-bed-size
 name: convergence-bed-size
 scene: ../penetration.yaml
 set:
