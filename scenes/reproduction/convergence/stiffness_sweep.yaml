@@ -3,6 +3,10 @@
 # bed seeds (dt = t_c/10 follows k_n; the beds are settled at each stiffness). Pass: the 95 %
 # interval of the paired relative difference in depth within +-5 %.
 #   crater sweep scenes/reproduction/convergence/stiffness_sweep.yaml --out runs/convergence-stiffness
+# The bed is the base scene's, so these sweeps follow the study's primary bed. On the
+# seed-literal mono-sized bed the 6 mm disk rebounds at 65 m/s (seed 1: max depth 0.94 mm,
+# then it leaves the bed); on a 10 % uniform bed (1.35-1.65 mm) it reaches 20.1 mm in 60 ms
+# (13.6 s wall for the run, bed preparation included).
 name: convergence-stiffness
 scene: ../penetration.yaml
 set:
