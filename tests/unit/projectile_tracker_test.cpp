@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "analysis/projectile_tracker.hpp"
 #include "run/run_checkpoint.hpp"
@@ -47,11 +48,12 @@ RestCriteria depthAndSpeed() {
 constexpr double kDt = 2.0e-4;  // larger than the band over the descent: 0.2 mm a step
 
 // Impact at t = 0, down at 1 m/s to 5 mm at t = 5 ms (step 25), then still within
-// +-1 um while rattling sideways at 0.2 m/s (vx flips sign every step).
+// +-1 um while rattling sideways: vx = 0.2 sin(2 pi k / 3) m/s, so the speed is 0 (below
+// stop_speed) every third step and 0.17 m/s between: never slow for 2 ms.
 Sample rattle(int k, double t) {
   const double sign = k % 2 == 0 ? 1.0 : -1.0;
   if (k <= 25) return {1.0 * t, 0.0, -1.0};
-  return {5.0e-3 + sign * 1.0e-6, sign * 0.2, 0.0};
+  return {5.0e-3 + sign * 1.0e-6, 0.2 * std::sin(2.0 * std::numbers::pi * k / 3.0), 0.0};
 }
 
 TEST(ProjectileTrackerRest, RattlingAtConstantDepthStopsByDepthNotBySpeed) {
