@@ -21,7 +21,7 @@ struct SweepAxisDef {
 
 /// plot: which figures the plotting script draws from the table.
 struct SweepPlotDef {
-  std::string kind = "generic";  ///< plot.kind: generic | penetration | spin | none
+  std::string kind = "generic";  ///< plot.kind: generic | penetration | spin | convergence | none
   std::string x;                 ///< plot.x: column on the x axis (default: first axis)
   std::string group;             ///< plot.group: one curve per value (default: second axis)
   std::string ensemble;          ///< plot.ensemble: averaged over (default: "seed" if an axis)
@@ -32,6 +32,7 @@ struct SweepDef {
   std::string source_path;               ///< the sweep file as given
   std::string scene;                     ///< scene: the base scene, resolved next to the file
   std::vector<std::string> sets;         ///< set: KEY=VALUE applied to every run, in order
+  std::vector<std::string> set_where;    ///< "FILE:LINE:COL" of each sets entry, for messages
   std::vector<SweepAxisDef> axes;        ///< vary: the product, first axis slowest
   SweepPlotDef plot;
 };

@@ -2,6 +2,9 @@
 // gets, one bed per distinct bed key, and messages that say where the mistake is.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include "bed/size_distribution.hpp"
 
 #include "core/errors.hpp"
@@ -115,6 +118,29 @@ TEST(SweepPlan, ShippedStudies) {
   EXPECT_EQ(mix.fractions, (std::vector<double>{0.5, 0.5}));
 }
 
+// The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
+// three bed seeds (paired), and each (set-up, seed) has its own bed.
+TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
+  const struct {
+    const char* file;
+    std::size_t runs, beds;
+  } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
+                {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3}};
+  for (const auto& f : kFiles) {
+    const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
+    std::vector<std::size_t> all(plan.runs.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
+    EXPECT_EQ(firstRunOfEachBed(plan, all).size(), f.beds) << f.file;
+    EXPECT_EQ(plan.def.plot.kind, "convergence") << f.file;
+    std::map<std::string, std::set<std::uint64_t>> seeds;  // set-up -> its bed seeds
+    for (const PlannedRun& run : plan.runs) seeds[run.labels.front()].insert(run.scene.bed.seed);
+    for (const auto& [setup, s] : seeds) {
+      EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3})) << f.file << " " << setup;
+    }
+  }
+}
+
 TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
   EXPECT_EQ(errorOf("scene: default.yaml\nvary:\n  - {key: bed.seed, valus: [1]}\n").rfind("s.yaml:3:21: unknown key 'vary[0].valus'", 0), 0u)
       << errorOf("scene: default.yaml\nvary:\n  - {key: bed.seed, valus: [1]}\n");
@@ -128,6 +154,10 @@ TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
   // A value the scene refuses names the run and the --set key.
   const std::string bad = errorOf("scene: default.yaml\nvary: [{key: contact.restitution, values: [0.5, 2]}]\n");
   EXPECT_NE(bad.find("run restitution=2: --set contact.restitution"), std::string::npos) << bad;
+  // ... and the axis (or set entry) in the sweep file it came from.
+  EXPECT_EQ(bad.rfind("s.yaml:2:8: vary[0]: run restitution=2: --set contact.restitution", 0), 0u) << bad;
+  const std::string set = errorOf("scene: default.yaml\nset:\n  time.ned: 0.01\nvary: [{key: bed.seed, values: [1]}]\n");
+  EXPECT_EQ(set.rfind("s.yaml:3:3: set: run seed=1: --set time.ned: unknown key 'time.ned'", 0), 0u) << set;
   EXPECT_NE(errorOf("scene: default.yaml\nvary: [{key: projectile.velocity, values: [[0, -5]]}]\n")
                 .find("'labels' is required"),
             std::string::npos);
