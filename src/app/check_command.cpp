@@ -19,8 +19,8 @@ namespace {
 
 // The smallest grain a size distribution can produce [m].
 double smallestDiameter(const SizeDistributionDef& s) {
-  if (s.kind == "mono") return s.diameter;
-  if (s.kind == "discrete") return *std::min_element(s.diameters.begin(), s.diameters.end());
+  if (s.kind == SizeKind::kMono) return s.diameter;
+  if (s.kind == SizeKind::kDiscrete) return *std::min_element(s.diameters.begin(), s.diameters.end());
   return s.min;
 }
 

@@ -53,12 +53,12 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
   k.precision(17);
   const SizeDistributionDef& s = bed.size;
-  k << "crater-bed-v5 size " << s.kind << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
+  k << "crater-bed-v5 size " << nameOf(s.kind) << ' ' << s.diameter << ' ' << s.min << ' ' << s.max << ' '
     << s.mean << ' ' << s.sigma;
   for (double d : s.diameters) k << " d" << d;
   for (double f : s.fractions) k << " f" << f;
   k << " density " << bed.density << " count " << bed.count << " seed " << bed.seed << " prep "
-    << bed.preparation << ' ' << bed.settle_energy << ' ' << bed.settle_max_time;
+    << nameOf(bed.preparation) << ' ' << bed.settle_energy << ' ' << bed.settle_max_time;
   for (const ContactLaw* law : {&c.body_law, &c.wall_law}) {
     k << " law " << law->kn << ' ' << law->kt << ' ' << law->mu << ' ' << law->zeta << ' '
       << static_cast<int>(law->cap) << ' ' << law->onset_correction;

@@ -49,11 +49,11 @@ void requireWindow(const SizeDistributionDef& size) {
 }  // namespace
 
 void validateSizeDistribution(const SizeDistributionDef& size) {
-  if (size.kind == "mono") {
+  if (size.kind == SizeKind::kMono) {
     requirePositive(size.diameter, "diameter");
-  } else if (size.kind == "uniform") {
+  } else if (size.kind == SizeKind::kUniform) {
     requireWindow(size);
-  } else if (size.kind == "discrete") {
+  } else if (size.kind == SizeKind::kDiscrete) {
     if (size.diameters.empty() || size.diameters.size() != size.fractions.size()) {
       throw InputError("bed.size.diameters and bed.size.fractions must be non-empty lists of "
                        "the same length (got " + std::to_string(size.diameters.size()) +
@@ -71,7 +71,7 @@ void validateSizeDistribution(const SizeDistributionDef& size) {
       throw InputError("bed.size.fractions must sum to 1 (number fractions), they sum to " +
                        std::to_string(sum));
     }
-  } else if (size.kind == "normal") {
+  } else if (size.kind == SizeKind::kNormal) {
     requireWindow(size);
     requirePositive(size.sigma, "sigma");
     if (!std::isfinite(size.mean)) throw InputError("bed.size.mean must be finite");
@@ -83,8 +83,8 @@ void validateSizeDistribution(const SizeDistributionDef& size) {
                        "the mean inside it");
     }
   } else {
-    throw InputError("bed.size.kind must be mono, uniform, discrete or normal, got \"" +
-                     size.kind + "\"");
+    throw InputError("bed.size.kind must be mono, uniform, discrete or normal, got value " +
+                     std::to_string(static_cast<int>(size.kind)));
   }
 }
 
@@ -131,11 +131,11 @@ std::vector<double> sampleDiameters(const SizeDistributionDef& size, std::int64_
   const auto n = static_cast<std::size_t>(count);
   std::vector<double> diameters;
   diameters.reserve(n);
-  if (size.kind == "mono") {
+  if (size.kind == SizeKind::kMono) {
     diameters.assign(n, size.diameter);
-  } else if (size.kind == "uniform") {
+  } else if (size.kind == SizeKind::kUniform) {
     for (std::size_t i = 0; i < n; ++i) diameters.push_back(rng.uniform(size.min, size.max));
-  } else if (size.kind == "discrete") {
+  } else if (size.kind == SizeKind::kDiscrete) {
     const std::vector<std::int64_t> counts = discreteCounts(size.fractions, count);
     for (std::size_t k = 0; k < counts.size(); ++k) {
       diameters.insert(diameters.end(), static_cast<std::size_t>(counts[k]),
@@ -158,9 +158,9 @@ std::vector<double> sampleDiameters(const SizeDistributionDef& size, std::int64_
 
 double meanDiameter(const SizeDistributionDef& size) {
   validateSizeDistribution(size);
-  if (size.kind == "mono") return size.diameter;
-  if (size.kind == "uniform") return 0.5 * (size.min + size.max);
-  if (size.kind == "discrete") {
+  if (size.kind == SizeKind::kMono) return size.diameter;
+  if (size.kind == SizeKind::kUniform) return 0.5 * (size.min + size.max);
+  if (size.kind == SizeKind::kDiscrete) {
     double weighted = 0.0, sum = 0.0;
     for (std::size_t k = 0; k < size.diameters.size(); ++k) {
       weighted += size.fractions[k] * size.diameters[k];
@@ -176,8 +176,8 @@ double meanDiameter(const SizeDistributionDef& size) {
 
 double maxDiameter(const SizeDistributionDef& size) {
   validateSizeDistribution(size);
-  if (size.kind == "mono") return size.diameter;
-  if (size.kind == "discrete") {
+  if (size.kind == SizeKind::kMono) return size.diameter;
+  if (size.kind == SizeKind::kDiscrete) {
     double largest = 0.0;
     for (std::size_t k = 0; k < size.diameters.size(); ++k) {
       if (size.fractions[k] > 0.0) largest = std::max(largest, size.diameters[k]);

@@ -231,7 +231,7 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   summary["dt"] = world.dt();
   summary["dt_limit"] = step.limit;
   summary["contact_time"] = step.contact_time;
-  summary["integrator"] = scene.time.integrator;
+  summary["integrator"] = std::string(nameOf(scene.time.integrator));
   summary["steps"] = steps;
   summary["sim_time"] = world.time();
   summary["wall_time_s"] = loop.wall_before_s + seconds(wall_start, Clock::now());

@@ -4,9 +4,12 @@
 
 namespace crater {
 
-RotationMode rotationModeFor(const std::string& name) {
-  if (name == "locked") return RotationMode::kLocked;
-  if (name == "driven") return RotationMode::kDriven;
+RotationMode rotationModeFor(RotationKind rotation) {
+  switch (rotation) {
+    case RotationKind::kLocked: return RotationMode::kLocked;
+    case RotationKind::kDriven: return RotationMode::kDriven;
+    case RotationKind::kFree: break;
+  }
   return RotationMode::kFree;
 }
 
@@ -19,7 +22,7 @@ WorldConfig worldConfigFor(const SceneDef& scene) {
   c.body_law.kt = contact.kt_ratio * contact.kn;
   c.body_law.mu = contact.friction;
   c.body_law.zeta = dampingRatioForRestitution(contact.restitution);
-  c.body_law.cap = contact.friction_cap == "total" ? FrictionCap::kTotal : FrictionCap::kElastic;
+  c.body_law.cap = contact.friction_cap == FrictionCapKind::kTotal ? FrictionCap::kTotal : FrictionCap::kElastic;
   c.body_law.onset_correction = contact.onset_correction;
   c.wall_law = c.body_law;
   const WallsDef& walls = scene.walls;
@@ -32,7 +35,7 @@ WorldConfig worldConfigFor(const SceneDef& scene) {
     c.walls.height = scene.domain.height;
     c.walls.present = {walls.left, walls.right, walls.bottom, walls.top};
   }
-  c.integrator = scene.time.integrator == "symplectic_euler" ? Integrator::kSymplecticEuler
+  c.integrator = scene.time.integrator == IntegratorKind::kSymplecticEuler ? Integrator::kSymplecticEuler
                                                              : Integrator::kVelocityVerlet;
   c.dt = scene.time.dt.value_or(0.0);
   c.dt_fraction = scene.time.dt_fraction;

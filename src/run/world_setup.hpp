@@ -13,6 +13,7 @@ WorldConfig worldConfigFor(const SceneDef& scene);
 /// A body of the scene's `bodies:` list as the world takes it.
 BodySpec bodySpecFor(const BodyDef& body);
 
-RotationMode rotationModeFor(const std::string& name);
+/// The core's rotation mode of a scene's projectile.rotation or bodies[i].rotation.
+RotationMode rotationModeFor(RotationKind rotation);
 
 }  // namespace crater

@@ -72,11 +72,11 @@ void checkDroppedProjectilesFit(const SceneDef& scene, const SceneNodes& nodes) 
 /// The least mean squared diameter E[d^2] [m^2] the bed's grains can have (exact for mono,
 /// uniform in d and discrete number fractions; min^2 for the truncated normal).
 double leastMeanSquareDiameter(const SizeDistributionDef& size) {
-  if (size.kind == "mono") return size.diameter * size.diameter;
-  if (size.kind == "uniform") {
+  if (size.kind == SizeKind::kMono) return size.diameter * size.diameter;
+  if (size.kind == SizeKind::kUniform) {
     return (size.min * size.min + size.min * size.max + size.max * size.max) / 3.0;
   }
-  if (size.kind == "discrete") {
+  if (size.kind == SizeKind::kDiscrete) {
     double sum = 0.0;
     for (std::size_t k = 0; k < size.diameters.size(); ++k) {
       sum += size.fractions[k] * size.diameters[k] * size.diameters[k];

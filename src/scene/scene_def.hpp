@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_choices.hpp"
+
 namespace crater {
 
 /// contact: the law of every pair (grain-grain, projectile-grain, body-body).
@@ -18,9 +20,9 @@ struct ContactDef {
   double kt_ratio = 2.0 / 7.0;    ///< contact.kt_ratio: k_t / k_n [-]
   double restitution = 0.5;       ///< contact.restitution: e in (0, 1] [-]
   double friction = 0.5;          ///< contact.friction: Coulomb mu >= 0 [-]
-  /// contact.friction_cap: "elastic" caps |F_t| by mu*k_n*delta (seed eq. 3),
-  /// "total" by mu times the whole (damped, clipped) normal force, as LAMMPS does.
-  std::string friction_cap = "elastic";
+  /// contact.friction_cap: elastic caps |F_t| by mu*k_n*delta (seed eq. 3),
+  /// total by mu times the whole (damped, clipped) normal force, as LAMMPS does.
+  FrictionCapKind friction_cap = FrictionCapKind::kElastic;
   /// contact.onset_correction: scale the dashpot on a contact's first step by the part of
   /// the step spent in contact, so restitution does not depend on where onset falls.
   bool onset_correction = true;
@@ -52,8 +54,8 @@ struct WallsDef {
 
 /// bed.size: the grain size distribution (diameters).
 struct SizeDistributionDef {
-  /// bed.size.kind: "mono", "uniform", "discrete" or "normal" (truncated normal)
-  std::string kind = "mono";
+  /// bed.size.kind: mono, uniform, discrete or normal (truncated normal)
+  SizeKind kind = SizeKind::kMono;
   double diameter = 1.5e-3;          ///< bed.size.diameter [m] (mono)
   double min = 1.0e-3;               ///< bed.size.min [m] (uniform, normal truncation)
   double max = 2.0e-3;               ///< bed.size.max [m] (uniform, normal truncation)
@@ -72,9 +74,9 @@ struct BedDef {
   double density = 2500.0;           ///< bed.density [kg/m^3]
   std::int64_t count = 16000;        ///< bed.count: number of grains
   std::uint64_t seed = 1;            ///< bed.seed: makes the bed reproducible
-  /// bed.preparation: "ballistic" = sequential deposition, each grain rolling down to a
+  /// bed.preparation: ballistic = sequential deposition, each grain rolling down to a
   /// stable two-point rest (Visscher-Bolsterli), then DEM settling under gravity.
-  std::string preparation = "ballistic";
+  PreparationKind preparation = PreparationKind::kBallistic;
   /// bed.settle_energy: settling ends when the mean kinetic energy per grain falls below
   /// settle_energy * m g d (m, d of a mean grain) [-]
   double settle_energy = 1.0e-6;
@@ -90,8 +92,8 @@ struct ProjectileDef {
   double density = 7800.0;                  ///< projectile.density [kg/m^3]
   std::array<double, 2> velocity{0.0, -35.0};  ///< projectile.velocity [m/s]
   double omega = 0.0;                       ///< projectile.omega [rad/s], counter-clockwise
-  /// projectile.rotation: "free", "locked" (never rotates) or "driven" (omega held)
-  std::string rotation = "free";
+  /// projectile.rotation: free, locked (never rotates) or driven (omega held)
+  RotationKind rotation = RotationKind::kFree;
   std::optional<double> x;                  ///< projectile.x [m]: default the middle of the box
   std::optional<double> y;                  ///< projectile.y [m]: default just above the surface
   /// projectile.gap: height of its lowest point above the free surface when y is not set [m]
@@ -111,7 +113,7 @@ struct BodyDef {
   double vx = 0.0, vy = 0.0;   ///< bodies[i].vx, .vy [m/s]
   double omega = 0.0;          ///< bodies[i].omega [rad/s]
   bool fixed = false;          ///< bodies[i].fixed: moves at its given velocity, feels nothing
-  std::string rotation = "free";  ///< bodies[i].rotation: free | locked | driven
+  RotationKind rotation = RotationKind::kFree;  ///< bodies[i].rotation: free | locked | driven
 
   bool operator==(const BodyDef&) const = default;
 };
@@ -121,7 +123,7 @@ struct TimeDef {
   double end = 0.02;                   ///< time.end [s]
   std::optional<double> dt;            ///< time.dt [s]; absent ("auto") = dt_fraction * t_c
   double dt_fraction = 0.02;           ///< time.dt_fraction [-]
-  std::string integrator = "velocity_verlet";  ///< time.integrator: or "symplectic_euler"
+  IntegratorKind integrator = IntegratorKind::kVelocityVerlet;  ///< time.integrator: or symplectic_euler
   /// time.max_overlap: a run stops (exit 3) when an overlap exceeds this fraction of the
   /// smaller radius of the pair [-]
   double max_overlap = 0.5;

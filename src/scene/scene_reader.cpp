@@ -43,18 +43,28 @@ const Keys kMovieKeys{"fps",      "width",        "height", "interval",
                       "colour",   "colormap",     "force_chains", "camera"};
 const Keys kCameraKeys{"mode", "window", "width"};
 
-const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
-const Keys kRotations{"free", "locked", "driven"};
-const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
-const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
 const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
 const Keys kCameraModes{"domain", "window", "follow"};
-const Keys kPreparations{"ballistic"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
 constexpr std::int64_t kMaxImageSize = 8192;    // px, per side
 constexpr double kFractionSumTolerance = 1.0e-6;
+
+/// map.choice for a setting that is an enum: the names of ChoiceNames<E>, in their order,
+/// are the allowed ones (and the error message lists them so); `out` keeps its default
+/// when the key is absent.
+template <class E>
+void enumChoice(const MapReader& map, std::string_view key, E& out) {
+  static const Keys names = [] {
+    Keys all;
+    for (const ChoiceName<E>& c : ChoiceNames<E>::kNames) all.push_back(c.name);
+    return all;
+  }();
+  std::string text(nameOf(out));
+  map.choice(key, text, names);
+  out = *choiceNamed<E>(text);
+}
 
 /// The run folder is runs/<name>, so the name must be a plain folder name.
 void readName(const MapReader& map, std::string& out) {
@@ -82,7 +92,7 @@ ContactDef readContact(const NodeRef& ref) {
   map.number("kt_ratio", c.kt_ratio, Bound::positive());
   map.number("restitution", c.restitution, Bound::unitOpenClosed());
   map.number("friction", c.friction, Bound::nonNegative());
-  map.choice("friction_cap", c.friction_cap, kFrictionCaps);
+  enumChoice(map, "friction_cap", c.friction_cap);
   map.flag("onset_correction", c.onset_correction);
   return c;
 }
@@ -112,19 +122,19 @@ WallsDef readWalls(const NodeRef& ref) {
 /// The relations between a distribution's parameters, for the kinds that use them.
 void checkSize(const SizeDistributionDef& s, const MapReader& map) {
   const NodeRef& self = map.self();
-  if (s.kind == "uniform" || s.kind == "normal") {
+  if (s.kind == SizeKind::kUniform || s.kind == SizeKind::kNormal) {
     if (!(s.min < s.max)) {
       const NodeRef at = map.get("max").value_or(map.get("min").value_or(self));
-      at.failHere(self.key() + ".min must be < " + self.key() + ".max for kind " + s.kind +
+      at.failHere(self.key() + ".min must be < " + self.key() + ".max for kind " + std::string(nameOf(s.kind)) +
                   ", got min " + formatNumber(s.min) + " >= max " + formatNumber(s.max));
     }
   }
-  if (s.kind == "normal" && (s.mean < s.min || s.mean > s.max)) {
+  if (s.kind == SizeKind::kNormal && (s.mean < s.min || s.mean > s.max)) {
     map.get("mean").value_or(self).failHere(self.key() + ".mean must be in [min, max] = [" +
                                             formatNumber(s.min) + ", " + formatNumber(s.max) +
                                             "], got " + formatNumber(s.mean));
   }
-  if (s.kind != "discrete") return;
+  if (s.kind != SizeKind::kDiscrete) return;
   const NodeRef diameters = map.get("diameters").value_or(self);
   if (s.diameters.empty()) {
     diameters.failHere(self.key() +
@@ -147,7 +157,7 @@ void checkSize(const SizeDistributionDef& s, const MapReader& map) {
 SizeDistributionDef readSize(const NodeRef& ref) {
   SizeDistributionDef s;
   const MapReader map(ref, kSizeKeys);
-  map.choice("kind", s.kind, kSizeKinds);
+  enumChoice(map, "kind", s.kind);
   map.number("diameter", s.diameter, Bound::positive());
   map.number("min", s.min, Bound::positive());
   map.number("max", s.max, Bound::positive());
@@ -167,7 +177,7 @@ BedDef readBed(const NodeRef& ref) {
   map.number("density", b.density, Bound::positive());
   map.integer("count", b.count, 1, kMaxGrains);
   if (const auto seed = map.get("seed")) b.seed = readUnsigned(*seed);
-  map.choice("preparation", b.preparation, kPreparations);
+  enumChoice(map, "preparation", b.preparation);
   map.number("settle_energy", b.settle_energy, Bound::positive());
   map.number("settle_max_time", b.settle_max_time, Bound::positive());
   map.flag("cache", b.cache);
@@ -181,7 +191,7 @@ ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes) 
   map.number("density", p.density, Bound::positive());
   map.vector2("velocity", p.velocity);
   map.number("omega", p.omega);
-  map.choice("rotation", p.rotation, kRotations);
+  enumChoice(map, "rotation", p.rotation);
   map.optionalNumber("x", p.x);
   map.optionalNumber("y", p.y);
   map.number("gap", p.gap, Bound::nonNegative());
@@ -218,7 +228,7 @@ BodyDef readBody(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
   map.number("vy", b.vy);
   map.number("omega", b.omega);
   map.flag("fixed", b.fixed);
-  map.choice("rotation", b.rotation, kRotations);
+  enumChoice(map, "rotation", b.rotation);
   nodes.push_back({ref, map.get("x"), map.get("y")});
   return b;
 }
@@ -236,7 +246,7 @@ TimeDef readTime(const NodeRef& ref) {
     if (is_number) t.dt = readNumber(*dt, Bound::positive());
   }
   map.number("dt_fraction", t.dt_fraction, Bound::unitOpenClosed());
-  map.choice("integrator", t.integrator, kIntegrators);
+  enumChoice(map, "integrator", t.integrator);
   map.number("max_overlap", t.max_overlap, Bound::unitOpenClosed());
   return t;
 }

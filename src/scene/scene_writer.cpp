@@ -25,6 +25,12 @@ void putText(YAML::Emitter& out, std::string_view key, const std::string& value)
   out << YAML::Key << std::string(key) << YAML::Value << value;
 }
 
+/// A choice, by its scene-file name.
+template <class E>
+void putChoice(YAML::Emitter& out, std::string_view key, E value) {
+  putText(out, key, std::string(nameOf(value)));
+}
+
 void putFlag(YAML::Emitter& out, std::string_view key, bool value) {
   out << YAML::Key << std::string(key) << YAML::Value << value;
 }
@@ -50,7 +56,7 @@ void writeContact(YAML::Emitter& out, const ContactDef& c) {
   putNumber(out, "kt_ratio", c.kt_ratio);
   putNumber(out, "restitution", c.restitution);
   putNumber(out, "friction", c.friction);
-  putText(out, "friction_cap", c.friction_cap);
+  putChoice(out, "friction_cap", c.friction_cap);
   putFlag(out, "onset_correction", c.onset_correction);
   out << YAML::EndMap;
 }
@@ -78,7 +84,7 @@ void writeBed(YAML::Emitter& out, const BedDef& b) {
   if (!b.present) return;
   beginSection(out, "bed");
   beginSection(out, "size");
-  putText(out, "kind", b.size.kind);
+  putChoice(out, "kind", b.size.kind);
   putNumber(out, "diameter", b.size.diameter);
   putNumber(out, "min", b.size.min);
   putNumber(out, "max", b.size.max);
@@ -90,7 +96,7 @@ void writeBed(YAML::Emitter& out, const BedDef& b) {
   putNumber(out, "density", b.density);
   out << YAML::Key << "count" << YAML::Value << std::to_string(b.count);
   out << YAML::Key << "seed" << YAML::Value << std::to_string(b.seed);
-  putText(out, "preparation", b.preparation);
+  putChoice(out, "preparation", b.preparation);
   putNumber(out, "settle_energy", b.settle_energy);
   putNumber(out, "settle_max_time", b.settle_max_time);
   putFlag(out, "cache", b.cache);
@@ -103,7 +109,7 @@ void writeProjectile(YAML::Emitter& out, const ProjectileDef& p) {
   putNumber(out, "density", p.density);
   putVector(out, "velocity", p.velocity);
   putNumber(out, "omega", p.omega);
-  putText(out, "rotation", p.rotation);
+  putChoice(out, "rotation", p.rotation);
   putOptional(out, "x", p.x);
   putOptional(out, "y", p.y);
   putNumber(out, "gap", p.gap);
@@ -139,7 +145,7 @@ void writeBodies(YAML::Emitter& out, const std::vector<BodyDef>& bodies) {
     putNumber(out, "vy", b.vy);
     putNumber(out, "omega", b.omega);
     putFlag(out, "fixed", b.fixed);
-    putText(out, "rotation", b.rotation);
+    putChoice(out, "rotation", b.rotation);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -154,7 +160,7 @@ void writeTime(YAML::Emitter& out, const TimeDef& t) {
     putText(out, "dt", "auto");
   }
   putNumber(out, "dt_fraction", t.dt_fraction);
-  putText(out, "integrator", t.integrator);
+  putChoice(out, "integrator", t.integrator);
   putNumber(out, "max_overlap", t.max_overlap);
   out << YAML::EndMap;
 }

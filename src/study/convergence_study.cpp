@@ -107,7 +107,7 @@ SceneDef variantOf(const SceneDef& scene, const IntegratorChoice& integ, double 
   SceneDef v = scene;
   v.time.dt.reset();
   v.time.dt_fraction = f;
-  v.time.integrator = integ.name;
+  v.time.integrator = integ.kind;
   return v;
 }
 

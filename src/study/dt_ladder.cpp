@@ -8,8 +8,10 @@ namespace crater {
 std::vector<double> defaultDtLadder() { return {0.1, 0.05, 0.02, 0.01, 0.005, 0.0025}; }
 
 std::vector<IntegratorChoice> allIntegrators() {
-  return {{Integrator::kVelocityVerlet, "velocity_verlet"},
-          {Integrator::kSymplecticEuler, "symplectic_euler"}};
+  return {{Integrator::kVelocityVerlet, IntegratorKind::kVelocityVerlet,
+           std::string(nameOf(IntegratorKind::kVelocityVerlet))},
+          {Integrator::kSymplecticEuler, IntegratorKind::kSymplecticEuler,
+           std::string(nameOf(IntegratorKind::kSymplecticEuler))}};
 }
 
 double observedOrder(const std::vector<double>& dt, const std::vector<double>& error, double floor) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/world.hpp"
+#include "scene/scene_choices.hpp"
 
 namespace crater {
 
@@ -18,7 +19,8 @@ std::vector<double> defaultDtLadder();
 /// The integrators the core offers, with their scene names.
 struct IntegratorChoice {
   Integrator integrator;
-  std::string name;  ///< time.integrator: "velocity_verlet", "symplectic_euler"
+  IntegratorKind kind;  ///< time.integrator
+  std::string name;     ///< its scene-file name: nameOf(kind)
 };
 std::vector<IntegratorChoice> allIntegrators();
 

@@ -162,7 +162,7 @@ TEST(BallisticDeposition, MonoPileIsValid) {
 
 TEST(BallisticDeposition, UniformPolydispersePileIsValid) {
   SizeDistributionDef size;
-  size.kind = "uniform";
+  size.kind = SizeKind::kUniform;
   size.min = 1.0e-3;
   size.max = 2.0e-3;
   Rng rng(2);
@@ -178,7 +178,7 @@ TEST(BallisticDeposition, SizeRatioTwentyPileIsValid) {
   Rng rng(3);
   const SizeDistributionDef size = [] {
     SizeDistributionDef s;
-    s.kind = "discrete";
+    s.kind = SizeKind::kDiscrete;
     s.diameters = {0.5e-3, 10.0e-3};
     s.fractions = {0.97, 0.03};
     return s;

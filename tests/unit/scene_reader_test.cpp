@@ -323,17 +323,17 @@ TEST(SceneReader, ReadsTheInterfaceExample) {
   EXPECT_DOUBLE_EQ(s.gravity[1], -9.81);
   EXPECT_DOUBLE_EQ(*s.walls.friction, 0.4);
   EXPECT_FALSE(s.walls.kn.has_value());
-  EXPECT_EQ(s.bed.size.kind, "discrete");
+  EXPECT_EQ(s.bed.size.kind, SizeKind::kDiscrete);
   EXPECT_EQ(s.bed.size.fractions, (std::vector<double>{0.25, 0.75}));
   EXPECT_EQ(s.bed.count, 10000);
   EXPECT_EQ(s.bed.seed, 18446744073709551615ull);
   ASSERT_EQ(s.projectiles.size(), 1u);
-  EXPECT_EQ(s.projectiles[0].rotation, "locked");
+  EXPECT_EQ(s.projectiles[0].rotation, RotationKind::kLocked);
   EXPECT_DOUBLE_EQ(*s.projectiles[0].x, 0.12);
   ASSERT_EQ(s.bodies.size(), 2u);
   EXPECT_DOUBLE_EQ(s.bodies[1].vx, -1.0);
   EXPECT_FALSE(s.time.dt.has_value());
-  EXPECT_EQ(s.time.integrator, "symplectic_euler");
+  EXPECT_EQ(s.time.integrator, IntegratorKind::kSymplecticEuler);
   EXPECT_EQ(s.output.movie.width, 1280);
   EXPECT_FALSE(s.output.movie.interval.has_value());
 }
@@ -362,10 +362,10 @@ TEST(SceneOverrides, SetReplacesValuesOfEveryKind) {
   EXPECT_DOUBLE_EQ(s.bodies[1].vy, -0.5);
   EXPECT_DOUBLE_EQ(s.bodies[1].vx, -1.0);  // the rest of the entry is kept
   EXPECT_DOUBLE_EQ(*s.projectiles[0].x, 0.1);
-  EXPECT_EQ(s.projectiles[0].rotation, "locked");
+  EXPECT_EQ(s.projectiles[0].rotation, RotationKind::kLocked);
   EXPECT_EQ(s.name, "other");
   EXPECT_DOUBLE_EQ(*s.time.dt, 1e-7);
-  EXPECT_EQ(s.bed.size.kind, "mono");
+  EXPECT_EQ(s.bed.size.kind, SizeKind::kMono);
   EXPECT_TRUE(s.bed.size.diameters.empty());
 }
 
@@ -420,16 +420,16 @@ SceneDef fullScene() {
   s.name = "full.round-trip_1";
   s.thickness = 2.0e-3;
   s.gravity = {0.1, -9.80665};
-  s.contact = {3.3e6, 0.3, 0.9, 0.45, "total", false};
+  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false};
   s.domain = {true, 0.3, 0.7};
   s.walls = {false, true, false, true, 0.2, 0.35, 1.0e7};
   s.bed.present = true;
-  s.bed.size = {"discrete",     1.1e-3, 0.9e-3, 2.2e-3, 1.6e-3, 0.3e-3, {1.0e-3, 1.5e-3, 2.0e-3},
+  s.bed.size = {SizeKind::kDiscrete, 1.1e-3, 0.9e-3, 2.2e-3, 1.6e-3, 0.3e-3, {1.0e-3, 1.5e-3, 2.0e-3},
                 {0.2, 0.3, 0.5}};
   s.bed.density = 2650.0;
   s.bed.count = 1234;
   s.bed.seed = 9876543210123ull;
-  s.bed.preparation = "ballistic";
+  s.bed.preparation = PreparationKind::kBallistic;
   s.bed.settle_energy = 3.0e-7;
   s.bed.settle_max_time = 0.1;
   s.bed.cache = false;
@@ -438,7 +438,7 @@ SceneDef fullScene() {
   p.density = 7850.0;
   p.velocity = {1.5, -35.0};
   p.omega = 12.5;
-  p.rotation = "driven";
+  p.rotation = RotationKind::kDriven;
   p.x = 0.15;
   p.y = 0.6;
   p.gap = 1.0e-3;
@@ -446,9 +446,9 @@ SceneDef fullScene() {
   p.stop_hold = 5.0e-3;
   p.end_at_stop = false;
   s.projectiles = {p};
-  s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, "locked"},
-              {0.1 / 3.0, 0.02, 2.0e-3, 1000.0, 0.0, 0.0, 0.0, false, "free"}};
-  s.time = {0.03, 1.0e-7, 0.05, "symplectic_euler", 0.25};
+  s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, RotationKind::kLocked},
+              {0.1 / 3.0, 0.02, 2.0e-3, 1000.0, 0.0, 0.0, 0.0, false, RotationKind::kFree}};
+  s.time = {0.03, 1.0e-7, 0.05, IntegratorKind::kSymplecticEuler, 0.25};
   s.output.interval = 2.0e-4;
   s.output.states = false;
   s.output.frames = {true,  1.0e-3, 640, 480, "photoelastic", "inferno",

@@ -28,7 +28,7 @@ double variance(const std::vector<double>& v) {
 
 SizeDistributionDef discrete(std::vector<double> d, std::vector<double> f) {
   SizeDistributionDef size;
-  size.kind = "discrete";
+  size.kind = SizeKind::kDiscrete;
   size.diameters = std::move(d);
   size.fractions = std::move(f);
   return size;
@@ -47,7 +47,7 @@ TEST(SizeDistribution, MonoGivesOneDiameter) {
 
 TEST(SizeDistribution, UniformMomentsAndBounds) {
   SizeDistributionDef size;
-  size.kind = "uniform";
+  size.kind = SizeKind::kUniform;
   size.min = 1.0e-3;
   size.max = 2.0e-3;
   Rng rng(2);
@@ -100,7 +100,7 @@ TEST(SizeDistribution, LargestRemainderRounding) {
 
 TEST(SizeDistribution, TruncatedNormalRespectsWindowAndAnalyticMean) {
   SizeDistributionDef size;
-  size.kind = "normal";
+  size.kind = SizeKind::kNormal;
   size.mean = 1.5e-3;
   size.sigma = 0.5e-3;
   size.min = 1.0e-3;  // one sigma below
@@ -126,7 +126,7 @@ TEST(SizeDistribution, TruncatedNormalRespectsWindowAndAnalyticMean) {
 
 TEST(SizeDistribution, SameSeedSameDiameters) {
   SizeDistributionDef size;
-  size.kind = "normal";
+  size.kind = SizeKind::kNormal;
   Rng a(8), b(8), c(9);
   const auto da = sampleDiameters(size, 500, a);
   EXPECT_EQ(da, sampleDiameters(size, 500, b));
@@ -136,21 +136,21 @@ TEST(SizeDistribution, SameSeedSameDiameters) {
 TEST(SizeDistribution, InvalidDefinitionsAreInputErrors) {
   Rng rng;
   SizeDistributionDef size;
-  size.kind = "lognormal";
+  size.kind = static_cast<SizeKind>(7);  // no such kind
   EXPECT_THROW(sampleDiameters(size, 10, rng), InputError);
-  size.kind = "mono";
+  size.kind = SizeKind::kMono;
   size.diameter = -1.0;
   EXPECT_THROW(sampleDiameters(size, 10, rng), InputError);
   size = SizeDistributionDef{};
   EXPECT_THROW(sampleDiameters(size, -1, rng), InputError);
-  size.kind = "uniform";
+  size.kind = SizeKind::kUniform;
   size.min = 3.0e-3;
   EXPECT_THROW(meanDiameter(size), InputError);
   EXPECT_THROW(sampleDiameters(discrete({1e-3, 2e-3}, {0.5}), 10, rng), InputError);
   EXPECT_THROW(sampleDiameters(discrete({1e-3, 2e-3}, {0.5, 0.6}), 10, rng), InputError);
   EXPECT_THROW(sampleDiameters(discrete({1e-3, 2e-3}, {1.5, -0.5}), 10, rng), InputError);
   EXPECT_THROW(sampleDiameters(discrete({}, {}), 10, rng), InputError);
-  size.kind = "normal";
+  size.kind = SizeKind::kNormal;
   size.min = 1.0e-3;
   size.max = 1.1e-3;
   size.mean = 5.0e-3;  // 17 sigma away: the window holds nothing

@@ -56,7 +56,7 @@ vary:
 )", "s.yaml", kScenes));
   ASSERT_EQ(plan.runs.size(), 12u);
   EXPECT_EQ(plan.runs[3].name, "omega=-500_seed=2_bed=poly");
-  EXPECT_EQ(plan.runs[3].scene.bed.size.kind, "uniform");
+  EXPECT_EQ(plan.runs[3].scene.bed.size.kind, SizeKind::kUniform);
   std::vector<std::size_t> all(12);
   for (std::size_t k = 0; k < 12; ++k) all[k] = k;
   EXPECT_EQ(firstRunOfEachBed(plan, all), (std::vector<std::size_t>{0, 1, 2, 3}));
