@@ -19,27 +19,27 @@ option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)
 # Floating-point flags that change no result: no errno from sqrt and no trapping FP
 # exceptions let the pair kernel's selects be if-converted and vectorised; -ffp-contract=off
 # keeps a*b+c two roundings on machines with FMA, so a run gives the same bits with and
-# without -march=native (bench/RESULTS.md has the speed each flag buys).
+# without -march=native.
 add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 # Every function starts on a 64-byte line, so where a hot loop falls against the cache lines
-# depends on its own function only, not on the size of the code linked before it: without
-# this, an unrelated change elsewhere moved the threaded pair loop and made two threads 25 %
-# slower at 64k bodies (bench/RESULTS.md, session 7). Changes no result.
+# depends on its own function only, not on the size of the code linked before it: an
+# unrelated change elsewhere then cannot move the threaded pair loop across a line and slow
+# it down. Changes no result.
 add_compile_options(-falign-functions=64)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
-  # GCC tunes Intel's AVX-512 cores (Skylake-SP and later) for 256-bit vectors, and then left
-  # the pair kernel at 2 doubles a vector: the reference run went 1.70x faster with 512-bit
-  # vectors preferred (bench/RESULTS.md, session 12). A preference only: a machine without
+  # GCC's tuning for Intel's AVX-512 cores prefers 256-bit vectors, and then leaves the pair
+  # kernel at 2 doubles a vector; with 512-bit vectors preferred it takes 8, which is measurably faster on
+  # the reference problem (see bench/RESULTS.md). A preference only: a machine without
   # AVX-512 keeps its widest vectors. Changes no result (the operations are per lane).
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-mprefer-vector-width=512 CRATER_HAS_PREFER_512)
   if(CRATER_HAS_PREFER_512)
     add_compile_options(-mprefer-vector-width=512)
     # Except the pass over the bodies: its loop reads the 32-byte contact sums of each body,
-    # and with 512-bit vectors GCC takes them apart by 512-bit permutes, which Zen 4 runs as
-    # two halves; with 256-bit ones the reference run went 1.012x faster (40 rounds,
-    # quartiles 1.006-1.024, bench/RESULTS.md session 20). Changes no result.
+    # and with 512-bit vectors GCC takes them apart by 512-bit permutes, which cores that
+    # run 512-bit operations as two 256-bit halves pay twice; 256-bit vectors fit the sums
+    # and are measurably faster on the reference problem. Changes no result.
     set_source_files_properties(src/core/world_motion.cpp PROPERTIES COMPILE_OPTIONS -mprefer-vector-width=256)
   endif()
 endif()

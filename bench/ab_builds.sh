@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Two builds of crater on the performance reference problem, alternated on one core: is B
-# faster than A, and by how much, on a machine whose speed drifts (a shared VM's drifted by
-# 30 % within the hour, bench/RESULTS.md). Round r runs A then B (B then A when r is even)
+# faster than A, and by how much, on a machine whose speed drifts (a shared VM's can drift by
+# 30 % within the hour). Round r runs A then B (B then A when r is even)
 # for STEPS steps each and prints B/A; the end gives the median B/A over the rounds, its
 # quartiles and its range. Only the median of many short rounds means anything there: run it
 # once with the same build as A and B to see the spread the machine alone gives.

@@ -1,5 +1,5 @@
 // How far apart the machine's first two CPUs are, for reading the two-thread figures in
-// bench/RESULTS.md (session 21): the time a cache line takes to go from one to the other and
+// bench/RESULTS.md: the time a cache line takes to go from one to the other and
 // back, and how fast each streams its own data alone and while the other streams too. Two
 // cores that share a cache hand a line over in tens of nanoseconds; cores in different
 // cache domains (or a VM's vCPUs placed there) take hundreds, which is what every body that

@@ -120,9 +120,9 @@ std::filesystem::path referenceScene() {
   return std::filesystem::path(CRATER_SOURCE_DIR) / here;
 }
 
-/// The rows measured against the scaling goals (bench/RESULTS.md): per thread
-/// count, the spread of the cost per particle-step over the sizes as +-(max - min) / (max +
-/// min), that is around the middle of the range (goal +-25 %); per size, the speed-up of each
+/// The scaling rows (the figures bench/RESULTS.md reports): per thread count, the spread of
+/// the cost per particle-step over the sizes as +-(max - min) / (max + min), that is around
+/// the middle of the range (goal +-25 %); per size, the speed-up of each
 /// larger thread count over the smallest (goal at least 1.8 for 2 threads at 64k).
 ///
 /// `rounds[r][c]` is case c's particle-steps/s in round r. A round measures a size's thread

@@ -24,8 +24,8 @@ double smallestDiameter(const SizeDistributionDef& s) {
   return s.min;
 }
 
-// A throughput for the run-time estimate, measured on a 2-core 2026 machine for a 16k
-// bed (the figure in bench/RESULTS.md will replace it).
+// The throughput the run-time estimate assumes [particle-steps/s]: a cautious figure for
+// one core on a 16k bed (bench/RESULTS.md has measured ones, which are higher).
 constexpr double kNominalParticleStepsPerSecond = 2.0e7;
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Binding the threads of the force loops to CPUs, for benchmarks that compare thread
-// counts. On a shared virtual machine one vCPU can run 10-30 % slower than another
-// (bench/RESULTS.md, session 17), and a one-thread case that the kernel places on either
-// one makes "two threads over one" read anywhere from 1.6x to above 2x. Bound, thread 0
+// counts. On a shared virtual machine one CPU can run 10-30 % slower than another, and a
+// one-thread case that the kernel places on either one makes "two threads over one" read
+// anything from well below to above 2. Bound, thread 0
 // of every case (the calling thread: the one-thread case's only one) runs on the same CPU,
 // and thread t of a larger team on the t-th CPU the process may use.
 //

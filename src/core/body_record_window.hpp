@@ -1,8 +1,8 @@
 // A sliding window of per-body records for the gather of the pair kernel.
 //
 // The kernel needs eight numbers of each body of a pair. Read from the structure of arrays,
-// that is 16 scalar loads and 9 stores a pair (bench/RESULTS.md, session 5: the largest
-// part of the step after the kernel). Here each body's eight numbers are first copied once
+// that is 16 scalar loads and 9 stores a pair, the largest part of the step after the
+// kernel. Here each body's eight numbers are first copied once
 // into one 64-byte record, so that a pair reads its two bodies with two vector loads and
 // eight pairs are turned into the kernel's lanes by one 8x8 transpose.
 //

@@ -51,10 +51,10 @@ struct WallPairResult {
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
 /// Each pair's force is evaluated from its body's state, then all are added in list order.
 /// A threaded step does this on its threads instead (addWallForcesOfBodies), each thread
-/// the pairs of its own bodies within the pair forces' team: a team of their own (a wake-up,
-/// a join and the reads of bodies the other vCPU had moved) cost more than the thousand
-/// pairs of the 64k bed take, bench/RESULTS.md. `scratch` keeps the per-pair results
-/// between calls (else they are allocated).
+/// the pairs of its own bodies within the pair forces' team: a team of their own would cost
+/// a wake-up, a join and the reads of bodies another thread has just moved, more than the
+/// wall pairs themselves take. `scratch` keeps the per-pair results between calls (else
+/// they are allocated).
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                    double dt, ForceStats& stats, std::vector<WallPairResult>* scratch = nullptr);
 
@@ -62,7 +62,7 @@ void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const Cont
 /// threaded pair forces, each thread on the wall pairs of its own bodies). First, for the
 /// pairs whose body lies in [first_body, end_body), their forces into `results` (sized to
 /// the list) and onto their bodies, in list order; a body's additions are its own, so the
-/// thread that owns it adds them, and no other vCPU's cache gives its sums back. Then, once
+/// thread that owns it adds them, and no other core's cache gives its sums back. Then, once
 /// every pair's is in `results`, what addWallForces adds to `stats`, in list order: the
 /// same bits.
 void addWallForcesOfBodies(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,

@@ -208,9 +208,9 @@ void NeighbourSearch::update(const Particles& p, double small_drift) {
 void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
                                    std::vector<std::uint32_t>& out) const {
   // Without a branch per candidate: which half of a cell's bodies have b > a, and which of
-  // those are within reach, changes from one candidate to the next, and the two branches
-  // this loop had were mispredicted often (bench/RESULTS.md). Every candidate is written
-  // at the end of `out` and kept by advancing the end.
+  // those are within reach, changes from one candidate to the next, so branches on them
+  // are mispredicted often. Every candidate is written at the end of `out` and kept by
+  // advancing the end.
   const std::size_t first = out.size();
   const int cx = grid_.columnOf(p.x[a]);
   const int cy = grid_.rowOf(p.y[a]);

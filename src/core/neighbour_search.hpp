@@ -80,8 +80,8 @@ class NeighbourSearch {
   /// What a pass over the bodies needs to measure the small bodies' displacement since the
   /// last build: their positions then, by body index (a large body's entries are unused),
   /// and which bodies are large (1) or not (0). 16 bits a body, not 8: that pass vectorises
-  /// 32 bodies at a time with them and 64 with bytes, which made it slower (bench/RESULTS.md,
-  /// session 8). The state files keep them as bytes.
+  /// 32 bodies at a time with them and 64 with bytes, which is slower.
+  /// The state files keep them as bytes.
   struct DriftReference {
     const double* x;
     const double* y;
@@ -141,8 +141,8 @@ class NeighbourSearch {
   void mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out);
   /// Gives the body list and the merge's buffer room for an eighth more entries and writes
   /// the buffer's pages once, so that the partial builds of a run neither reallocate
-  /// nor fault in memory while it steps (on two threads a partial build at 64k grains took
-  /// 2.6 times as long while the buffer was new: bench/RESULTS.md).
+  /// nor fault in memory while it steps (a partial build into a buffer not yet faulted
+  /// in takes more than twice as long).
   void prepareMergeBuffer();
   /// mergeFound for list entries [k, k_end) and found keys [f, f_end), written to `out`
   /// from entry w; [w, w_limit) is exactly what they leave.

@@ -7,11 +7,10 @@
 // is evaluated as if touching, and selects keep what its state asks for (apart, first step of
 // a contact, touching, sliding, the first step apart after a loaded contact). About 40 % of a
 // bed's list pairs are apart and which ones changes from pair to pair, so a branch on it was
-// mispredicted often; without branches the loop also vectorises (see bench/RESULTS.md).
+// mispredicted often; without branches the loop also vectorises.
 // With a record window on an AVX-512 machine, eight pairs at a time go from the records
 // through the law in registers, written by hand with the same operations in the same order
-// (pair_kernel_lanes.hpp): the reference run 1.17-1.19x faster on the Zen 4 VM, 1.02-1.10x
-// on the Intel Xeon (bench/RESULTS.md, sessions 18 and 14).
+// (pair_kernel_lanes.hpp), measurably faster on the reference problem.
 #pragma once
 
 #include <algorithm>
@@ -107,8 +106,8 @@ struct PairBlockStats {
 };
 
 /// The body data of a batch's pairs, gathered into lanes, so that the compiler's vectorised
-/// loop reads contiguous arrays only, one pair at a time by scalar loads (faster here than
-/// vector gathers, see bench/RESULTS.md). Where a window is given and the machine has
+/// loop reads contiguous arrays only, one pair at a time by scalar loads (faster than vector
+/// gathers on the machines measured). Where a window is given and the machine has
 /// AVX-512, pairGeometry (pair_kernel_lanes.hpp) reads the bodies' records straight
 /// into registers instead, two vector loads a pair. The same numbers either way.
 struct PairInputs {
@@ -123,7 +122,7 @@ struct PairInputs {
   alignas(64) double spin[kPairBatch];  ///< omega_a r_a + omega_b r_b [m/s]
 };
 
-// Vector gathers (vgatherqpd) made the whole kernel slower on the project's machine.
+// Vector gathers (vgatherqpd) make the whole kernel slower than these scalar loads.
 #if defined(__GNUC__) && !defined(__clang__)
 #define CRATER_SCALAR_LOOP __attribute__((optimize("no-tree-vectorize")))
 #else
@@ -209,9 +208,8 @@ inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, 
   gatherPairInputs<kFriction>(p, pi, pj, first, count, in);
   // The states as 16-bit numbers while the loop runs. GCC picks how many pairs a vector
   // iteration takes from the loop's narrowest type: with the list's bytes that is 64 pairs
-  // (eight registers a double), which spill; with 16 bits it is 32. Measured on the
-  // project's Zen 5 (bench/RESULTS.md, session 8): bytes 1.00, 32-bit states 0.95, these
-  // 0.90-0.91 of the time per particle-step; the same bits.
+  // (eight registers a double), which spill; with 16 bits it is 32, which is faster than
+  // both bytes and 32-bit states. The same bits.
   alignas(64) std::int16_t state[kPairBatch];
   for (std::size_t k = first; k < count; ++k) state[k] = touching[k];
   for (std::size_t k = first; k < count; ++k) {

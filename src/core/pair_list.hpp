@@ -15,7 +15,7 @@ struct PairList {
   std::vector<double> xi;         ///< tangential displacement [m]; 0 when not touching;
                                   ///< empty when the pairs' law has no friction
   /// Whether push() and the builds give each pair a tangential history (xi): false for a
-  /// frictionless law, which then keeps 8 bytes a pair less (bench/RESULTS.md).
+  /// frictionless law, which then keeps 8 bytes a pair less.
   bool keep_history = true;
   /// state at the last evaluation: 0 apart, 1 touching and pushing, 2 touching but clipped
   std::vector<std::uint8_t> touching;

@@ -51,9 +51,8 @@ struct PairForces {
 /// |F_n|): two 4x4 transposes in 256-bit registers, eight shuffles each. b - f is b + (-f)
 /// in IEEE arithmetic, and without friction the torque lanes add +0.0 to +0.0. One 8x8
 /// transpose of eight pairs in 512-bit registers (24 shuffles and 8 extractions of a high
-/// half) was slower: Zen 4 runs a 512-bit shuffle as two 256-bit halves, and every addition
-/// to a body is 256 bits wide anyway (the reference run 1.089x faster this way,
-/// bench/RESULTS.md, session 20).
+/// half) is slower: some cores run a 512-bit shuffle as two 256-bit halves, and every
+/// addition to a body is 256 bits wide anyway.
 template <class Batch>
 inline void sidesOfFourPairs(const Batch& batch, std::size_t k, __m256d (&sides)[8]) {
   const __m256d sign = _mm256_set1_pd(-0.0);
@@ -77,8 +76,7 @@ inline void sidesOfFourPairs(const Batch& batch, std::size_t k, __m256d (&sides)
 /// entry is added, apart pairs' +0.0 included (see PairBatch), and both bodies of every pair
 /// take a read, an add and a write: no branch at all. Keeping a run of pairs' shared body a in registers (the list is
 /// sorted by (i, j)) needs a branch where i changes, and runs are 1 to 4 pairs long in no
-/// pattern: on the session-13 Skylake-SP that branch cost more than the store forwarding
-/// it saved (the reference run 1.10-1.25x faster without it, bench/RESULTS.md). The order
+/// pattern, so that branch costs more than the store forwarding it saves. The order
 /// of each body's additions is the pairs' order either way.
 template <bool kFriction, class Batch>
 inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
@@ -125,7 +123,8 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
 /// b's; the rest are added at once. The same operations on every body as scatterBatch, less
 /// the kept contributions whose four numbers are all +-0 (an apart pair's): a sum starts at
 /// +0.0 and adding numbers to it never makes it -0.0, so adding +-0 to it changes no bit.
-/// Half the kept contributions are such, and every one kept crosses to the other vCPU.
+/// About half the kept contributions are such, and every one kept crosses to the other
+/// thread's core.
 template <bool kFriction, class Batch>
 inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                   std::size_t count, const Batch& batch,

@@ -115,8 +115,8 @@ void forEachRangeShared(const std::vector<std::size_t>& borders, std::size_t chu
 #ifdef _OPENMP
   if (team > 1) {
     // Others take only a range's last pieces, from its floor on: the owner does the pieces
-    // before it without a claim (an atomic a piece waits for the piece's many stores to
-    // reach the cache, bench/RESULTS.md, session 22).
+    // before it without a claim (an atomic claim per piece would wait for the piece's many
+    // stores to reach the cache).
     auto floor = [&](std::size_t t) {
       const std::size_t count = first[t + 1] - first[t];
       return count - std::min(count, std::max<std::size_t>(1, count / kStealShare));

@@ -30,7 +30,7 @@ struct BodySpec {
 
 /// What a body's contacts add up to in a step, side by side: a pair adds its contribution
 /// to a body with one 32-byte read, add and write (pair_scatter.hpp), not four scalar ones
-/// in four arrays (measured: bench/RESULTS.md, session 7).
+/// in four arrays.
 struct alignas(32) ContactSums {
   double fx = 0.0, fy = 0.0;      ///< contact force [N]
   double torque = 0.0;            ///< contact torque [N m]

@@ -207,8 +207,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const std::size_t end = first_block_[r + 1];
     std::size_t c = first_block_[r];
     // Counted here and stored once: the threads' counts share a cache line, and a store to
-    // it a block took the line from the other vCPU's cache every block (bench/RESULTS.md,
-    // session 22).
+    // it every block would take the line from the other thread's cache every block.
     std::size_t computed = 0;
     if (team == 2) {
       // The front, block by block: first the blocks no helper takes, then through the

@@ -13,8 +13,8 @@
 // range and moves the borders towards equal times. Where the borders lie changes nothing in
 // the results (the kept contributions restore the serial order for any split).
 //
-// The borders follow the speeds from step to step, but each step's time scatters by about
-// 10 % on either thread, independently (bench/RESULTS.md, session 15). So with two threads a
+// The borders follow the speeds from step to step, but each step's time scatters on either
+// thread, independently, by up to about 10 % on a shared machine. So with two threads a
 // thread that has finished its range helps the other within the step: it takes the other
 // range's blocks from its end, one at a time, and computes their kernel and statistics into
 // a buffer; the range's owner adds them to the bodies, in pair order, when it reaches them.
@@ -71,7 +71,7 @@ class ThreadedPairForces {
   std::size_t helpedBlocks() const { return helped_; }
 
   /// The most blocks of a range the other thread may compute in one call: a quarter of the
-  /// range (an eighth left a tenth of the steps short, session 16), and no more than this.
+  /// range (an eighth leaves about a tenth of the steps unbalanced), and no more than this.
   /// Their results wait in buffers of 40 kB a block, allocated when first used: about 10
   /// bytes a pair at most.
   static constexpr std::size_t kMaxHelpBlocks = 64;

@@ -105,10 +105,9 @@ void World::sortSpatially() {
   // cache. The strips run across the bed's shorter side: a pair then reaches the fewest
   // bodies down the list, and the bodies that two threads' ranges share at their border
   // (the strip after the border) are the fewest. A bed wider than deep is ordered column by
-  // column, bottom to top: at 64k grains (640 wide, 100 deep) the shared band fell from
-  // about 700 bodies to 200, and two threads ran 10 % faster (bench/RESULTS.md, session 22).
-  // Strips two grains wide (until session 21) made the band twice as wide again; strips of
-  // one radius were 1 % slower.
+  // column, bottom to top: at 64k grains (640 wide, 100 deep) the shared band is about 200
+  // bodies, not the 700 of a row. Strips two grains wide would make the band twice as wide;
+  // strips of one radius are slightly slower.
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (n < 2) return;

@@ -80,7 +80,7 @@ class World {
   /// step() without its closing half-kick (velocity Verlet): that kick is done by the
   /// next step's first pass over the bodies, in the same operations, so a run of advance()
   /// calls gives the same bits as one of step() calls with one pass over the bodies a step
-  /// fewer (bench/RESULTS.md). Every read of the whole state (particles(), energy(),
+  /// fewer. Every read of the whole state (particles(), energy(),
   /// snapshot(), exportState(), stateHash()) does the pending kick first; motion() reads
   /// one body without it. A reference to particles() held across advance() sees half-step
   /// velocities: the run loop, which calls advance(), reads the projectile through motion().
@@ -171,7 +171,8 @@ class World {
   double dt_ = 0.0;
   double min_radius_ = 0.0;  ///< [m]
   /// Whether any contact can exert a torque (friction on grains or walls). Without it the
-  /// torques stay zero and the kick leaves the spins alone (bench/RESULTS.md: the saving).
+  /// torques stay zero and the kick leaves the spins alone (bench/RESULTS.md, "Pay only
+  /// for what a scene uses").
   bool torques_ = true;
   double time_ = 0.0;
   std::int64_t steps_ = 0;

@@ -114,8 +114,7 @@ PassMaxima kickAndDriftBodies(const MotionArrays a, const NeighbourSearch::Drift
     y[k] += dt * w;
     angle[k] += dt * o;
     // The sums are read for the last time: clear them for the forces the step evaluates
-    // next, while their line is in the cache (a separate fill streamed them once more:
-    // bench/RESULTS.md, session 11).
+    // next, while their line is in the cache (a separate fill would stream them once more).
     sums[k] = ContactSums{};
     fastest = std::max(fastest, std::bit_cast<std::uint64_t>(u * u + w * w));
     // Displacement since the last small-list build (NeighbourSearch::update); 1 d^2 = d^2.

@@ -1,5 +1,5 @@
 // OSMesa context creation. Facts measured on Debian 12 (Mesa 22.3, llvmpipe): 4.5 core works,
-// 4.6 does not; glibc trimming the heap after each frame makes llvmpipe ~2.5x slower.
+// 4.6 does not; glibc trimming the heap after each frame makes llvmpipe several times slower.
 #include "render/gl_context.hpp"
 
 #include <GL/osmesa.h>

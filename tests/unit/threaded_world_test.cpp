@@ -193,7 +193,7 @@ TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
 
 // A NaN velocity stops the run on any thread count, wherever the body lies: the pass over
 // the bodies keeps the largest speed of every piece, and a NaN in the first piece must not
-// be dropped by a finite one after it (it was, on two threads, before session 16).
+// be dropped by a finite one after it (a maximum by an ordered compare would drop it).
 TEST(ThreadedWorld, ANaNVelocityStopsTheRunOnAnyThreadCount) {
   const auto bed = makeBed(0.5, Integrator::kVelocityVerlet, 1);
   for (int k = 0; k < 20; ++k) bed->step();
