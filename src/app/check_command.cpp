@@ -23,13 +23,13 @@ namespace {
 
 // The smallest grain a size distribution can produce [m].
 double smallestDiameter(const SizeDistributionDef& s) {
-  if (s.kind == "mono") return s.diameter;
-  if (s.kind == "discrete") return *std::min_element(s.diameters.begin(), s.diameters.end());
+  if (s.kind == SizeKind::kMono) return s.diameter;
+  if (s.kind == SizeKind::kDiscrete) return *std::min_element(s.diameters.begin(), s.diameters.end());
   return s.min;
 }
 
-// A throughput for the run-time estimate, measured on a 2-core 2026 machine for a 16k
-// bed (the figure in bench/RESULTS.md will replace it).
+// The throughput the run-time estimate assumes [particle-steps/s]: a cautious figure for
+// one core on a 16k bed (bench/RESULTS.md has measured ones, which are higher).
 constexpr double kNominalParticleStepsPerSecond = 2.0e7;
 
 // The prepared bed's structure, where the bed is in the cache or `prepare` asks for it.
