@@ -184,9 +184,18 @@ try {
   const steppedCount = await livePage.evaluate(() => state.count);
   check(steppedCount === heldCount + 1, `step writes one more state (${heldCount} -> ${steppedCount})`);
   check(afterStep !== beforeStep, 'step changes the live picture');
-  await livePage.waitForFunction(() => document.getElementById('live-status').dataset.phase === 'paused',
-                                 null, { timeout: 30000 });
-  check(true, 'after the step the live run is paused again');
+  // After its one step the run holds again: the page shows `paused`, the server's own
+  // status (GET /api/live) says so, and no further state is written.
+  const pausedAgain = await livePage
+    .waitForFunction(() => document.getElementById('live-status').dataset.phase === 'paused',
+                     null, { timeout: 30000 })
+    .then(() => true, () => false);
+  const serverPhase = await livePage.evaluate(async () => (await (await fetch('/api/live')).json()).phase);
+  await livePage.waitForTimeout(1500);
+  const afterStepCount = await livePage.evaluate(() => state.count);
+  check(pausedAgain && serverPhase === 'paused' && afterStepCount === steppedCount,
+        `after the step the live run is paused again (page ${pausedAgain ? 'paused' : 'not paused'}, ` +
+        `server ${serverPhase}, states ${steppedCount} then ${afterStepCount})`);
   const liveStopped = await stopViewer(live.child);
   check(liveStopped.code === 0, `live crater view exits with 0 on SIGTERM (got ${liveStopped.code})`);
 } finally {
