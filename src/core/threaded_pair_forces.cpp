@@ -293,6 +293,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     const int got = omp_get_num_threads();
     const int me = omp_get_thread_num();
     const auto thread = static_cast<std::size_t>(me);
+    if (me == 0) threads_ran_ = got;
     if (!sums_zero) {
       for (int t = me; t < team; t += got) zeroShare(t);
 #pragma omp barrier
@@ -322,6 +323,7 @@ void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const C
     }
   }
 #else
+  threads_ran_ = 1;
   if (!sums_zero) {
     for (int t = 0; t < team; ++t) zeroShare(t);
   }

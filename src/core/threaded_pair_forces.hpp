@@ -69,6 +69,10 @@ class ThreadedPairForces {
   /// Blocks whose kernel a thread other than their range's owner computed at the latest
   /// call (0 unless two threads ran two ranges).
   std::size_t helpedBlocks() const { return helped_; }
+  /// Threads that ran the ranges at the latest call: the team OpenMP gave (1 without
+  /// OpenMP), at most one a block of pairs. Tests check it, so that a comparison of thread
+  /// counts is known to have run threads.
+  int threadsRan() const { return threads_ran_; }
 
   /// The most blocks of a range the other thread may compute in one call: a quarter of the
   /// range (an eighth left a tenth of the steps short, session 16), and no more than this.
@@ -120,6 +124,7 @@ class ThreadedPairForces {
   std::int64_t generation_ = -1;
   std::size_t split_pairs_ = 0;
   int team_ = 0;
+  int threads_ran_ = 0;
 };
 
 }  // namespace crater

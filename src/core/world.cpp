@@ -151,11 +151,13 @@ void World::computeForces(bool drifted) {
                                                       first, end, wall_results_);
                               });
     addWallStats(wall_pairs, config_.wall_law, wall_results_, stats);
+    pair_threads_ = threaded_pairs_.threadsRan();
   } else {
     // The drift has cleared them (kickAndDrift); else torques too, +0.0 without friction.
     if (!drifted) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
     addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
     addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, &wall_results_);
+    pair_threads_ = 1;
   }
   // The few pairs of large bodies stay serial.
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);

@@ -113,6 +113,10 @@ class World {
   /// quarter of each range).
   std::size_t helpBufferBytes() const { return threaded_pairs_.helpBytes(); }
   const ForceStats& lastForces() const { return last_stats_; }
+  /// Threads that ran the body-pair loop at the latest force evaluation: 1 on the serial
+  /// path (threads = 1), else the team the threaded loop got (1 without OpenMP, fewer than
+  /// `threads` for a list of fewer blocks of pairs).
+  int pairThreads() const { return pair_threads_; }
   double maxOverlapRatio() const { return max_overlap_seen_; }
 
   EnergyReport energy() const;
@@ -178,6 +182,7 @@ class World {
   bool started_ = false;
   bool kick_pending_ = false;  ///< advance() left the closing half-kick to do
   ForceStats last_stats_;
+  int pair_threads_ = 0;
   double max_overlap_seen_ = 0.0;
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
   double last_external_work_ = 0.0;  ///< of the latest step [J]

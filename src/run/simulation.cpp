@@ -232,6 +232,9 @@ RunResult runSimulation(const SceneDef& scene, RunOptions& options) {
   summary["dt_limit"] = step.limit;
   summary["contact_time"] = step.contact_time;
   summary["integrator"] = scene.time.integrator;
+  // The threads asked for (--threads) and those that ran the body-pair loop at the last step.
+  summary["threads"] = options.threads;
+  summary["pair_threads"] = world.pairThreads();
   summary["steps"] = steps;
   summary["sim_time"] = world.time();
   summary["wall_time_s"] = loop.wall_before_s + seconds(wall_start, Clock::now());

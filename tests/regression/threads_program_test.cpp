@@ -44,6 +44,7 @@ std::string bodiesScene() {
 }
 
 TEST(ThreadsProgram, RunFolderIsTheSameBytesOnOneAndTwoThreads) {
+  CRATER_NEEDS_OPENMP();
   const auto dir = test::freshDirectory("threads-run");
   writeFile(dir / "scene.yaml", bodiesScene());
   const auto one = runCrater("run scene.yaml --quiet --out one --threads 1", dir);
@@ -56,6 +57,9 @@ TEST(ThreadsProgram, RunFolderIsTheSameBytesOnOneAndTwoThreads) {
     EXPECT_EQ(readFile(dir / "two" / name), a) << name << " differs";
   }
   EXPECT_NE(readFile(dir / "one" / "summary.json").find("\"impacted\": true"), std::string::npos);
+  // Two threads ran the second run's pair loop: the bytes compared are one thread's and two's.
+  EXPECT_NE(readFile(dir / "one" / "summary.json").find("\"pair_threads\": 1,"), std::string::npos);
+  EXPECT_NE(readFile(dir / "two" / "summary.json").find("\"pair_threads\": 2,"), std::string::npos);
 }
 
 TEST(ThreadsProgram, BadThreadCountsAreRefused) {

@@ -35,6 +35,14 @@ std::int64_t runUntil(World& world, std::int64_t max_steps, Done done) {
 /// Whether the environment says CI=true, as CI services set it.
 bool underCi();
 
+/// Whether this test program was built with OpenMP (tests/CMakeLists.txt builds the tests
+/// with it exactly where crater_core has it). Without it, N threads run the serial code.
+#ifdef _OPENMP
+inline constexpr bool kHaveOpenMp = true;
+#else
+inline constexpr bool kHaveOpenMp = false;
+#endif
+
 /// Ends the running test where something it needs is missing: skipped, saying why (ctest
 /// reports it as skipped), or, under CI=true, failed, since scripts/setup.sh installs
 /// everything the suite needs and a CI machine must have it. For a test's body.
@@ -47,6 +55,12 @@ bool underCi();
       GTEST_SKIP() << what;                                                                    \
     }                                                                                          \
   } while (0)
+
+/// A threaded comparison needs OpenMP: without it, it would compare serial with serial.
+#define CRATER_NEEDS_OPENMP()                                                                  \
+  CRATER_NEEDS(::crater::test::kHaveOpenMp,                                                    \
+               "built without OpenMP (gcc's libgomp): N threads would run the serial code, "   \
+               "so the comparison would be serial against serial")
 
 /// Result of running the crater program.
 struct ProgramResult {

@@ -58,6 +58,7 @@ class DeferredKick : public testing::TestWithParam<Case> {};
 
 TEST_P(DeferredKick, AdvanceGivesTheBitsOfStepWhateverIsReadBetween) {
   const Case c = GetParam();
+  if (c.threads > 1) CRATER_NEEDS_OPENMP();
   auto stepped = makeBed(c.friction, c.integrator, 1, c.damping);
   auto advanced = makeBed(c.friction, c.integrator, c.threads, c.damping);
   for (int k = 1; k <= 400; ++k) {
@@ -67,6 +68,7 @@ TEST_P(DeferredKick, AdvanceGivesTheBitsOfStepWhateverIsReadBetween) {
     if (k % 97 == 0 || k == 3) expectSameState(*stepped, *advanced);
   }
   expectSameState(*stepped, *advanced);
+  EXPECT_EQ(advanced->pairThreads(), c.threads);  // the threads asked for are the threads that ran
   EXPECT_GT(stepped->neighbours().stats().small_builds, 1);  // lists were rebuilt on the way
 }
 

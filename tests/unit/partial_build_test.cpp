@@ -94,6 +94,8 @@ void compareRuns(double friction, int threads) {
     }
     expectSameRun(*full, *partial);
   }
+  EXPECT_EQ(full->pairThreads(), threads);  // the threads asked for are the threads that ran
+  EXPECT_EQ(partial->pairThreads(), threads);
   const NeighbourStats& f = full->neighbours().stats();
   const NeighbourStats& p = partial->neighbours().stats();
   EXPECT_EQ(f.partial_builds, 0);
@@ -107,7 +109,10 @@ void compareRuns(double friction, int threads) {
 
 TEST(PartialBuild, SameBitsAsFullBuildsWithFriction) { compareRuns(0.5, 1); }
 TEST(PartialBuild, SameBitsAsFullBuildsWithoutFriction) { compareRuns(0.0, 1); }
-TEST(PartialBuild, SameBitsAsFullBuildsOnTwoThreads) { compareRuns(0.5, 2); }
+TEST(PartialBuild, SameBitsAsFullBuildsOnTwoThreads) {
+  CRATER_NEEDS_OPENMP();
+  compareRuns(0.5, 2);
+}
 
 void expectSameList(const PairList& a, const PairList& b) {
   EXPECT_EQ(b.i, a.i);
@@ -118,6 +123,7 @@ void expectSameList(const PairList& a, const PairList& b) {
 }
 
 TEST(PartialBuild, TwoThreadsBuildTheSameListsAsOne) {
+  CRATER_NEEDS_OPENMP();
   // The threaded partial build (movers found by chunks, the list merged in pieces) gives
   // the one thread's lists entry for entry, apart pairs included.
   const auto one = makeBed(0.5, true, 1);
@@ -134,6 +140,7 @@ TEST(PartialBuild, TwoThreadsBuildTheSameListsAsOne) {
     expectSameList(a.bodyPairs(), b.bodyPairs());
     expectSameList(a.smallWallPairs(), b.smallWallPairs());
   }
+  EXPECT_EQ(two->pairThreads(), 2);  // an OpenMP team of two stepped it
   EXPECT_GT(two->neighbours().stats().partial_builds, 5);
   EXPECT_EQ(two->neighbours().stats().partial_builds, one->neighbours().stats().partial_builds);
 }

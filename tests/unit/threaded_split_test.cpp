@@ -9,10 +9,6 @@
 #include <memory>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "core/parallel_chunks.hpp"
 #include "core/threaded_pair_forces.hpp"
 #include "support/test_support.hpp"
@@ -53,6 +49,7 @@ struct ThreadedRun {
   PairList pairs;
   ForceStats stats;
   std::vector<std::size_t> borders;  ///< bodyBorders of the call
+  int threads_ran = 0;                ///< the team that ran the call
 };
 ThreadedRun runSplit(const World& world, const std::vector<double>& shares,
                      const std::function<void(const Particles&, std::size_t, std::size_t)>& own_bodies = {}) {
@@ -64,6 +61,7 @@ ThreadedRun runSplit(const World& world, const std::vector<double>& shares,
   forces.setForces(run.bodies, run.pairs, world.config().body_law, world.dt(), run.stats,
                    /*list_generation=*/1, static_cast<int>(shares.size()), /*sums_zero=*/false, hand_over);
   run.borders = forces.bodyBorders();
+  run.threads_ran = forces.threadsRan();
   return run;
 }
 
@@ -82,6 +80,7 @@ void expectSerialBits(const Particles& threaded, const PairList& threaded_pairs,
 }
 
 TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
+  CRATER_NEEDS_OPENMP();
   const auto world = makeBed();
   ASSERT_GE(world->neighbours().bodyPairs().size(), 6 * kPairBlock);  // room for skewed borders
   const SerialForces serial = serialForces(*world);
@@ -93,6 +92,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     const ThreadedRun run = runSplit(*world, shares);
     // The split asked for is the split made: skewed shares give skewed body ranges.
     ASSERT_EQ(run.borders.size(), shares.size() + 1);
+    EXPECT_EQ(run.threads_ran, static_cast<int>(shares.size()));  // a thread a range ran
     const double first = static_cast<double>(run.borders[1]) / static_cast<double>(run.bodies.size());
     EXPECT_NEAR(first, shares[0], 0.1);
     expectSerialBits(run.bodies, run.pairs, run.stats, serial);
@@ -104,6 +104,7 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
 // handed over early, before the kept additions of the band at a range's start, would have
 // its wall forces added out of the serial order.
 TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
+  CRATER_NEEDS_OPENMP();
   const auto world = makeBed(120);
   ASSERT_GE(world->neighbours().bodyPairs().size(), 24 * kPairBlock);
   const SerialForces serial = serialForces(*world);
@@ -130,6 +131,7 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
     }
     EXPECT_EQ(wrong_count, 0u) << "bodies not handed over exactly once";
     EXPECT_EQ(early, 0u) << "bodies handed over before all their pairs were added";
+    EXPECT_EQ(run.threads_ran, static_cast<int>(shares.size()));
     // Handing over changes nothing else.
     expectSerialBits(run.bodies, run.pairs, run.stats, serial);
   }
@@ -139,6 +141,7 @@ TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
 // owner adds them: skewed shares make the short range's thread help the long one (up to a
 // quarter of its blocks), and the results must still be the serial bits, call after call.
 TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
+  CRATER_NEEDS_OPENMP();
   const auto world = makeBed(120);
   const ContactLaw& law = world->config().body_law;
   const double dt = world->dt();
@@ -156,18 +159,14 @@ TEST(ThreadedSplit, TheThreadDoneFirstHelpsAndTheBitsStay) {
     PairList threaded_pairs = list;
     ForceStats stats;
     forces.setForces(threaded, threaded_pairs, law, dt, stats, /*list_generation=*/1, 2);
+    EXPECT_EQ(forces.threadsRan(), 2);  // only a team of two helps
     helped += forces.helpedBlocks();
     most = std::max(most, forces.helpedBlocks());
     expectSerialBits(threaded, threaded_pairs, stats, serial);
     // Never more than a quarter of the long range.
     EXPECT_LE(forces.helpedBlocks(), std::max<std::size_t>(1, chunkCount(list.size(), kPairBlock) / 4));
   }
-#ifdef _OPENMP
-  // Only a team of two helps; one thread (a thread limit) computes both ranges itself.
-  if (omp_get_max_threads() >= 2) {
-    EXPECT_GT(helped, 0u) << "no call had a thread help the other";
-  }
-#endif
+  EXPECT_GT(helped, 0u) << "no call had a thread help the other";
   RecordProperty("helped_blocks", static_cast<int>(helped));
   RecordProperty("most_in_one_call", static_cast<int>(most));
 }

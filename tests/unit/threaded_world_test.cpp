@@ -37,6 +37,9 @@ std::unique_ptr<World> makeBed(double friction, Integrator integrator, int threa
 
 void expectSameBits(const World& serial, const World& threaded, int threads) {
   SCOPED_TRACE(testing::Message() << threads << " threads, step " << serial.steps());
+  // The comparison is of that many threads with one, not of two serial runs.
+  EXPECT_EQ(threaded.pairThreads(), threads);
+  EXPECT_EQ(serial.pairThreads(), 1);
   EXPECT_EQ(threaded.stateHash(), serial.stateHash());
   const EnergyReport a = serial.energy(), b = threaded.energy();
   EXPECT_EQ(b.kinetic, a.kinetic);
@@ -100,26 +103,30 @@ void stepAndCompare(double friction, Integrator integrator, std::vector<int> thr
 }
 
 TEST(ThreadedWorld, FrictionalVerletIsBitIdenticalOnTwoAndThreeThreads) {
+  CRATER_NEEDS_OPENMP();
   stepAndCompare(0.5, Integrator::kVelocityVerlet, {2, 3}, 1200, 200);
 }
 
 TEST(ThreadedWorld, FrictionlessSymplecticEulerIsBitIdentical) {
+  CRATER_NEEDS_OPENMP();
   stepAndCompare(0.0, Integrator::kSymplecticEuler, {2}, 1000, 250);
 }
 
 TEST(ThreadedWorld, FrictionalSymplecticEulerIsBitIdentical) {
+  CRATER_NEEDS_OPENMP();
   stepAndCompare(0.5, Integrator::kSymplecticEuler, {3}, 800, 200);
 }
 
-// 1,400 grains along the floor of a box 1.4 m wide, every one a body-wall pair, so that
-// every thread's range of bodies has wall pairs to evaluate: some
+// 2,400 grains along the floor of a box 2.4 m wide, every one a body-wall pair, so that
+// every thread's range of bodies has wall pairs to evaluate (and about 2,400 body pairs, three
+// blocks, so that three threads each get a range): some
 // pressed into the floor, most just above it, all falling onto it at different speeds,
 // sliding and spinning, so that contacts begin, slide (the slider's history) and part (the
 // edge impulse) at different steps.
 std::unique_ptr<World> makeFloorRow(double friction, int threads) {
   WorldConfig config = test::makeConfig(test::makeLaw(0.5, friction), 0.02, /*gravity=*/true);
-  const int grains = 1400;
-  config.walls = test::boxWalls(1.402, 0.05, true, true, true, false);
+  const int grains = 2400;
+  config.walls = test::boxWalls(2.402, 0.05, true, true, true, false);
   config.threads = threads;
   auto world = std::make_unique<World>(config);
   std::uint64_t state = 77;
@@ -138,12 +145,13 @@ std::unique_ptr<World> makeFloorRow(double friction, int threads) {
 }
 
 TEST(ThreadedWorld, WallForcesOnThreadsAreTheSerialBits) {
+  CRATER_NEEDS_OPENMP();
   for (double friction : {0.5, 0.0}) {
     SCOPED_TRACE(testing::Message() << "friction " << friction);
     const auto serial = makeFloorRow(friction, 1);
     const auto two = makeFloorRow(friction, 2);
     const auto three = makeFloorRow(friction, 3);
-    ASSERT_GE(serial->neighbours().smallWallPairs().size(), 1400u);
+    ASSERT_GE(serial->neighbours().smallWallPairs().size(), 2400u);
     std::int64_t most = 0;  // contacts at the comparisons
     for (int k = 0; k < 300; ++k) {
       serial->step();
@@ -161,7 +169,7 @@ TEST(ThreadedWorld, WallForcesOnThreadsAreTheSerialBits) {
       EXPECT_EQ(b.xi, a.xi);
       EXPECT_EQ(b.touching, a.touching);
     }
-    EXPECT_GT(most, 600);  // at the peak, 852 of the 1,400 (the others still falling, or left)
+    EXPECT_GT(most, 1000);  // at the peak, 1,459 of the 2,400 (the others still falling, or left)
     EXPECT_GT(serial->energy().dissipated_normal, 0.0);
     if (friction > 0.0) {
       EXPECT_GT(serial->energy().dissipated_friction, 0.0);
@@ -172,6 +180,7 @@ TEST(ThreadedWorld, WallForcesOnThreadsAreTheSerialBits) {
 // A checkpoint does not remember the thread count: a state exported on 1 thread and
 // restored on 2 steps on as the 1-thread world does, and the other way round.
 TEST(ThreadedWorld, StateMovesBetweenThreadCounts) {
+  CRATER_NEEDS_OPENMP();
   const auto one = makeBed(0.5, Integrator::kVelocityVerlet, 1);
   const auto two = makeBed(0.5, Integrator::kVelocityVerlet, 2);
   for (int k = 0; k < 400; ++k) {
