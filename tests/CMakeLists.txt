@@ -16,10 +16,17 @@ function(crater_test_family family)
   target_compile_definitions(${family}_tests PRIVATE
     CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
   add_dependencies(${family}_tests crater)
-  gtest_discover_tests(${family}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-                       PROPERTIES TIMEOUT 600 DISCOVERY_TIMEOUT 60
-                       # threads that sleep at a barrier, not spin: the tests share 2 cores
-                       ENVIRONMENT OMP_WAIT_POLICY=passive)
+  # OMP_WAIT_POLICY: threads that sleep at a barrier, not spin: the tests share 2 cores.
+  # CRATER_UNDER_CTEST: marks a suite run, in which the golden tests refuse
+  # CRATER_UPDATE_GOLDEN=1 (golden/golden_compare.hpp). DISCOVERY_TIMEOUT is an option of
+  # gtest_discover_tests, not a test property: written after PROPERTIES it ended them, and
+  # the ENVIRONMENT after it was dropped without a word.
+  gtest_discover_tests(${family}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600
+                       # One variable each: gtest_discover_tests splits a list value into
+                       # separate arguments of set_tests_properties.
+                       ENVIRONMENT OMP_WAIT_POLICY=passive
+                       ENVIRONMENT_MODIFICATION CRATER_UNDER_CTEST=set:1)
 endfunction()
 
 set(all_layers crater_sweep crater_run crater_scene crater_bed crater_io crater_analysis crater_core)
@@ -66,7 +73,8 @@ if(TARGET crater_view)
   add_test(NAME browser.viewer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh
                    $<TARGET_FILE:crater> ${CMAKE_BINARY_DIR}/browser_test)
-  set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  set_tests_properties(browser.viewer PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                       ENVIRONMENT CRATER_UNDER_CTEST=1)
 else()
   crater_family_not_built(view ${crater_no_view})
   crater_family_not_built(browser ${crater_no_view})

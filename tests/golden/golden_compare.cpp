@@ -23,16 +23,19 @@ std::filesystem::path scratchDir(const std::string& test_name) {
   return dir;
 }
 
-::testing::AssertionResult matchesGolden(const Image& image, const std::string& name) {
+namespace {
+
+bool environmentIs(const char* name, const char* value) {
+  const char* set = std::getenv(name);
+  return set != nullptr && std::string(set) == value;
+}
+
+::testing::AssertionResult compare(const Image& image, const std::string& name) {
   const std::filesystem::path reference = referencePath(name);
-  const char* update = std::getenv("CRATER_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
-    writePng(reference, image);
-    return ::testing::AssertionSuccess() << "wrote " << reference;
-  }
   if (!std::filesystem::exists(reference)) {
     return ::testing::AssertionFailure()
-           << "no reference " << reference << " (make it with CRATER_UPDATE_GOLDEN=1)";
+           << "no reference " << reference
+           << " (make it with CRATER_UPDATE_GOLDEN=1 build/tests/golden_tests, docs/reliability.md)";
   }
   const Image expected = readPng(reference);
   if (expected.width != image.width || expected.height != image.height) {
@@ -66,7 +69,38 @@ std::filesystem::path scratchDir(const std::string& test_name) {
   return ::testing::AssertionFailure()
          << name << ": " << over << " pixels differ by more than " << kGoldenTolerance
          << " (worst " << worst << "); see " << (dir / (name + "_diff.png"))
-         << " and _actual.png; if the change is intended, rerun with CRATER_UPDATE_GOLDEN=1";
+         << " and _actual.png; if the change is intended, update the references with "
+            "CRATER_UPDATE_GOLDEN=1 build/tests/golden_tests (docs/reliability.md)";
+}
+
+
+}  // namespace
+
+std::string goldenUpdateRefusal() {
+  if (environmentIs("CRATER_UNDER_CTEST", "1")) return "under ctest (CRATER_UNDER_CTEST=1)";
+  if (environmentIs("CI", "true")) return "under CI (CI=true)";
+  return "";
+}
+
+::testing::AssertionResult matchesGolden(const Image& image, const std::string& name) {
+  if (!environmentIs("CRATER_UPDATE_GOLDEN", "1")) return compare(image, name);
+  const std::string refusal = goldenUpdateRefusal();
+  if (!refusal.empty()) {
+    return ::testing::AssertionFailure()
+           << "CRATER_UPDATE_GOLDEN=1 is refused " << refusal
+           << ": a suite run must compare with the references, not overwrite them; run "
+              "build/tests/golden_tests directly to update them (docs/reliability.md)";
+  }
+  const std::filesystem::path reference = referencePath(name);
+  writePng(reference, image);
+  // Reported as skipped, not passed: nothing was compared. A skip recorded here (what
+  // GTEST_SKIP does, without returning from the test) lets every reference of the test be
+  // written.
+  ::testing::internal::AssertHelper(::testing::TestPartResult::kSkip, __FILE__, __LINE__,
+                                    "reference updated") = ::testing::Message()
+                                                           << "wrote " << reference.string()
+                                                           << "; look at it before committing it";
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace crater::golden

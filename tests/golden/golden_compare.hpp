@@ -5,7 +5,11 @@
 // would see. On failure the test writes golden_failures/<name>_actual.png and
 // <name>_diff.png (|difference| x 16, out-of-tolerance pixels in red) in the working
 // directory. To make or remake the references after a deliberate change of the pictures, run
-// the tests with CRATER_UPDATE_GOLDEN=1, look at the new PNGs, and commit them.
+// the golden test program itself with CRATER_UPDATE_GOLDEN=1 (docs/reliability.md), look at
+// the new PNGs, and commit them. Each test that wrote a reference is reported skipped
+// ("reference updated"), not passed. The update is refused, as a failure, under ctest
+// (which sets CRATER_UNDER_CTEST=1, tests/CMakeLists.txt) and under CI=true, so that no
+// suite run can pass by overwriting what it compares with.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,9 +26,14 @@ inline constexpr int kGoldenTolerance = 2;  ///< max channel difference [of 255]
 /// tests/golden/data/<name>.png in the source tree.
 std::filesystem::path referencePath(const std::string& name);
 
-/// Success when the image matches tests/golden/data/<name>.png within the tolerance (or,
-/// with CRATER_UPDATE_GOLDEN=1, after writing it as the new reference).
+/// Success when the image matches tests/golden/data/<name>.png within the tolerance. With
+/// CRATER_UPDATE_GOLDEN=1 it writes the image as the new reference instead and marks the
+/// running test skipped ("reference updated"); under ctest or CI that is refused, a failure.
 ::testing::AssertionResult matchesGolden(const Image& image, const std::string& name);
+
+/// Why an update of the references is refused here: under ctest (CRATER_UNDER_CTEST=1) or
+/// CI (CI=true); empty where it is allowed.
+std::string goldenUpdateRefusal();
 
 /// A fresh empty folder for one test's files, under the system's temp directory.
 std::filesystem::path scratchDir(const std::string& test_name);
