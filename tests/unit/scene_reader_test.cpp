@@ -194,6 +194,15 @@ const std::vector<BadCase> kBadCases = {
      {"--set time[1].end: time is not a list, so [1] names nothing"}},
     {"--set bad vector entry", "name: a\n", {"projectile.velocity=[0, fast]"},
      {"--set projectile.velocity: projectile.velocity[1]: must be a number, got 'fast'"}},
+    {"--set wall flag as a number", kBox + "walls: {top: false}\n", {"walls.top=1"},
+     {"--set walls.top: walls.top: must be true or false, got '1'"}},
+    {"--set fractional count", kBox + "bed: {count: 100}\n", {"bed.count=1.5e0"},
+     {"--set bed.count: bed.count: must be an integer in [1, 100000000], got 1.5e0"}},
+    {"--set fractional seed", kBox + "bed: {seed: 2}\n", {"bed.seed=2.5"},
+     {"--set bed.seed: bed.seed: must be an integer >= 0", "got 2.5"}},
+    {"--set fractional image size", "output:\n  frames: {width: 640}\n", {"output.frames.width=1.281e3"},
+     {"--set output.frames.width: output.frames.width: must be a positive even integer up to 8192 [px], "
+      "got 1.281e3"}},
     // The list, case by case, where the rows above leave a gap.
     {"wall restitution above 1", kBox + "walls: {restitution: 1.2}\n", {},
      {"2:22:", "walls.restitution: must be in (0, 1], got 1.2"}},
@@ -456,6 +465,35 @@ TEST(SceneOverrides, SetChangesTheLookOfFramesAndMovie) {
   EXPECT_DOUBLE_EQ(s.output.movie.camera.width, 0.04);
   EXPECT_EQ(s.output.movie.colormap, "viridis");  // each section keeps its own look
   EXPECT_FALSE(s.output.movie.force_chains);
+}
+
+// Wall flags, and integers written as integral floats (`1e4`), reach the scene through
+// --set as they do from a file: a flag in any of YAML's spellings, a count, seed or image
+// size taken when its value is integral, and written back as the integer it is.
+TEST(SceneOverrides, SetTakesWallFlagsAndIntegersWrittenAsFloats) {
+  const SceneDef s = parseScene(kBox + "walls: {left: true, top: false}\nbed: {count: 100}\n", kFile,
+                                {"walls.top=true", "walls.left=false", "walls.right=off",
+                                 "bed.count=1e4", "bed.seed=1e3", "output.frames.width=1.28e3",
+                                 "output.movie.height=7.2e2"});
+  EXPECT_TRUE(s.walls.top);
+  EXPECT_FALSE(s.walls.left);
+  EXPECT_FALSE(s.walls.right);
+  EXPECT_TRUE(s.walls.bottom);  // untouched: the default
+  EXPECT_EQ(s.bed.count, 10000);
+  EXPECT_EQ(s.bed.seed, 1000u);
+  EXPECT_EQ(s.output.frames.width, 1280);
+  EXPECT_EQ(s.output.movie.height, 720);
+  const std::string text = writeScene(s);
+  EXPECT_NE(text.find("count: 10000\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("seed: 1000\n"), std::string::npos) << text;
+  SceneDef back = parseScene(text, kFile);
+  back.source_path = s.source_path;
+  EXPECT_EQ(back, s) << text;
+  // The same values with a fraction are refused (the rows "--set fractional ..." of
+  // kBadCases give the messages).
+  for (const char* bad : {"bed.count=1.5e0", "bed.count=1e4.5", "bed.seed=2.5", "output.frames.width=1.281e3"}) {
+    EXPECT_THROW(parseScene(kBox + "bed: {count: 100}\n", kFile, {bad}), InputError) << bad;
+  }
 }
 
 TEST(SceneOverrides, SetAddressesOneProjectileOfAList) {
