@@ -13,6 +13,8 @@
 namespace crater {
 namespace {
 
+using test::csvRows;
+
 const std::string kSource = CRATER_SOURCE_DIR;
 
 int countLinesWith(const std::string& text, const std::string& what) {
@@ -21,19 +23,6 @@ int countLinesWith(const std::string& text, const std::string& what) {
   int n = 0;
   while (std::getline(in, line)) n += line.find(what) != std::string::npos;
   return n;
-}
-
-// The rows of a CSV text, each split at its commas (no quoting in the study's tables).
-std::vector<std::vector<std::string>> csvRows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
 }
 
 std::size_t columnOf(const std::vector<std::string>& header, const std::string& name) {

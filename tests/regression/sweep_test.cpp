@@ -16,6 +16,7 @@
 namespace crater {
 namespace {
 
+using test::csvRows;
 using test::readFile;
 using test::writeFile;
 
@@ -50,18 +51,6 @@ test::ProgramResult sweepIn(const std::filesystem::path& dir, const std::string&
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
-}
-
-std::vector<std::vector<std::string>> csvRows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string> cells;
-    std::istringstream parts(line);
-    for (std::string cell; std::getline(parts, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
 }
 
 /// The table without the columns that change from one identical sweep to the next.

@@ -81,6 +81,9 @@ int waitCrater(int pid);
 /// A fresh, empty directory under the system's temporary directory, private to this process.
 std::filesystem::path freshDirectory(const std::string& name);
 
+/// The rows of a CSV text, each split at its commas (the program's tables quote nothing).
+std::vector<std::vector<std::string>> csvRows(const std::string& text);
+
 /// Writes text to a file, creating parents.
 void writeFile(const std::filesystem::path& path, const std::string& text);
 std::string readFile(const std::filesystem::path& path);
