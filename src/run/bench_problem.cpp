@@ -146,6 +146,7 @@ BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, d
   f.particles = world.particles().size();
   const double n = static_cast<double>(f.particles);
   f.threads = threads;
+  f.pair_threads = world.pairThreads();
   f.steps = steps;
   f.wall_s = wall;
   f.particle_steps_per_s = wall > 0 ? n * static_cast<double>(steps) / wall : 0.0;

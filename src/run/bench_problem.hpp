@@ -30,6 +30,7 @@ BenchBed resizedBed(const BenchBed& base, std::size_t target);
 struct BenchFigures {
   std::size_t particles = 0;
   int threads = 1;
+  int pair_threads = 1;  ///< threads that ran the body-pair loop at the last step (World::pairThreads)
   std::int64_t steps = 0;
   double wall_s = 0.0;
   double particle_steps_per_s = 0.0;

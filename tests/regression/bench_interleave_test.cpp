@@ -38,12 +38,14 @@ BenchBed packedBed() {
 }
 
 TEST(BenchInterleave, EachWorldRunsTheBitsOfItsCaseRunAlone) {
+  CRATER_NEEDS_OPENMP();
   const auto dir = test::freshDirectory("bench-interleave-api");
   test::writeFile(dir / "scene.yaml", kScene);
   const SceneDef scene = readScene((dir / "scene.yaml").string());
   const BenchBed bed = packedBed();
   const BenchFigures one = runBenchCase(scene, bed, 1, 30, 20);
   const BenchFigures two = runBenchCase(scene, bed, 2, 30, 20);
+  ASSERT_EQ(two.pair_threads, 2) << "the comparison is of two threads with one";
   ASSERT_EQ(one.state_hash, two.state_hash) << "two threads step the bits of one";
   EXPECT_NE(runBenchCase(scene, bed, 1, 31, 20).state_hash, one.state_hash) << "the hash sees a step more";
   EXPECT_GT(one.contacts_per_particle, 1.0) << "a packed bed";
@@ -52,6 +54,7 @@ TEST(BenchInterleave, EachWorldRunsTheBitsOfItsCaseRunAlone) {
     ASSERT_EQ(side.size(), 2u);
     for (std::size_t c = 0; c < 2; ++c) {
       EXPECT_EQ(side[c].threads, c == 0 ? 1 : 2);
+      EXPECT_EQ(side[c].pair_threads, side[c].threads);
       EXPECT_EQ(side[c].steps, 30);
       EXPECT_EQ(side[c].particles, one.particles);
       EXPECT_EQ(side[c].state_hash, one.state_hash) << "slice " << slice << ", " << side[c].threads << " thread(s)";
