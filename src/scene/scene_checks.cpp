@@ -103,8 +103,8 @@ void checkDroppedProjectilesFit(const SceneDef& scene, const SceneNodes& nodes) 
 
 /// The largest diameter the distribution can draw [m] (discrete: of the entries drawn).
 double largestDiameter(const SizeDistributionDef& size) {
-  if (size.kind == "mono") return size.diameter;
-  if (size.kind != "discrete") return size.max;
+  if (size.kind == SizeKind::kMono) return size.diameter;
+  if (size.kind != SizeKind::kDiscrete) return size.max;
   double largest = 0.0;
   for (std::size_t k = 0; k < size.diameters.size() && k < size.fractions.size(); ++k) {
     if (size.fractions[k] > 0.0) largest = std::max(largest, size.diameters[k]);
