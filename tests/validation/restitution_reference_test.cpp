@@ -130,7 +130,7 @@ TEST(RestitutionModel, ClippedReboundAtTextbookDampingMatchesTheNotesTable) {
 // PHYSICS-NOTES.md, second table: gamma(clipped model) / gamma(textbook) (2 decimals) and
 // J_el / J_n (3 decimals) at the damping that gives the asked e with clipping, within one
 // unit of the last decimal: two entries are rounded the wrong way in the notes (the
-// reference, which agrees with the engine to 1e-12, gives 1.1848 for 1.19 at e = 0.5 and
+// reference, which agrees with the engine to 1e-11 there, gives 1.1848 for 1.19 at e = 0.5 and
 // 0.97547 for 0.976 at e = 0.6); the other ten are within half a unit.
 TEST(RestitutionModel, DampingRatioAndElasticImpulseMatchTheNotesTable) {
   const struct { double e, gamma_ratio, elastic_share; } table[] = {
