@@ -16,6 +16,20 @@ option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
 option(CRATER_BUILD_FUZZ "Build only the core and scene layers and the libFuzzer target (clang)" OFF)
 option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 
+# Deliberate faults for scripts/mutations.sh, which shows that the validation tests catch
+# each one; empty (the default) builds the real engine. A name adds the definition
+# CRATER_MUTATION_<NAME> to every target; the sources it touches say what it breaks.
+set(CRATER_MUTATIONS restitution_2pct model_no_clip no_clip wrong_mu cap_swapped)
+set(CRATER_MUTATION "" CACHE STRING "A deliberate fault (${CRATER_MUTATIONS}); empty: none")
+if(CRATER_MUTATION)
+  if(NOT CRATER_MUTATION IN_LIST CRATER_MUTATIONS)
+    message(FATAL_ERROR "CRATER_MUTATION=${CRATER_MUTATION}: not one of ${CRATER_MUTATIONS}")
+  endif()
+  string(TOUPPER "${CRATER_MUTATION}" mutation_upper)
+  add_compile_definitions(CRATER_MUTATION_${mutation_upper})
+  message(WARNING "CRATER_MUTATION=${CRATER_MUTATION}: this build is deliberately wrong")
+endif()
+
 # Floating-point flags that change no result: no errno from sqrt and no trapping FP
 # exceptions let the pair kernel's selects be if-converted and vectorised; -ffp-contract=off
 # keeps a*b+c two roundings on machines with FMA, so a run gives the same bits with and

@@ -7,6 +7,8 @@
 //             ("elastic", seed eq. 3) or F_n ("total"); when sliding, xi is cut back to the cap.
 // delta > 0 is the overlap [m], v_n > 0 the approach speed [m/s], v_t the tangential slip
 // speed of body i relative to j at the contact point [m/s].
+// The CRATER_MUTATION_* blocks are deliberate faults that only scripts/mutations.sh builds
+// (CMake option CRATER_MUTATION); they act on the wall contacts, which these functions give.
 #pragma once
 
 #include <algorithm>
@@ -82,7 +84,11 @@ inline void normalForce(const ContactLaw& law, double gamma, double delta, doubl
   const double since_onset = sinceEdge(delta, onset_speed, dt, law.onset_correction);
   if (since_onset >= 0.0) elastic += edgeSpringForce(law.kn, since_onset, onset_speed, dt);
   const double total = elastic + gamma * dashpotSpeed(vn, since_onset, dt);
+#if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
+  out.normal = total;
+#else
   out.normal = std::max(0.0, total);
+#endif
   out.normal_dissipation = (out.normal - elastic) * vn * dt;
 }
 
@@ -91,7 +97,17 @@ inline void normalForce(const ContactLaw& law, double gamma, double delta, doubl
 inline void tangentialForce(const ContactLaw& law, double delta, double vt, double dt,
                             double& xi, ContactForce& out) {
   xi += vt * dt;
-  const double cap_force = law.mu * (law.cap == FrictionCap::kElastic ? law.kn * delta : out.normal);
+#if defined(CRATER_MUTATION_WRONG_MU)  // scripts/mutations.sh: mu 2 % too large
+  const double mu = 1.02 * law.mu;
+#else
+  const double mu = law.mu;
+#endif
+#if defined(CRATER_MUTATION_CAP_SWAPPED)  // scripts/mutations.sh: each cap acts as the other
+  const bool elastic_cap = law.cap != FrictionCap::kElastic;
+#else
+  const bool elastic_cap = law.cap == FrictionCap::kElastic;
+#endif
+  const double cap_force = mu * (elastic_cap ? law.kn * delta : out.normal);
   const double spring = law.kt * std::abs(xi);
   if (spring > cap_force) {
     const double kept = cap_force / law.kt;  // |xi| after sliding

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+// CRATER_MUTATION_* blocks: deliberate faults that only scripts/mutations.sh builds.
 namespace crater {
 namespace {
 
@@ -21,7 +22,11 @@ ClippedCollision addFreeParting(ClippedCollision c, double x_end) {
 // phase phi = pi - atan2(2 zeta s, 1 - 2 zeta^2) in (0, pi].
 ClippedCollision underdamped(double zeta) {
   const double s = std::sqrt(1.0 - zeta * zeta);
+#if defined(CRATER_MUTATION_MODEL_NO_CLIP)  // scripts/mutations.sh: ends at x = 0, unclipped
+  const double phi = std::numbers::pi;
+#else
   const double phi = std::numbers::pi - std::atan2(2.0 * zeta * s, 1.0 - 2.0 * zeta * zeta);
+#endif
   const double t = phi / s;
   const double decay = std::exp(-zeta * t);
   ClippedCollision c;
@@ -81,6 +86,9 @@ double dampingRatioForRestitution(double restitution) {
     throw std::invalid_argument("restitution must be in (0, 1]");
   }
   if (restitution == 1.0) return 0.0;
+#if defined(CRATER_MUTATION_RESTITUTION_2PCT)  // scripts/mutations.sh: aims at 0.98 e
+  restitution *= 0.98;
+#endif
   // e(zeta) falls monotonically from 1 at zeta = 0 towards 0; bracket, then bisect.
   double lo = 0.0;
   double hi = 1.0;
