@@ -73,11 +73,11 @@ TEST_P(Extreme, FinishesCleanlyOrStopsWithExitThreeAndAReason) {
 // Measured (residual, overlap): kn_1e3 6.2e-4, 0.18; kn_1e9 4.5e-4, 2.6e-4; speed_300_stiff
 // 5.3e-4, 0.060; size_ratio_20 1.1e-4, 0.039; friction_0 2.8e-4, 0.021; friction_1 1.4e-3,
 // 0.028; restitution_001 8.3e-4, 0.012; restitution_1 7.2e-3, 0.028; zero_gravity 1.6e-4,
-// 0.015; dense_projectile 2.0e-4, 0.11. The two large residuals are the slider's: its work
-// is booked as mu F_cap times the cut of the tangential spring at the end of a step, first
-// order in dt, and with e = 1 friction is the only loss, so nothing else enlarges the energy
-// moved. restitution_1's residual halves with dt (3.9e-3 at t_c/100, 2.0e-3 at t_c/200) and
-// is 2.2e-5 with friction 0; its bound, 9e-3, is missed at t_c/33 (9.7e-3).
+// 0.015; dense_projectile 2.0e-4, 0.11. The two large residuals come from friction:
+// restitution_1's is 2.2e-5 with friction 0 and halves with dt (3.9e-3 at t_c/100, 2.0e-3
+// at t_c/200), first order, as the slider's work is booked once per step; with e = 1
+// friction is the only loss, so nothing else enlarges the energy moved. Its bound, 9e-3,
+// is missed at t_c/33 (9.7e-3).
 INSTANTIATE_TEST_SUITE_P(
     Scenes, Extreme,
     ::testing::Values(ExtremeCase{"kn_1e3", true, 1e-3, 0.09, 0.25},
