@@ -87,7 +87,7 @@ Measured diskOnWall(double e, double dt_fraction) {
   return {p.vy[0] / kSpeed, clock.duration()};
 }
 
-// The reference's clipped contact time at the law's k_n (contact_test's makeLaw).
+// The reference's clipped contact time at the law's k_n (test::makeLaw).
 double expectedContactTime(double e, double effective_mass) {
   const ContactLaw law = test::makeLaw(e, 0.5);
   return reference::clippedContact(law.kn, effective_mass, e, kSpeed).contact_time;
