@@ -9,6 +9,7 @@
 
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
+#include "bed/given_bed.hpp"
 #include "core/errors.hpp"
 #include "core/restitution_model.hpp"
 #include "run/world_setup.hpp"
@@ -47,11 +48,22 @@ int checkCommand(int argc, char** argv) {
   std::int64_t bodies = 0;
   std::vector<std::string> labels;  // what each representative body stands for
   if (scene.bed.present) {
-    const double d = smallestDiameter(scene.bed.size);
+    double d = smallestDiameter(scene.bed.size);
+    std::int64_t count = scene.bed.count;
+    if (!scene.bed.file.empty()) {
+      // A given bed is read and checked (bad rows exit 2 here too), not relaxed.
+      BedDef given = scene.bed;
+      given.relax = 0.0;
+      const PreparedBed bed = loadGivenBed(given, config, scene.domain.width, scene.domain.height);
+      count = static_cast<std::int64_t>(bed.grains.size());
+      d = 2.0 * std::min_element(bed.grains.begin(), bed.grains.end(), [](const BedGrain& a, const BedGrain& b) {
+            return a.radius < b.radius;
+          })->radius;
+    }
     world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
     world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
     labels = {"lightest grain", ""};
-    bodies += scene.bed.count;
+    bodies += count;
   }
   for (const BodyDef& b : scene.bodies) {
     BodySpec s = bodySpecFor(b);

@@ -29,7 +29,9 @@ std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*fie
   return out;
 }
 
-void measure(PreparedBed& bed, double width) {
+}  // namespace
+
+void measureBed(PreparedBed& bed, double width) {
   std::vector<PlacedDisk> disks;
   disks.reserve(bed.grains.size());
   double mean_d = 0.0;
@@ -46,8 +48,6 @@ void measure(PreparedBed& bed, double width) {
                                          gather(bed.grains, &BedGrain::radius), 0.5 * width,
                                          0.5 * width - mean_d);
 }
-
-}  // namespace
 
 std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   std::ostringstream k;
@@ -181,7 +181,7 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
     grains.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
   }
   bed.grains = std::move(grains);
-  measure(bed, width);
+  measureBed(bed, width);
   bed.preparation_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (def.cache) saveBed(file, key, bed);

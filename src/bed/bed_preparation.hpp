@@ -35,6 +35,8 @@ struct PreparedBed {
   double preparation_wall_s = 0.0; ///< wall time of deposition + settling [s]
   bool from_cache = false;
   std::string cache_file;          ///< where it is (or would be) cached
+  std::string source_file;         ///< the packing file of a given bed (bed.file); else empty
+  std::int64_t skipped_bodies = 0; ///< rows of a given bed's file of kind projectile or body
 };
 
 /// Progress callback: settling time so far [s] and the kinetic-energy ratio.
@@ -45,6 +47,10 @@ using SettleProgress = std::function<void(double settle_time, double kinetic_rat
 /// or corrupt cache file, NumericalFailure if settling blows up.
 PreparedBed prepareBed(const BedDef& bed, const WorldConfig& config, double width,
                        const std::filesystem::path& cache_dir, const SettleProgress& progress = {});
+
+/// Fills `bed`'s packing_fraction (bulk band [10 d, top - 10 d], or the whole pile when it
+/// is under 20 d deep) and surface_height (median column top) from its grains.
+void measureBed(PreparedBed& bed, double width);
 
 /// The text every cached bed is keyed by (all parameters, full precision).
 std::string bedCacheKey(const BedDef& bed, const WorldConfig& config, double width);

@@ -7,6 +7,7 @@
 
 #include "analysis/free_surface.hpp"
 #include "bed/bed_preparation.hpp"
+#include "bed/given_bed.hpp"
 #include "core/errors.hpp"
 #include "run/progress.hpp"
 #include "run/world_setup.hpp"
@@ -17,7 +18,7 @@ namespace {
 using Json = nlohmann::json;
 
 Json bedJson(const PreparedBed& bed, std::size_t count) {
-  return Json{{"grains", count},
+  Json out{{"grains", count},
               {"packing_fraction", bed.packing_fraction},
               {"surface_height", bed.surface_height},
               {"settle_time", bed.settle_time},
@@ -29,6 +30,11 @@ Json bedJson(const PreparedBed& bed, std::size_t count) {
               {"preparation_wall_s", bed.preparation_wall_s},
               {"from_cache", bed.from_cache},
               {"cache_file", bed.cache_file}};
+  if (!bed.source_file.empty()) {
+    out["source_file"] = bed.source_file;
+    out["skipped_bodies"] = bed.skipped_bodies;
+  }
+  return out;
 }
 
 // Places a projectile whose x or y the scene left open: x the middle of the box, y just
@@ -90,17 +96,20 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
   config.threads = threads;
   PreparedBed bed;
   if (scene.bed.present) {
-    Progress progress("preparing bed", quiet);
-    bed = prepareBed(scene.bed, config, scene.domain.width,
-                     bed_cache_dir.empty() ? defaultBedCacheDir() : bed_cache_dir,
-                     [&](double t, double ratio) {
-                       if (interrupted && interrupted()) {
-                         throw Interrupted("interrupted while preparing the bed; nothing was written");
-                       }
-                       char text[96];
-                       std::snprintf(text, sizeof text, "settling, t = %.3g s, KE/(m g d) = %.2e", t, ratio);
-                       progress.note(text);
-                     });
+    Progress progress(scene.bed.file.empty() ? "preparing bed" : "reading bed", quiet);
+    const SettleProgress note = [&](double t, double ratio) {
+      if (interrupted && interrupted()) {
+        throw Interrupted("interrupted while preparing the bed; nothing was written");
+      }
+      char text[96];
+      std::snprintf(text, sizeof text, "settling, t = %.3g s, KE/(m g d) = %.2e", t, ratio);
+      progress.note(text);
+    };
+    // A given bed (bed.file) enters the world by the same path as a deposited one.
+    bed = scene.bed.file.empty()
+              ? prepareBed(scene.bed, config, scene.domain.width,
+                           bed_cache_dir.empty() ? defaultBedCacheDir() : bed_cache_dir, note)
+              : loadGivenBed(scene.bed, config, scene.domain.width, scene.domain.height, note);
     progress.done();
     out.bed_json = bedJson(bed, bed.grains.size()).dump();
   } else {

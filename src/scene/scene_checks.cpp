@@ -90,7 +90,7 @@ double leastMeanSquareDiameter(const SizeDistributionDef& size) {
 /// one, phi = pi / (2 sqrt 3) = 0.9069, so a bed needing more than phi * width * height
 /// cannot fit in the box (the run would fail at its first step with a huge overlap).
 void checkBedFits(const SceneDef& scene, const SceneNodes& nodes) {
-  if (!scene.bed.present || !nodes.bed) return;
+  if (!scene.bed.present || !nodes.bed || !scene.bed.file.empty()) return;
   const double kHexagonalPacking = std::numbers::pi / (2.0 * std::sqrt(3.0));
   const double grain_area = static_cast<double>(scene.bed.count) * 0.25 * std::numbers::pi *
                             leastMeanSquareDiameter(scene.bed.size);

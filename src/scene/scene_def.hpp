@@ -80,6 +80,14 @@ struct BedDef {
   double settle_energy = 1.0e-6;
   double settle_max_time = 0.3;      ///< bed.settle_max_time: upper bound on each settling stage [s]
   bool cache = true;                 ///< bed.cache: reuse a prepared bed with the same parameters
+  /// bed.file: a given packing instead of a deposited one; relative to the scene file's
+  /// folder in the scene, absolute once read. Empty: deposit. A given bed is never cached.
+  std::string file;
+  std::string format = "csv";        ///< bed.format: csv | lammps-data | lammps-dump
+  /// bed.overlap_tolerance: the deepest overlap a given packing may hold, as a fraction of
+  /// its smallest radius [-] (a settled packing's overlaps are ~1e-6 of a radius)
+  double overlap_tolerance = 1.0e-3;
+  double relax = 0.0;                ///< bed.relax: settling of a given packing under gravity [s]
 
   bool operator==(const BedDef&) const = default;
 };

@@ -29,7 +29,8 @@ const Keys kContactKeys{"kn",       "kt_ratio",     "restitution",
 const Keys kDomainKeys{"width", "height"};
 const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
-                    "preparation", "settle_energy", "settle_max_time", "cache"};
+                    "preparation", "settle_energy", "settle_max_time", "cache",
+                    "file",        "format",        "overlap_tolerance", "relax"};
 const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
 const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "rotation",   "x",
                            "y",        "gap",     "stop_speed", "stop_hold", "end_at_stop"};
@@ -51,6 +52,7 @@ const Keys kColours{"force", "speed", "size", "photoelastic"};
 const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
 const Keys kCameraModes{"domain", "window", "follow"};
 const Keys kPreparations{"ballistic"};
+const Keys kPackingFormats{"csv", "lammps-data", "lammps-dump"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
 constexpr std::int64_t kMaxImageSize = 8192;    // px, per side
@@ -171,6 +173,13 @@ BedDef readBed(const NodeRef& ref) {
   map.number("settle_energy", b.settle_energy, Bound::positive());
   map.number("settle_max_time", b.settle_max_time, Bound::positive());
   map.flag("cache", b.cache);
+  if (const auto file = map.get("file")) {
+    b.file = readText(*file);
+    if (b.file.empty()) file->fail("must be the path of a packing file, got ''");
+  }
+  map.choice("format", b.format, kPackingFormats);
+  map.number("overlap_tolerance", b.overlap_tolerance, Bound::unitOpenClosed());
+  map.number("relax", b.relax, Bound::nonNegative());
   return b;
 }
 
@@ -407,6 +416,13 @@ SceneDef parseScene(const std::string& yaml_text, const std::string& name_for_er
   try {
     SceneDef scene = readSceneTree(NodeRef(root, source));
     scene.source_path = name_for_errors;
+    // bed.file is relative to the scene file's folder; kept absolute, so that the run
+    // folder's scene.yaml (and --resume) finds the same file.
+    if (!scene.bed.file.empty()) {
+      const std::filesystem::path folder = std::filesystem::path(name_for_errors).parent_path();
+      scene.bed.file =
+          std::filesystem::absolute(folder / scene.bed.file).lexically_normal().string();
+    }
     return scene;
   } catch (const YAML::Exception& e) {
     // A conversion this reader did not guard; yaml-cpp names no key, the mark still helps.

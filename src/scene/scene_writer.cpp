@@ -94,6 +94,12 @@ void writeBed(YAML::Emitter& out, const BedDef& b) {
   putNumber(out, "settle_energy", b.settle_energy);
   putNumber(out, "settle_max_time", b.settle_max_time);
   putFlag(out, "cache", b.cache);
+  if (!b.file.empty()) {
+    putText(out, "file", b.file);
+    putText(out, "format", b.format);
+    putNumber(out, "overlap_tolerance", b.overlap_tolerance);
+    putNumber(out, "relax", b.relax);
+  }
   out << YAML::EndMap;
 }
 
