@@ -17,5 +17,7 @@ int studyCommand(int argc, char** argv);
 int viewCommand(int argc, char** argv);
 /// crater sweep SWEEP.yaml: many runs (threads, or MPI ranks under mpirun), table, plots.
 int sweepCommand(int argc, char** argv);
+/// crater export RUN_DIR --format F: a stored state as a packing file (CSV, LAMMPS data, dump).
+int exportCommand(int argc, char** argv);
 
 }  // namespace crater

@@ -37,6 +37,9 @@ usage:
   crater sweep SWEEP.yaml [--jobs N] [--out DIR] [--quiet]
       the product of a sweep file's values over a base scene, N runs at a time (or
       mpirun -np N crater sweep ...); sweep.csv of every run's summary, plots/
+  crater export RUN_DIR [--state T|start|final] --format csv|lammps-data|lammps-dump
+                [--out FILE] [--grains]
+      a stored state as a packing file for LAMMPS, OVITO or another scene's bed.file
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
     if (command == "study") return crater::studyCommand(argc, argv);
     if (command == "view") return crater::viewCommand(argc, argv);
     if (command == "sweep") return crater::sweepCommand(argc, argv);
+    if (command == "export") return crater::exportCommand(argc, argv);
     std::fprintf(stderr, "crater: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const crater::InputError& e) {
