@@ -32,7 +32,13 @@ struct BadRun {
   std::string scene;  ///< scene text; empty: scenes/two_disks.yaml
   std::string sets;   ///< extra --set options
   std::string expected;
+  std::string packing = {};  ///< text of bed.csv beside the scene (bed.file rows); empty: none
 };
+
+/// A scene whose bed is the CSV packing beside it: a 10 x 20 mm box, 1 mm disks.
+const std::string kGivenBed =
+    "name: x\ndomain: {width: 0.01, height: 0.02}\nbed: {file: bed.csv}\n"
+    "projectile: {diameter: 2e-3, velocity: [0, -1]}\ntime: {end: 1e-4}\n";
 
 // Cases caught by the reader, by the cross-field checks, and at run time before a step
 // (the time-step limit); each must leave the old run folder untouched.
@@ -52,6 +58,22 @@ const BadRun kBadRuns[] = {
      "name: x\ndomain: {width: 0.08, height: 0.2}\nprojectile: {diameter: 8e-3, gap: 0.5}\n", "",
      "above domain.height = 0.2 m"},
     {"time step above the limit", "", "--set time.dt=1e-5", "above the stability limit"},
+    // bed.file: the default overlap_tolerance 1e-3 of r = 1 mm allows 1e-6 m; these overlap
+    // by 1e-5 m.
+    {"given bed: overlap", kGivenBed, "",
+     "bed.csv:3: disk 1 overlaps disk 0 (line 2) by 1e-05 m, more than bed.overlap_tolerance",
+     "id,x,y,radius\n0,0.001,0.001,0.001\n1,0.00299,0.001,0.001\n"},
+    {"given bed: outside the box", kGivenBed, "",
+     "bed.csv:3: the disk at (0.0095, 0.001) m with r = 0.001 m reaches outside the box [0, 0.01]",
+     "x,y,radius\n0.001,0.001,0.001\n0.0095,0.001,0.001\n"},
+    {"given bed: NaN", kGivenBed, "", "bed.csv:2: x is NaN", "x,y,radius\nnan,0.001,0.001\n"},
+    {"given bed: missing column", kGivenBed, "", "bed.csv:1: missing column 'radius'",
+     "id,x,y\n0,0.001,0.001\n"},
+    {"given bed: duplicate id", kGivenBed, "", "bed.csv:3: duplicate id 5 (first on line 2)",
+     "id,x,y,radius\n5,0.001,0.001,0.001\n5,0.003,0.001,0.001\n"},
+    {"given bed: overlap within the tolerance, then a disk outside", kGivenBed,
+     "--set bed.overlap_tolerance=0.02", "bed.csv:4: the disk at (0.001, 0.0195)",
+     "id,x,y,radius\n0,0.001,0.001,0.001\n1,0.00299,0.001,0.001\n2,0.001,0.0195,0.001\n"},
 };
 
 TEST(BadInputRun, CheckAndRunExitTwoAndLeaveTheRunFolderAlone) {
@@ -67,6 +89,7 @@ TEST(BadInputRun, CheckAndRunExitTwoAndLeaveTheRunFolderAlone) {
       scene = (dir / "bad.yaml").string();
       writeFile(scene, c.scene);
     }
+    if (!c.packing.empty()) writeFile(dir / "bed.csv", c.packing);
     const auto check = runCrater("check " + scene + " " + c.sets);
     // The time-step limit is a run-time check that `crater check` reports as well.
     EXPECT_EQ(check.exit_code, 2) << c.label << "\n" << check.output;
