@@ -25,6 +25,24 @@ double smallestDiameter(const SizeDistributionDef& s) {
   return s.min;
 }
 
+/// Bodies alike in kind, radius, density and motion, printed as one line.
+struct BodyGroup {
+  std::string label;  ///< "lightest grain", "body", "projectile"
+  BodySpec spec;      ///< one of them (its position is not used)
+  std::int64_t count = 0;
+};
+
+void addToGroup(std::vector<BodyGroup>& groups, const std::string& label, const BodySpec& spec) {
+  for (BodyGroup& g : groups) {
+    if (g.label == label && g.spec.radius == spec.radius && g.spec.density == spec.density &&
+        g.spec.fixed == spec.fixed && g.spec.rotation == spec.rotation) {
+      ++g.count;
+      return;
+    }
+  }
+  groups.push_back({label, spec, 1});
+}
+
 // A throughput for the run-time estimate, measured on a 2-core 2026 machine for a 16k
 // bed (the figure in bench/RESULTS.md will replace it).
 constexpr double kNominalParticleStepsPerSecond = 2.0e7;
@@ -42,11 +60,13 @@ int checkCommand(int argc, char** argv) {
   if (line.positional.size() != 1) throw InputError("crater check takes one scene file");
   const SceneDef scene = readScene(line.positional[0], line.sets);
   const WorldConfig config = worldConfigFor(scene);
-  // The lightest and heaviest bodies set the contact times; place them far apart.
+  // The lightest and heaviest bodies set the contact times; place them far apart. Bodies
+  // alike in kind, size, density and motion are one group, printed as one line with its
+  // count, so that a scene of thousands of bodies prints a few lines.
   World world(config);
   double far = 0.0;
-  std::int64_t bodies = 0;
-  std::vector<std::string> labels;  // what each representative body stands for
+  std::vector<BodyGroup> groups;
+  std::string bed_line;
   if (scene.bed.present) {
     double d = smallestDiameter(scene.bed.size);
     std::int64_t count = scene.bed.count;
@@ -56,35 +76,48 @@ int checkCommand(int argc, char** argv) {
       given.relax = 0.0;
       const PreparedBed bed = loadGivenBed(given, config, scene.domain.width, scene.domain.height);
       count = static_cast<std::int64_t>(bed.grains.size());
-      d = 2.0 * std::min_element(bed.grains.begin(), bed.grains.end(), [](const BedGrain& a, const BedGrain& b) {
-            return a.radius < b.radius;
-          })->radius;
+      const auto [small, large] = std::minmax_element(
+          bed.grains.begin(), bed.grains.end(),
+          [](const BedGrain& a, const BedGrain& b) { return a.radius < b.radius; });
+      d = 2.0 * small->radius;
+      char text[160];
+      std::snprintf(text, sizeof text, "  bed: %lld grains from %s, r = %.4g to %.4g m",
+                    static_cast<long long>(count), scene.bed.file.c_str(), small->radius,
+                    large->radius);
+      bed_line = text;
     }
-    world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
-    world.add({.x = far += 1.0, .radius = 0.5 * d, .density = scene.bed.density});
-    labels = {"lightest grain", ""};
-    bodies += count;
+    groups.push_back({"lightest grain", {.radius = 0.5 * d, .density = scene.bed.density}, count});
   }
-  for (const BodyDef& b : scene.bodies) {
-    BodySpec s = bodySpecFor(b);
-    s.x = far += 1.0;
-    world.add(s);
-    labels.push_back("body");
-    ++bodies;
-  }
+  for (const BodyDef& b : scene.bodies) addToGroup(groups, "body", bodySpecFor(b));
   for (const ProjectileDef& p : scene.projectiles) {
-    world.add({.x = far += 1.0, .radius = 0.5 * p.diameter, .density = p.density});
-    labels.push_back("projectile");
-    ++bodies;
+    addToGroup(groups, "projectile", {.radius = 0.5 * p.diameter, .density = p.density});
+  }
+  std::int64_t bodies = 0;
+  std::vector<std::size_t> group_of;  // the group each representative body stands for
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    bodies += groups[g].count;
+    // Two of a group, where it has two, so that their pair's contact time counts too.
+    for (std::int64_t k = 0; k < std::min<std::int64_t>(groups[g].count, 2); ++k) {
+      BodySpec s = groups[g].spec;
+      s.x = far += 1.0;
+      s.y = 0.0;
+      world.add(s);
+      group_of.push_back(g);
+    }
   }
   const StepChoice step = world.timeStep();
   std::printf("scene %s (%s): valid\n", scene.name.c_str(), scene.source_path.c_str());
   std::printf("  bodies: %lld\n", static_cast<long long>(bodies));
+  if (!bed_line.empty()) std::puts(bed_line.c_str());
   const Particles& p = world.particles();
   for (std::uint32_t id = 0; id < p.size(); ++id) {
-    if (labels[id].empty()) continue;
+    if (id > 0 && group_of[id] == group_of[id - 1]) continue;
+    const BodyGroup& group = groups[group_of[id]];
     const std::uint32_t k = world.indexOf(id);
-    std::printf("  %-14s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n", labels[id].c_str(),
+    const std::string label = group.label == "lightest grain" || group.count == 1
+                                  ? group.label
+                                  : std::to_string(group.count) + " x " + group.label;
+    std::printf("  %-14s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n", label.c_str(),
                 p.radius[k], p.mass[k], 0.5 * p.mass[k] * p.radius[k] * p.radius[k]);
   }
   const ContactDef& c = scene.contact;

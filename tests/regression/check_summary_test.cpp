@@ -1,0 +1,36 @@
+// crater check on a scene of many bodies: one line per group of like bodies (kind, size,
+// density, motion) with its count, not one line per body.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "support/test_support.hpp"
+
+namespace crater {
+namespace {
+
+TEST(CheckSummary, LikeBodiesArePrintedAsOneLineWithTheirCount) {
+  const auto dir = test::freshDirectory("check-summary");
+  // 300 disks of r = 1 mm on a 3 mm grid, and 2 heavier ones above them.
+  std::string scene = "name: many\ndomain: {width: 0.1, height: 0.05}\nbodies:\n";
+  for (int k = 0; k < 300; ++k) {
+    scene += "  - {x: " + std::to_string(0.002 + 0.003 * (k % 30)) +
+             ", y: " + std::to_string(0.002 + 0.003 * (k / 30)) + ", radius: 1e-3}\n";
+  }
+  scene += "  - {x: 0.01, y: 0.045, radius: 1e-3, density: 7800}\n"
+           "  - {x: 0.02, y: 0.045, radius: 1e-3, density: 7800}\n";
+  test::writeFile(dir / "many.yaml", scene);
+  const auto check = test::runCrater("check many.yaml", dir);
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("bodies: 302\n"), std::string::npos) << check.output;
+  // m = 2500 kg/m^3 pi (1e-3 m)^2 1.5e-3 m = 1.178e-5 kg; 7800: 3.676e-5 kg.
+  EXPECT_NE(check.output.find("  300 x body     r = 0.001 m, m = 1.178e-05 kg"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("  2 x body       r = 0.001 m, m = 3.676e-05 kg"), std::string::npos)
+      << check.output;
+  EXPECT_LT(std::count(check.output.begin(), check.output.end(), '\n'), 12) << check.output;
+}
+
+}  // namespace
+}  // namespace crater
