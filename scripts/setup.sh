@@ -23,6 +23,7 @@ packages=(
   libcpp-httplib-dev
   libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy
   clang libclang-rt-dev llvm
+  lammps
 )
 missing=()
 for p in "${packages[@]}"; do

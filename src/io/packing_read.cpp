@@ -14,6 +14,9 @@
 namespace crater {
 namespace {
 
+/// LAMMPS atom ids start at 1: Crater's id k is LAMMPS's k + 1 (packing_write.cpp).
+constexpr std::int64_t kLammpsFirstId = 1;
+
 struct Line {
   int number;            ///< 1-based
   std::string_view text; ///< without the newline (and without a trailing '\r')
@@ -69,7 +72,9 @@ std::string_view withoutComment(std::string_view s) { return s.substr(0, s.find(
 /// Reads one file's rows and says where each problem is.
 class Rows {
  public:
-  explicit Rows(std::string name) : name_(std::move(name)) {}
+  /// `id_offset`: the file's id of Crater's id 0 (LAMMPS ids start at 1), for messages.
+  explicit Rows(std::string name, std::int64_t id_offset = 0)
+      : name_(std::move(name)), id_offset_(id_offset) {}
 
   [[noreturn]] void fail(int line, const std::string& what) const {
     throw InputError(name_ + ":" + std::to_string(line) + ": " + what);
@@ -103,7 +108,7 @@ class Rows {
       fail(body.line, "radius must be > 0 [m], got " + std::to_string(body.radius));
     }
     if (const auto [at, fresh] = ids_.emplace(body.id, body.line); !fresh) {
-      fail(body.line, "duplicate id " + std::to_string(body.id) + " (first on line " +
+      fail(body.line, "duplicate id " + std::to_string(body.id + id_offset_) + " (first on line " +
                           std::to_string(at->second) + "): every disk needs its own id");
     }
     if (!plane_) plane_ = {z, body.line};
@@ -121,6 +126,7 @@ class Rows {
 
  private:
   std::string name_;
+  std::int64_t id_offset_;
   std::unordered_map<std::int64_t, int> ids_;
   std::optional<std::pair<double, int>> plane_;
 };
@@ -209,7 +215,7 @@ std::vector<PackedBody> parseCsv(const std::vector<Line>& lines, const std::stri
 }
 
 std::vector<PackedBody> parseDump(const std::vector<Line>& lines, const std::string& name) {
-  Rows rows(name);
+  Rows rows(name, kLammpsFirstId);
   // The last frame: a dump of a settling run ends with the settled packing.
   std::size_t frame = lines.size();
   for (std::size_t k = 0; k < lines.size(); ++k) {
@@ -250,8 +256,8 @@ std::vector<PackedBody> parseDump(const std::vector<Line>& lines, const std::str
     PackedBody body;
     body.line = line;
     const auto id = columns.find("id");
-    body.id = id == columns.end() ? static_cast<std::int64_t>(out.size() + 1)
-                                  : rows.integer(words[id->second], line, "id");
+    body.id = id == columns.end() ? static_cast<std::int64_t>(out.size())
+                                  : rows.integer(words[id->second], line, "id") - kLammpsFirstId;
     body.x = value("x");
     body.y = value("y");
     body.vx = value("vx");
@@ -280,7 +286,7 @@ std::string_view sectionOf(std::string_view text) {
 }
 
 std::vector<PackedBody> parseData(const std::vector<Line>& lines, const std::string& name) {
-  Rows rows(name);
+  Rows rows(name, kLammpsFirstId);
   std::optional<std::int64_t> count;
   std::vector<PackedBody> out;
   std::vector<double> z;
@@ -318,7 +324,7 @@ std::vector<PackedBody> parseData(const std::vector<Line>& lines, const std::str
       }
       PackedBody body;
       body.line = line.number;
-      body.id = rows.integer(words[0], line.number, "id");
+      body.id = rows.integer(words[0], line.number, "id") - kLammpsFirstId;
       rows.integer(words[1], line.number, "type");
       body.radius = 0.5 * rows.number(words[2], line.number, "diameter");
       if (!(rows.number(words[3], line.number, "density") > 0)) {
@@ -337,7 +343,7 @@ std::vector<PackedBody> parseData(const std::vector<Line>& lines, const std::str
                                    " values; a sphere's Velocities row has 7 (id vx vy vz wx wy wz)");
       }
       const std::int64_t id = rows.integer(words[0], line.number, "id");
-      const auto at = index.find(id);
+      const auto at = index.find(id - kLammpsFirstId);
       if (at == index.end()) rows.fail(line.number, "velocity of id " + std::to_string(id) + ", which no Atoms row has");
       PackedBody& body = out[at->second];
       body.vx = rows.number(words[1], line.number, "vx");

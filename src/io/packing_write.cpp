@@ -34,6 +34,9 @@ const char* kindText(BodyKind kind) {
   }
 }
 
+/// LAMMPS atom ids start at 1 (0 is refused by read_data): Crater's id k is written k + 1.
+std::string lammpsId(const PackedBody& p) { return std::to_string(p.id + 1); }
+
 /// LAMMPS atom type: 1 grain, 2 projectile, 3 body.
 int lammpsType(BodyKind kind) { return static_cast<int>(kind) + 1; }
 
@@ -88,13 +91,13 @@ std::string dataText(const std::vector<PackedBody>& bodies, const PackingFrame& 
   out.insert(out.size() - 1, " zlo zhi");
   out += "\nAtoms # sphere\n\n";
   for (const PackedBody& p : bodies) {
-    out += std::to_string(p.id) + ' ' + std::to_string(lammpsType(p.kind)) + ' ';
+    out += lammpsId(p) + ' ' + std::to_string(lammpsType(p.kind)) + ' ';
     const double density = p.density > 0 ? p.density : frame.density;
     putRow(out, ' ', {2.0 * p.radius, 0.75 * density * frame.thickness / p.radius, p.x, p.y, 0.0});
   }
   out += "\nVelocities\n\n";
   for (const PackedBody& p : bodies) {
-    out += std::to_string(p.id) + ' ';
+    out += lammpsId(p) + ' ';
     putRow(out, ' ', {p.vx, p.vy, 0.0, 0.0, 0.0, p.omega});
   }
   return out;
@@ -109,7 +112,7 @@ std::string dumpText(const std::vector<PackedBody>& bodies, const PackingFrame& 
   putRow(out, ' ', {-b.z, b.z});
   out += "ITEM: ATOMS id type x y z radius vx vy omegaz\n";
   for (const PackedBody& p : bodies) {
-    out += std::to_string(p.id) + ' ' + std::to_string(lammpsType(p.kind)) + ' ';
+    out += lammpsId(p) + ' ' + std::to_string(lammpsType(p.kind)) + ' ';
     putRow(out, ' ', {p.x, p.y, 0.0, p.radius, p.vx, p.vy, p.omega});
   }
   return out;

@@ -68,7 +68,8 @@ TEST(PackingFile, LammpsDataDensityGivesTheDiskMass) {
   b.radius = 1.0e-3;
   const std::string text = formatPacking({b}, PackingFormat::kLammpsData,
                                          {.width = 0.01, .height = 0.01, .thickness = 1.5e-3, .density = 2500});
-  EXPECT_NE(text.find("\n0 1 0.002 2812.5 0 0 0\n"), std::string::npos) << text;
+  // Crater's id 0 is LAMMPS's 1 (read_data refuses id 0).
+  EXPECT_NE(text.find("\n1 1 0.002 2812.5 0 0 0\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\n-0.001 0.001 zlo zhi\n"), std::string::npos) << text;
   EXPECT_NE(text.find("Atoms # sphere"), std::string::npos);
 }
@@ -84,7 +85,7 @@ TEST(PackingFile, ReadsAHandWrittenLammpsDataFile) {
       "Velocities\n\n1 0.5 -0.25 0 0 0 12\n2 0 0 0 0 0 0\n";
   const auto bodies = parsePacking(text, PackingFormat::kLammpsData, "a.data");
   ASSERT_EQ(bodies.size(), 2u);
-  EXPECT_EQ(bodies[1].id, 1);
+  EXPECT_EQ(bodies[1].id, 0);  // LAMMPS's id 1: Crater's ids start at 0
   EXPECT_EQ(bodies[1].radius, 0.001);
   EXPECT_EQ(bodies[1].x, 0.02);
   EXPECT_EQ(bodies[1].vx, 0.5);
@@ -103,7 +104,7 @@ TEST(PackingFile, ReadsTheLastFrameOfADumpWithColumnsInAnyOrder) {
       "ITEM: ATOMS omegaz vy vx diameter z y x id type\n-3 2 1 0.004 0.25 0.3 0.2 9 1\n";
   const auto bodies = parsePacking(frame0 + frame1, PackingFormat::kLammpsDump, "a.dump");
   ASSERT_EQ(bodies.size(), 1u);
-  EXPECT_EQ(bodies[0].id, 9);
+  EXPECT_EQ(bodies[0].id, 8);  // LAMMPS's id 9
   EXPECT_EQ(bodies[0].x, 0.2);
   EXPECT_EQ(bodies[0].y, 0.3);
   EXPECT_EQ(bodies[0].radius, 0.002);
