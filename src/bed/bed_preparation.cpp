@@ -31,6 +31,16 @@ std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*fie
 
 }  // namespace
 
+std::vector<BedGrain> grainsOf(const World& world) {
+  std::vector<BedGrain> grains;
+  const Particles& p = world.particles();
+  for (std::uint32_t id = 0; id < p.size(); ++id) {
+    const std::uint32_t k = world.indexOf(id);
+    grains.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
+  }
+  return grains;
+}
+
 void measureBed(PreparedBed& bed, double width) {
   std::vector<PlacedDisk> disks;
   disks.reserve(bed.grains.size());
@@ -174,13 +184,7 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();
-  std::vector<BedGrain> grains;
-  const Particles& p = world.particles();
-  for (std::uint32_t id = 0; id < p.size(); ++id) {
-    const std::uint32_t k = world.indexOf(id);
-    grains.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
-  }
-  bed.grains = std::move(grains);
+  bed.grains = grainsOf(world);
   measureBed(bed, width);
   bed.preparation_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

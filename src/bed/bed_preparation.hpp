@@ -48,6 +48,9 @@ using SettleProgress = std::function<void(double settle_time, double kinetic_rat
 PreparedBed prepareBed(const BedDef& bed, const WorldConfig& config, double width,
                        const std::filesystem::path& cache_dir, const SettleProgress& progress = {});
 
+/// The world's bodies in id order as bed grains (positions, radii, velocities, spins).
+std::vector<BedGrain> grainsOf(const World& world);
+
 /// Fills `bed`'s packing_fraction (bulk band [10 d, top - 10 d], or the whole pile when it
 /// is under 20 d deep) and surface_height (median column top) from its grains.
 void measureBed(PreparedBed& bed, double width);

@@ -98,13 +98,7 @@ std::vector<BedGrain> relaxed(const std::vector<BedGrain>& grains, double densit
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();
-  std::vector<BedGrain> out;
-  const Particles& p = world.particles();
-  for (std::uint32_t id = 0; id < p.size(); ++id) {
-    const std::uint32_t k = world.indexOf(id);
-    out.push_back({p.x[k], p.y[k], p.radius[k], p.vx[k], p.vy[k], p.omega[k]});
-  }
-  return out;
+  return grainsOf(world);
 }
 
 }  // namespace
