@@ -70,7 +70,8 @@ TEST(PackingRoundTrip, ExportedBedStartsTheNextRunWithTheSameGrains) {
   ::unsetenv("CRATER_CACHE_DIR");
 }
 
-// --state picks a stored state by its time; a time no state is near is refused.
+// --state picks a stored state by its time; a time no state is near is refused, and so is
+// an export without --format.
 TEST(PackingRoundTrip, ExportPicksTheStateByTime) {
   const auto dir = test::freshDirectory("packing-export-state");
   writeFile(dir / "a.yaml",
@@ -86,6 +87,12 @@ TEST(PackingRoundTrip, ExportPicksTheStateByTime) {
   EXPECT_EQ(bodies[0].kind, BodyKind::kBody);
   EXPECT_NEAR(bodies[0].x, 5.0e-4, 1.0e-7);
   EXPECT_EQ(bodies[0].vx, 1.0);
+  const auto help = runCrater("export --help", dir);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("--format csv|lammps-data|lammps-dump"), std::string::npos) << help.output;
+  const auto no_format = runCrater("export run", dir);
+  EXPECT_EQ(no_format.exit_code, 2);
+  EXPECT_NE(no_format.output.find("needs --format"), std::string::npos) << no_format.output;
   const auto far = runCrater("export run --state 0.3 --format csv", dir);
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_NE(far.output.find("--state 0.3: no stored state within 0.00025 s"), std::string::npos)
