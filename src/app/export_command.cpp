@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/packing_file.hpp"
 #include "io/state_store.hpp"
+#include "run/scene_world.hpp"
 #include "scene/number_text.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -31,7 +32,9 @@ constexpr const char* kHelp =
     "LAMMPS types: 1 grain, 2 projectile, 3 body; z = 0. Numbers have 17 digits, so a\n"
     "file read back as bed.file gives the same bodies bit for bit.\n\n"
     "  --state T      the stored state at time T [s] (nearest, within half of output.interval);\n"
-    "                 start: the first state; final (default): the last one\n"
+    "                 final (default): the last stored state; start: the run's start rebuilt\n"
+    "                 from its scene.yaml in full precision (the bed from the cache), while\n"
+    "                 stored states keep velocities and radii in single precision\n"
     "  --out FILE     default RUN_DIR/packing.csv, .data or .dump\n"
     "  --grains       the grains only (a bed to give to another scene's bed.file)\n";
 
@@ -39,7 +42,6 @@ constexpr const char* kHelp =
 std::size_t pickState(const std::vector<std::filesystem::path>& states, const std::string& which,
                       double interval) {
   if (which == "final") return states.size() - 1;
-  if (which == "start") return 0;
   const std::optional<double> time = parseNumber(which);
   if (!time || !std::isfinite(*time)) {
     throw InputError("--state must be a time [s], start or final, got '" + which + "'");
@@ -63,23 +65,47 @@ std::size_t pickState(const std::vector<std::filesystem::path>& states, const st
   return best;
 }
 
-/// Each body's density [kg/m^3]: ids are given to the bed's grains, then to bodies[...] in
-/// order, then to the projectiles (buildSceneWorld), so the k-th of each kind is the k-th
-/// of the scene's list.
-std::vector<double> densities(const Snapshot& s, const SceneDef& scene) {
-  std::vector<double> out(s.size(), scene.bed.density);
-  std::vector<std::pair<std::uint32_t, std::size_t>> order;
-  for (std::size_t k = 0; k < s.size(); ++k) order.emplace_back(s.id[k], k);
-  std::sort(order.begin(), order.end());
+/// Each body's density [kg/m^3], for `bodies` in id order: ids are given to the bed's
+/// grains, then to bodies[...] in order, then to the projectiles (buildSceneWorld), so the
+/// k-th of each kind is the k-th of the scene's list.
+void setDensities(std::vector<PackedBody>& bodies, const SceneDef& scene) {
   std::size_t body = 0, projectile = 0;
-  for (const auto& [id, k] : order) {
-    if (s.kind[k] == BodyKind::kBody && body < scene.bodies.size()) {
-      out[k] = scene.bodies[body++].density;
-    } else if (s.kind[k] == BodyKind::kProjectile && projectile < scene.projectiles.size()) {
-      out[k] = scene.projectiles[projectile++].density;
+  for (PackedBody& p : bodies) {
+    p.density = scene.bed.density;
+    if (p.kind == BodyKind::kBody && body < scene.bodies.size()) {
+      p.density = scene.bodies[body++].density;
+    } else if (p.kind == BodyKind::kProjectile && projectile < scene.projectiles.size()) {
+      p.density = scene.projectiles[projectile++].density;
     }
   }
-  return out;
+}
+
+/// The bodies of a stored state, in id order.
+std::vector<PackedBody> stateBodies(const Snapshot& s) {
+  std::vector<PackedBody> bodies;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    bodies.push_back({.id = s.id[k], .kind = s.kind[k], .x = s.x[k], .y = s.y[k], .vx = s.vx[k],
+                      .vy = s.vy[k], .omega = s.omega[k], .radius = s.radius[k]});
+  }
+  std::sort(bodies.begin(), bodies.end(),
+            [](const PackedBody& a, const PackedBody& b) { return a.id < b.id; });
+  return bodies;
+}
+
+/// The run's start rebuilt from its scene.yaml in full double precision (stored states keep
+/// velocities and radii as floats): the bed from the cache, or prepared again to the same
+/// bits, and the projectiles placed as the run placed them.
+std::vector<PackedBody> startBodies(const SceneDef& scene) {
+  const SceneWorld built = buildSceneWorld(scene, {}, false);
+  const World& world = *built.world;
+  const Particles& p = world.particles();
+  std::vector<PackedBody> bodies;
+  for (std::uint32_t id = 0; id < p.size(); ++id) {
+    const std::uint32_t k = world.indexOf(id);
+    bodies.push_back({.id = id, .kind = p.kind[k], .x = p.x[k], .y = p.y[k], .vx = p.vx[k],
+                      .vy = p.vy[k], .omega = p.omega[k], .radius = p.radius[k]});
+  }
+  return bodies;
 }
 
 const char* extensionOf(PackingFormat format) {
@@ -110,34 +136,39 @@ int exportCommand(int argc, char** argv) {
     throw InputError(run_dir.string() + ": not a run folder (it has no scene.yaml)");
   }
   const SceneDef scene = readScene(scene_path.string());
-  const std::vector<std::filesystem::path> states = listStates(run_dir);
-  if (states.empty()) {
-    throw InputError(run_dir.string() + ": no stored states (the run was made with "
-                     "output.states: false, or did not get to its first output)");
-  }
-  const std::size_t index = pickState(states, line.value("--state").value_or("final"),
-                                      scene.output.interval);
-  const Snapshot s = readState(states[index]);
-  const std::vector<double> density = densities(s, scene);
+  const std::string which = line.value("--state").value_or("final");
   std::vector<PackedBody> bodies;
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    if (line.has("--grains") && s.kind[k] != BodyKind::kGrain) continue;
-    bodies.push_back({.id = s.id[k], .kind = s.kind[k], .x = s.x[k], .y = s.y[k], .vx = s.vx[k],
-                      .vy = s.vy[k], .omega = s.omega[k], .radius = s.radius[k], .density = density[k]});
+  double time = 0.0;
+  std::string source = "the run's start, rebuilt from its scene.yaml";
+  if (which == "start") {
+    bodies = startBodies(scene);
+  } else {
+    const std::vector<std::filesystem::path> states = listStates(run_dir);
+    if (states.empty()) {
+      throw InputError(run_dir.string() + ": no stored states (the run was made with "
+                       "output.states: false, or did not get to its first output)");
+    }
+    const std::size_t index = pickState(states, which, scene.output.interval);
+    const Snapshot s = readState(states[index]);
+    bodies = stateBodies(s);
+    time = s.time;
+    source = "stored state " + std::to_string(index) + " of " + std::to_string(states.size());
   }
-  std::sort(bodies.begin(), bodies.end(), [](const PackedBody& a, const PackedBody& b) { return a.id < b.id; });
+  setDensities(bodies, scene);
+  if (line.has("--grains")) {
+    std::erase_if(bodies, [](const PackedBody& p) { return p.kind != BodyKind::kGrain; });
+  }
   PackingFrame frame;
   frame.width = scene.domain.present ? scene.domain.width : 0.0;
   frame.height = scene.domain.present ? scene.domain.height : 0.0;
   frame.thickness = scene.thickness;
   frame.density = scene.bed.density;
-  frame.time = s.time;
-  frame.step = static_cast<std::int64_t>(index);
+  frame.time = time;
   const std::filesystem::path out =
       line.value("--out").value_or((run_dir / (std::string("packing.") + extensionOf(format))).string());
   writeFileAtomically(out, formatPacking(bodies, format, frame));
-  std::printf("%s: %zu bodies at t = %s s (state %zu of %zu)\n", out.string().c_str(), bodies.size(),
-              formatNumber(s.time).c_str(), index, states.size());
+  std::printf("%s: %zu bodies at t = %s s (%s)\n", out.string().c_str(), bodies.size(),
+              formatNumber(time).c_str(), source.c_str());
   return 0;
 }
 

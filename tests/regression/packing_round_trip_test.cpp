@@ -1,10 +1,12 @@
 // Crater -> file -> Crater through the program: a run's prepared bed, exported by
-// `crater export --grains` in each format and given to a second run as bed.file, starts
-// that run with the same grains bit for bit; the given bed writes nothing to the bed cache.
+// `crater export --state start --grains` in each format and given to a second run as
+// bed.file, starts that run with the same grains bit for bit, and the second run is the
+// first one (same state hash); the given bed writes nothing to the bed cache.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "io/packing_file.hpp"
@@ -22,6 +24,10 @@ std::string sceneText(const std::string& bed) {
   return "name: trip\ndomain: {width: 0.02, height: 0.03}\n" + bed +
          "projectile: {diameter: 4e-3, velocity: [0, -1]}\n"
          "time: {end: 1.0e-4}\noutput: {interval: 5.0e-5}\n";
+}
+
+nlohmann::json summaryOf(const std::filesystem::path& run) {
+  return nlohmann::json::parse(test::readFile(run / "summary.json"));
 }
 
 std::size_t filesIn(const std::filesystem::path& dir) {
@@ -66,6 +72,11 @@ TEST(PackingRoundTrip, ExportedBedStartsTheNextRunWithTheSameGrains) {
       EXPECT_EQ(again.radius[k], start.radius[k]) << "grain " << start.id[k];
     }
     EXPECT_EQ(grains, 40);
+    // --state start is the run's start in full precision, so the second run is the first
+    // one, bit for bit.
+    EXPECT_EQ(summaryOf(dir / "run-b")["state_hash"], summaryOf(dir / "run-a")["state_hash"]);
+    EXPECT_EQ(test::readFile(dir / "run-b" / "final_state.csv"),
+              test::readFile(dir / "run-a" / "final_state.csv"));
   }
   ::unsetenv("CRATER_CACHE_DIR");
 }
