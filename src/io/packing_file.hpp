@@ -50,7 +50,6 @@ struct PackingFrame {
 
 /// "csv", "lammps-data", "lammps-dump"; throws InputError naming the allowed ones.
 PackingFormat packingFormatNamed(const std::string& name);
-const char* packingFormatName(PackingFormat format);
 
 /// Reads a packing from `text`; `name` prefixes every message ("beds/a.csv:12: ..."). Throws
 /// InputError for a missing column, a row that does not parse, NaN or infinite numbers, a

@@ -373,14 +373,6 @@ PackingFormat packingFormatNamed(const std::string& name) {
   throw InputError("format must be csv, lammps-data or lammps-dump, got '" + name + "'");
 }
 
-const char* packingFormatName(PackingFormat format) {
-  switch (format) {
-    case PackingFormat::kCsv: return "csv";
-    case PackingFormat::kLammpsData: return "lammps-data";
-    default: return "lammps-dump";
-  }
-}
-
 std::vector<PackedBody> parsePacking(const std::string& text, PackingFormat format,
                                      const std::string& name) {
   const std::vector<Line> lines = splitLines(text);
