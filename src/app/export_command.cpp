@@ -94,8 +94,10 @@ std::vector<PackedBody> stateBodies(const Snapshot& s) {
 
 /// The run's start rebuilt from its scene.yaml in full double precision (stored states keep
 /// velocities and radii as floats): the bed from the cache, or prepared again to the same
-/// bits, and the projectiles placed as the run placed them.
-std::vector<PackedBody> startBodies(const SceneDef& scene) {
+/// bits, and the projectiles placed as the run placed them. Checked against the stored
+/// state at t = 0, whose positions are doubles: a bed file edited since the run, or another
+/// version's bed preparation, would rebuild another start.
+std::vector<PackedBody> startBodies(const SceneDef& scene, const std::filesystem::path& run_dir) {
   const SceneWorld built = buildSceneWorld(scene, {}, false);
   const World& world = *built.world;
   const Particles& p = world.particles();
@@ -104,6 +106,19 @@ std::vector<PackedBody> startBodies(const SceneDef& scene) {
     const std::uint32_t k = world.indexOf(id);
     bodies.push_back({.id = id, .kind = p.kind[k], .x = p.x[k], .y = p.y[k], .vx = p.vx[k],
                       .vy = p.vy[k], .omega = p.omega[k], .radius = p.radius[k]});
+  }
+  const std::vector<std::filesystem::path> states = listStates(run_dir);
+  if (states.empty()) return bodies;
+  const std::vector<PackedBody> stored = stateBodies(readState(states.front()));
+  const bool same = stored.size() == bodies.size() &&
+                    std::equal(stored.begin(), stored.end(), bodies.begin(),
+                               [](const PackedBody& a, const PackedBody& b) {
+                                 return a.id == b.id && a.x == b.x && a.y == b.y;
+                               });
+  if (!same) {
+    throw InputError(run_dir.string() + ": the start rebuilt from scene.yaml is not the run's " +
+                     "stored first state (its bed file or the bed preparation changed since the " +
+                     "run); export the stored state with --state 0");
   }
   return bodies;
 }
@@ -141,7 +156,7 @@ int exportCommand(int argc, char** argv) {
   double time = 0.0;
   std::string source = "the run's start, rebuilt from its scene.yaml";
   if (which == "start") {
-    bodies = startBodies(scene);
+    bodies = startBodies(scene, run_dir);
   } else {
     const std::vector<std::filesystem::path> states = listStates(run_dir);
     if (states.empty()) {

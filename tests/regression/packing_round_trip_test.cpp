@@ -110,5 +110,20 @@ TEST(PackingRoundTrip, ExportPicksTheStateByTime) {
       << far.output;
 }
 
+// --state start rebuilds the start from scene.yaml; when that is no longer the run's (its
+// bed file was edited since), it says so instead of exporting another bed.
+TEST(PackingRoundTrip, StartThatNoLongerMatchesTheRunIsRefused) {
+  const auto dir = test::freshDirectory("packing-export-stale");
+  writeFile(dir / "bed.csv", "x,y,radius\n0.002,0.001,0.001\n0.004,0.001,0.001\n");
+  writeFile(dir / "a.yaml", sceneText("bed: {file: bed.csv}\n"));
+  ASSERT_EQ(runCrater("run a.yaml --quiet --out run", dir).exit_code, 0);
+  EXPECT_EQ(runCrater("export run --state start --format csv --out s.csv", dir).exit_code, 0);
+  writeFile(dir / "bed.csv", "x,y,radius\n0.002,0.001,0.001\n0.0045,0.001,0.001\n");
+  const auto stale = runCrater("export run --state start --format csv --out s.csv", dir);
+  EXPECT_EQ(stale.exit_code, 2);
+  EXPECT_NE(stale.output.find("is not the run's stored first state"), std::string::npos) << stale.output;
+  EXPECT_EQ(runCrater("export run --state 0 --format csv --out s.csv", dir).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace crater
