@@ -23,6 +23,7 @@ packages=(
   libcpp-httplib-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-pytest
   clang libclang-rt-dev llvm
+  lammps
 )
 missing=()
 for p in "${packages[@]}"; do
