@@ -22,6 +22,7 @@
 #include "scene/scene_reader.hpp"
 #ifdef CRATER_HAVE_RENDER
 #include "io/state_store.hpp"
+#include "render/auto_camera.hpp"
 #include "render/figure_sheet.hpp"
 #include "render/media_sink.hpp"
 #include "render/png_io.hpp"
@@ -41,7 +42,8 @@ The look comes from RUN_DIR/scene.yaml with every --set applied, so --set change
   --set output.frames.width=640 --set output.frames.height=360
   --set output.frames.colormap=inferno        viridis | inferno | magma | cividis
   --set output.frames.force_chains=true
-  --set output.frames.camera.mode=follow      domain | window | follow
+  --set output.frames.camera.mode=follow      auto | domain | window | follow
+                                              (auto: the run's window, camera_window.txt)
   --set output.frames.camera.window=[0.02,0.1,0.06,0.13]   (mode window) [m]
   --set output.movie.fps=24                   (output.movie.* likewise for the movie)
 Writes into DIR (default RUN_DIR/render):
@@ -205,16 +207,21 @@ int renderCommand(int argc, char** argv) {
   const bool quiet = line.has("--quiet");
 
   // Settings errors (an odd movie size, a bad camera) now, before any file is touched.
-  const RenderSettings sheet_settings = output.frames.present || !output.movie.present
-                                            ? frameSettings(output.frames)
-                                            : movieSettings(output.movie);
+  const bool sheet_from_frames = output.frames.present || !output.movie.present;
+  RenderSettings sheet_settings =
+      sheet_from_frames ? frameSettings(output.frames) : movieSettings(output.movie);
+  if (sheet) {
+    // Every panel in the run's one auto window, as the frames have.
+    sheet_settings.camera = runCamera(sheet_settings.camera, run_dir,
+                                      sheet_from_frames ? "frames" : "movie", readState(states[0]));
+  }
   if (sheet) Renderer check(sheet_settings);  // makes no GL context until it draws
   std::unique_ptr<SnapshotSink> sink;
   if (media) {
     if (output.frames.present) removeOldOutputs(out_dir / "frames", "frame_", ".png");
     // States are taken at the step nearest each multiple of output.interval (a little
     // before it as often as after), so each frame takes the stored state nearest its time.
-    sink = makeMediaSink(output, out_dir, {}, 0.5 * output.interval);
+    sink = makeMediaSink(output, out_dir, {}, 0.5 * output.interval, run_dir);
   }
   const std::filesystem::path vtk_dir = out_dir / "vtk";
   std::vector<PvdEntry> pvd;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "render/auto_camera.hpp"
 
 namespace crater {
 namespace {
@@ -97,6 +98,12 @@ View makeView(const Camera& camera, const Snapshot& snapshot, int width, int hei
   const double aspect = static_cast<double>(v.viewport_width) / v.viewport_height;
   Rect r{};
   switch (camera.mode) {
+    case Camera::Mode::kAuto: {
+      // Unfixed (no run's first state given): the window of this snapshot itself.
+      const std::optional<WorldWindow> w = autoWindow(camera, snapshot);
+      r = w ? Rect{(*w)[0], (*w)[1], (*w)[2], (*w)[3]} : domainRect(camera, snapshot);
+      break;
+    }
     case Camera::Mode::kDomain: r = domainRect(camera, snapshot); break;
     case Camera::Mode::kWindow:
       if (!(camera.x1 > camera.x0 && camera.y1 > camera.y0)) {

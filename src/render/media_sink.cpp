@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "core/errors.hpp"
+#include "render/auto_camera.hpp"
 #include "render/image.hpp"
 #include "render/movie_concat.hpp"
 #include "render/movie_writer.hpp"
@@ -45,7 +46,8 @@ class Schedule {
 Camera cameraOf(const CameraDef& def, Camera camera) {
   camera.mode = def.mode == "window"   ? Camera::Mode::kWindow
                 : def.mode == "follow" ? Camera::Mode::kFollow
-                                       : Camera::Mode::kDomain;
+                : def.mode == "domain" ? Camera::Mode::kDomain
+                                       : Camera::Mode::kAuto;
   if (def.window) {
     camera.x0 = (*def.window)[0];
     camera.y0 = (*def.window)[1];
@@ -53,6 +55,7 @@ Camera cameraOf(const CameraDef& def, Camera camera) {
     camera.y1 = (*def.window)[3];
   }
   camera.follow_width = def.width;
+  camera.splash = def.splash;
   return camera;
 }
 
@@ -71,8 +74,9 @@ RenderSettings settingsOf(const Def& def, const RenderSettings& style) {
 class MediaSink final : public SnapshotSink {
  public:
   MediaSink(const OutputDef& output, const std::filesystem::path& run_dir,
-            const RenderSettings& style, double early)
-      : run_dir_(run_dir), early_(early) {
+            const RenderSettings& style, double early,
+            std::optional<std::filesystem::path> window_source)
+      : run_dir_(run_dir), early_(early), window_source_(std::move(window_source)) {
     if (!(early >= 0.0) || !std::isfinite(early)) {
       throw InputError("media sink: the early allowance must be a time >= 0 [s]");
     }
@@ -114,6 +118,7 @@ class MediaSink final : public SnapshotSink {
 
   void record(const Snapshot& snapshot) override {
     if (finished_) return;
+    if (!cameras_fixed_) fixCameras(snapshot);
     if (frames_schedule_ && frames_schedule_->take(snapshot.time + early_) > 0) {
       // One PNG per snapshot even when it covers several intervals: frames are pictures of
       // instants, and the file index counts the pictures.
@@ -186,6 +191,8 @@ class MediaSink final : public SnapshotSink {
     if (movie_schedule_) movie_schedule_->setIndex(movie);
     frame_index_ = frame_index;
     segments_ = segments;
+    window_source_ = run_dir_;  // the windows the run's first frames used, not this state's
+    resumed_ = true;
   }
 
   void discardResumeData() override {
@@ -203,11 +210,43 @@ class MediaSink final : public SnapshotSink {
   // The frame picture can go into the movie as it is.
   static bool sameLook(const RenderSettings& a, const RenderSettings& b) {
     const auto camera = [](const Camera& c) {
-      return std::tuple(c.mode, c.x0, c.y0, c.x1, c.y1, c.follow_width, c.margin);
+      return std::tuple(c.mode, c.x0, c.y0, c.x1, c.y1, c.follow_width, c.margin, c.splash);
     };
     return a.width == b.width && a.height == b.height && a.colour == b.colour &&
            a.colormap == b.colormap && a.force_chains == b.force_chains &&
            camera(a.camera) == camera(b.camera);
+  }
+
+  // Before the first picture: an auto camera becomes the window of the run's first state.
+  // A fresh run works it out from this snapshot (its t = 0) and stores it; a resumed run and
+  // `crater render` read it back from window_source_, or, where that has no record (a run
+  // from before the record, a --set splash), work it out from this snapshot, which for
+  // `crater render` is the first stored state, the run's t = 0.
+  void fixCameras(const Snapshot& snapshot) {
+    cameras_fixed_ = true;
+    fixCamera("frames", frames_schedule_.has_value(), frame_settings_.camera, snapshot);
+    fixCamera("movie", movie_schedule_.has_value(), movie_settings_.camera, snapshot);
+  }
+  void fixCamera(const std::string& output, bool used, Camera& camera, const Snapshot& snapshot) {
+    if (!used || camera.mode != Camera::Mode::kAuto) return;
+    if (!hasGrains(snapshot)) {
+      camera = fixedCamera(camera, std::nullopt);  // no bed: the domain, as mode domain draws it
+      return;
+    }
+    std::optional<WorldWindow> window;
+    if (window_source_) window = storedAutoWindow(*window_source_, output, camera);
+    if (resumed_ && !window) {
+      throw InputError("cannot resume the " + output + ": " +
+                       cameraWindowPath(run_dir_).string() + " does not hold its auto window");
+    }
+    if (!window) {
+      window = autoWindow(camera, snapshot);
+      if (!window_source_) {
+        std::filesystem::create_directories(run_dir_);
+        storeAutoWindow(run_dir_, output, camera, *window);
+      }
+    }
+    camera = fixedCamera(camera, *window);
   }
 
   static constexpr const char* kSegmentDir = "movie_segments";
@@ -225,6 +264,10 @@ class MediaSink final : public SnapshotSink {
 
   std::filesystem::path run_dir_;
   double early_ = 0.0;  ///< a snapshot this much before a due time counts as at it [s]
+  /// Where the auto windows are read from; absent: worked out and stored in run_dir_.
+  std::optional<std::filesystem::path> window_source_;
+  bool cameras_fixed_ = false;
+  bool resumed_ = false;
   std::optional<Schedule> frames_schedule_, movie_schedule_;
   RenderSettings frame_settings_, movie_settings_;
   MovieSettings movie_;
@@ -249,9 +292,10 @@ RenderSettings movieSettings(const MovieDef& movie, const RenderSettings& style)
 
 std::unique_ptr<SnapshotSink> makeMediaSink(const OutputDef& output,
                                             const std::filesystem::path& run_dir,
-                                            const RenderSettings& style, double early) {
+                                            const RenderSettings& style, double early,
+                                            std::optional<std::filesystem::path> window_source) {
   if (!output.frames.present && !output.movie.present) return nullptr;
-  return std::make_unique<MediaSink>(output, run_dir, style, early);
+  return std::make_unique<MediaSink>(output, run_dir, style, early, std::move(window_source));
 }
 
 }  // namespace crater

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "core/snapshot_sink.hpp"
 #include "render/render_settings.hpp"
@@ -29,9 +30,14 @@ RenderSettings movieSettings(const MovieDef& movie, const RenderSettings& style 
 /// hands the sink snapshots at or after nextTime() and leaves it 0; `crater render` feeds
 /// stored states, which a run takes at the step nearest each output time, and passes half
 /// their spacing, so each frame is drawn from the stored state nearest its time.
-std::unique_ptr<SnapshotSink> makeMediaSink(const OutputDef& output,
-                                            const std::filesystem::path& run_dir,
-                                            const RenderSettings& style = {},
-                                            double early = 0.0);
+/// An auto camera (camera.mode auto) is fixed at the first snapshot to the window of the run's
+/// first state (auto_camera.hpp): a run works it out and stores it in run_dir's
+/// camera_window.txt, and reads it back when resumed; `crater render` passes the run folder as
+/// `window_source` and reads it from there (or, with no record there, works it out from the
+/// first stored state, the run's t = 0).
+std::unique_ptr<SnapshotSink> makeMediaSink(
+    const OutputDef& output, const std::filesystem::path& run_dir,
+    const RenderSettings& style = {}, double early = 0.0,
+    std::optional<std::filesystem::path> window_source = std::nullopt);
 
 }  // namespace crater

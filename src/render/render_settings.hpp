@@ -13,6 +13,7 @@ namespace crater {
 /// requested rectangle is centred and widened in one direction as needed.
 struct Camera {
   enum class Mode {
+    kAuto,    ///< the granular region at the run's start: bed, splash room, projectile (auto_camera.hpp)
     kDomain,  ///< the whole box (or, in free space, every body), with a small margin
     kWindow,  ///< the rectangle [x0, x1] x [y0, y1]
     kFollow,  ///< a view follow_width wide centred on the projectile, kept inside the box
@@ -21,6 +22,8 @@ struct Camera {
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;  ///< window corners [m] (kWindow)
   double follow_width = 0.05;                     ///< width of the followed view [m]
   double margin = 0.02;  ///< space added around the domain, fraction of its size [-]
+  /// Room kept above the bed's top for the splash (kAuto), fraction of the bed's depth [-].
+  double splash = 0.5;
 };
 
 /// Which overlay items are drawn; all false draws no overlay (and loads no font).

@@ -131,12 +131,16 @@ struct TimeDef {
 
 /// output.frames.camera, output.movie.camera: which part of the world a picture shows.
 struct CameraDef {
-  /// camera.mode: "domain" (the whole box, or every body in free space), "window" (the
-  /// rectangle camera.window) or "follow" (a view camera.width wide centred on the projectile)
-  std::string mode = "domain";
+  /// camera.mode: "auto" (the bed, the splash room above it and the projectile's start, from
+  /// the run's first state, fixed for the run), "domain" (the whole box, or every body in free
+  /// space), "window" (the rectangle camera.window) or "follow" (a view camera.width wide
+  /// centred on the projectile)
+  std::string mode = "auto";
   /// camera.window: [x0, y0, x1, y1] [m], x0 < x1 and y0 < y1; required by mode window
   std::optional<std::array<double, 4>> window;
   double width = 0.05;                 ///< camera.width: width of the followed view [m]
+  /// camera.splash: room above the bed's top for the splash, fraction of the bed's depth [-]
+  double splash = 0.5;
 
   bool operator==(const CameraDef&) const = default;
 };

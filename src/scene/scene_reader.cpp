@@ -41,7 +41,7 @@ const Keys kFramesKeys{"interval", "width",        "height", "colour",
                        "colormap", "force_chains", "camera"};
 const Keys kMovieKeys{"fps",      "width",        "height", "interval",
                       "colour",   "colormap",     "force_chains", "camera"};
-const Keys kCameraKeys{"mode", "window", "width"};
+const Keys kCameraKeys{"mode", "window", "width", "splash"};
 
 const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
 const Keys kRotations{"free", "locked", "driven"};
@@ -49,7 +49,7 @@ const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
 const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
 const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
-const Keys kCameraModes{"domain", "window", "follow"};
+const Keys kCameraModes{"auto", "domain", "window", "follow"};
 const Keys kPreparations{"ballistic"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
@@ -255,7 +255,7 @@ void readImageSize(const MapReader& map, std::string_view key, int& out) {
   out = static_cast<int>(*value);
 }
 
-/// camera: {mode, window: [x0, y0, x1, y1], width}; mode window needs a proper rectangle.
+/// camera: {mode, window: [x0, y0, x1, y1], width, splash}; mode window needs a proper rectangle.
 CameraDef readCamera(const NodeRef& ref) {
   CameraDef c;
   const MapReader map(ref, kCameraKeys);
@@ -271,6 +271,7 @@ CameraDef readCamera(const NodeRef& ref) {
     c.window = std::array<double, 4>{w[0], w[1], w[2], w[3]};
   }
   map.number("width", c.width, Bound::positive());
+  map.number("splash", c.splash, Bound::nonNegative());
   if (c.mode == "window" && !c.window) {
     ref.fail("mode window needs window: [x0, y0, x1, y1] [m]");
   }

@@ -173,6 +173,7 @@ void writeLook(YAML::Emitter& out, const Def& def) {
         << YAML::EndSeq;
   }
   putNumber(out, "width", def.camera.width);
+  putNumber(out, "splash", def.camera.splash);
   out << YAML::EndMap;
 }
 

@@ -106,6 +106,8 @@ RenderSettings frameSettings(const FrameRequest& request) {
   s.range = request.range;
   s.force_chains = request.force_chains;
   s.overlay.colour_bar = false;
+  // No window asked: the run's auto window (FrameService fixes it), as its frames show.
+  s.camera.mode = Camera::Mode::kAuto;
   if (request.window) {
     s.camera.mode = Camera::Mode::kWindow;
     s.camera.x0 = (*request.window)[0];

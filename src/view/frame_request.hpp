@@ -51,7 +51,8 @@ FrameRequest parseFrameRequest(const QueryParams& params, int state_count);
 PickRequest parsePickRequest(const QueryParams& params, int state_count);
 MovieRequest parseMovieRequest(const QueryParams& params, int state_count);
 
-/// The render settings that draw the request: camera window or domain; the time and scale
+/// The render settings that draw the request: the camera window asked, else auto (the
+/// run's auto window, fixed by FrameService); the time and scale
 /// bar drawn in the picture, the colour bar left to the page (so the picture's viewport is
 /// the whole canvas and the page can map its pixels to world coordinates).
 RenderSettings frameSettings(const FrameRequest& request);

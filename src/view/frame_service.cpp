@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "render/auto_camera.hpp"
 #include "render/body_colours.hpp"
 #include "render/camera.hpp"
 #include "render/movie_writer.hpp"
@@ -38,8 +39,16 @@ FrameService::~FrameService() {
   thread_.run([this] { renderer_.reset(); });
 }
 
+RenderSettings FrameService::settingsFor(const FrameRequest& request) const {
+  RenderSettings settings = frameSettings(request);
+  if (settings.camera.mode == Camera::Mode::kAuto) {
+    settings.camera = runCamera(settings.camera, run_.dir(), "frames", *run_.state(0));
+  }
+  return settings;
+}
+
 FrameResult FrameService::describe(const FrameRequest& request, const Snapshot& s) const {
-  const RenderSettings settings = frameSettings(request);
+  const RenderSettings settings = settingsFor(request);
   // The colour bar is the page's (frameSettings), so the viewport is the whole picture.
   const View view = makeView(settings.camera, s, settings.width, settings.height, 0, 0,
                              settings.width, settings.height);
@@ -57,7 +66,7 @@ FrameResult FrameService::describe(const FrameRequest& request, const Snapshot& 
 FrameResult FrameService::frame(const FrameRequest& request) {
   const std::shared_ptr<const Snapshot> snapshot = run_.state(request.state);
   FrameResult result = describe(request, *snapshot);
-  RenderSettings settings = frameSettings(request);
+  RenderSettings settings = settingsFor(request);
   thread_.run([&] {
     if (!renderer_) {
       renderer_ = std::make_unique<Renderer>(settings);
@@ -72,7 +81,7 @@ FrameResult FrameService::frame(const FrameRequest& request) {
 
 std::string FrameService::movie(const MovieRequest& request) {
   const std::filesystem::path path = temporaryMoviePath();
-  const RenderSettings settings = frameSettings(request.look);
+  const RenderSettings settings = settingsFor(request.look);
   MovieSettings movie_settings;
   movie_settings.width = settings.width;
   movie_settings.height = settings.height;

@@ -36,6 +36,9 @@ class FrameService {
   FrameResult describe(const FrameRequest& request, const Snapshot& snapshot) const;
   /// H.264 MP4 bytes of states first..last, one movie frame per state.
   std::string movie(const MovieRequest& request);
+  /// The settings that draw the request, an auto camera fixed to the run's auto window
+  /// (camera_window.txt's frames record, else the window of the first stored state).
+  RenderSettings settingsFor(const FrameRequest& request) const;
 
  private:
   RunReader& run_;

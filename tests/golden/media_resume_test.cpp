@@ -5,10 +5,13 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
+#include "golden/golden_compare.hpp"
 #include "golden/movie_probe.hpp"
+#include "render/png_io.hpp"
 #include "support/test_support.hpp"
 
 namespace crater::golden {
@@ -68,6 +71,49 @@ TEST(MediaResume, InterruptedMovieIsPlayableAndResumedOutputsMatch) {
   EXPECT_EQ(resumed.at("nb_read_frames"), whole.at("nb_read_frames"));
   EXPECT_EQ(resumed.at("duration"), whole.at("duration"));
   EXPECT_FALSE(fs::exists(dir / "cut" / "movie_segments")) << "a finished run keeps no segments";
+  // The auto camera's window is the one the run's first state gave, kept over the resume.
+  ASSERT_TRUE(fs::exists(dir / "whole" / "camera_window.txt"));
+  EXPECT_EQ(readFile(dir / "cut" / "camera_window.txt"),
+            readFile(dir / "whole" / "camera_window.txt"));
+}
+
+/// Every channel of every pixel within the golden tolerance: the live and the rendered frame
+/// come from different GL contexts, whose anti-aliased edges may round 1 apart.
+bool withinTolerance(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return false;
+  for (std::size_t k = 0; k < a.rgba.size(); ++k) {
+    if (std::abs(int{a.rgba[k]} - int{b.rgba[k]}) > kGoldenTolerance) return false;
+  }
+  return true;
+}
+
+// `crater render` with the run's own settings draws the run's frames again (within the
+// golden tolerance):
+// the same auto window (read from camera_window.txt) and the same colour range rule. With the
+// record gone it works the window out from the first stored state, the run's t = 0, and
+// still draws the same frames.
+TEST(MediaResume, RenderDrawsTheLiveFramesAgain) {
+  const fs::path dir = test::freshDirectory("media-render-again");
+  test::writeFile(dir / "scene.yaml", kScene);
+  // Coloured by size, which the positions alone set: the live frames' snapshots and the stored
+  // states are taken at the same steps, but the contact forces a snapshot reports may differ
+  // by a little between them (a few disks one colour step apart).
+  auto r = test::runCrater(
+      "run scene.yaml --quiet --out live --set time.end=0.004 --set output.frames.colour=size",
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::runCrater("render live --quiet --out again", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  fs::remove(dir / "live" / "camera_window.txt");
+  r = test::runCrater("render live --quiet --out unrecorded", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_GE(countFrames(dir / "live" / "frames"), 4);  // 0, 1, 2, 3 ms
+  for (const auto& entry : fs::directory_iterator(dir / "live" / "frames")) {
+    const fs::path name = entry.path().filename();
+    const Image live = readPng(entry.path());
+    EXPECT_TRUE(withinTolerance(live, readPng(dir / "again" / "frames" / name))) << name;
+    EXPECT_TRUE(withinTolerance(live, readPng(dir / "unrecorded" / "frames" / name))) << name;
+  }
 }
 
 }  // namespace

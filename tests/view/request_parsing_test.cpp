@@ -67,10 +67,10 @@ TEST(ViewFrameRequest, ReadsEveryParameter) {
   EXPECT_FALSE(s.overlay.colour_bar);  // the page draws it: the viewport is the whole picture
 }
 
-TEST(ViewFrameRequest, DefaultsShowTheWholeBox) {
+TEST(ViewFrameRequest, DefaultsShowTheAutoWindow) {
   const FrameRequest r = parseFrameRequest(query({{"state", "0"}}), 1);
   EXPECT_FALSE(r.window.has_value());
-  EXPECT_EQ(frameSettings(r).camera.mode, Camera::Mode::kDomain);
+  EXPECT_EQ(frameSettings(r).camera.mode, Camera::Mode::kAuto);
   EXPECT_EQ(r.colour, "force");
 }
 

@@ -119,9 +119,11 @@ TEST_F(ViewServerTest, FrameIsAPngOfTheAskedSizeWithDisksWhereTheViewSays) {
     const auto centre = pixelOf(s.x[k], s.y[k]);
     EXPECT_FALSE(centre[0] > 250 && centre[1] > 250 && centre[2] > 250) << "disk " << k;
   }
-  // Half-way up the box, far above the disks: background.
-  const auto empty = pixelOf(0.02, 0.02);
+  // Above the disks, in the splash room the auto window keeps: background.
+  const auto empty = pixelOf(0.02, 0.011);
   EXPECT_GT(empty[0] + empty[1] + empty[2], 3 * 250);
+  // The box's upper half is sky the auto window leaves out (state 0's disks reach 6 mm up).
+  EXPECT_LT(100 - (0.025 - view[1]) * view[2], 0.0);
 }
 
 TEST_F(ViewServerTest, ClickAtADiskCentreNamesItOnThatState) {
