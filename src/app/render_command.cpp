@@ -41,6 +41,7 @@ The look comes from RUN_DIR/scene.yaml with every --set applied, so --set change
   --set output.frames.colour=photoelastic     force | speed | size | photoelastic
   --set output.frames.width=640 --set output.frames.height=360
   --set output.frames.colormap=inferno        viridis | inferno | magma | cividis
+  --set output.frames.colour_scale=log        linear | log (force: 0..99th percentile)
   --set output.frames.force_chains=true
   --set output.frames.camera.mode=follow      auto | domain | window | follow
                                               (auto: the run's window, camera_window.txt)

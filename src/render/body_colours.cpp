@@ -39,14 +39,20 @@ double bodyValue(ColourMode mode, const Snapshot& s, std::size_t i) {
 std::pair<double, double> automaticRange(ColourMode mode, const Snapshot& s) {
   if (mode == ColourMode::kPhotoelastic) return {0.0, 1.0};
   double low = HUGE_VAL, high = -HUGE_VAL;
+  std::vector<double> values;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] == BodyKind::kProjectile) continue;
     const double v = bodyValue(mode, s, i);
     if (!std::isfinite(v)) continue;
     low = std::min(low, v);
     high = std::max(high, v);
+    if (mode == ColourMode::kForce) values.push_back(v);
   }
   if (!(high >= low)) return {0.0, 1.0};  // no grains
+  if (mode == ColourMode::kForce) {
+    const double top = percentile(std::move(values), kForceRangePercentile);
+    if (top > 0.0) high = top;
+  }
   if (mode != ColourMode::kSize) low = 0.0;
   if (!(high > low)) {
     // All equal: centre them in a range, so one value still reads sensibly on the bar.
@@ -64,16 +70,36 @@ std::pair<double, double> colourRange(ColourMode mode, const RenderSettings& set
     if (!(settings.range->second > settings.range->first)) {
       throw InputError("colour range must have its upper end above its lower end");
     }
+    if (parseColourScale(settings.colour_scale) == ColourScale::kLog &&
+        !(settings.range->first > 0.0)) {
+      throw InputError("a log colour scale needs a range that starts above 0");
+    }
     return *settings.range;
   }
-  return automaticRange(mode, snapshot);
+  std::pair<double, double> range = automaticRange(mode, snapshot);
+  if (parseColourScale(settings.colour_scale) == ColourScale::kLog && !(range.first > 0.0)) {
+    range.first = range.second * kLogRangeDecades;
+  }
+  return range;
+}
+
+std::string colourBarLabel(ColourMode mode, const RenderSettings& settings) {
+  std::string label = colourModeLabel(mode);
+  if (mode == ColourMode::kPhotoelastic) return label;
+  const bool log = parseColourScale(settings.colour_scale) == ColourScale::kLog;
+  if (log) label += ", log";
+  if (mode == ColourMode::kForce && (!settings.range || settings.range_is_automatic)) {
+    label += ", to " + std::to_string(static_cast<int>(kForceRangePercentile)) + "th pct";
+  }
+  return label;
 }
 
 std::vector<Rgb8> bodyColours(ColourMode mode, const Colormap& colormap,
-                              std::pair<double, double> range, const Snapshot& s) {
+                              std::pair<double, double> range, const Snapshot& s,
+                              ColourScale scale) {
   std::vector<Rgb8> colours(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    colours[i] = colormap.map(bodyValue(mode, s, i), range.first, range.second);
+    colours[i] = colormap.at(scaleFraction(scale, bodyValue(mode, s, i), range.first, range.second));
   }
   return colours;
 }

@@ -16,12 +16,13 @@ namespace {
 RenderSettings commonScales(const std::vector<Snapshot>& snapshots, RenderSettings s) {
   const ColourMode mode = parseColourMode(s.colour);
   if (!s.range && mode != ColourMode::kPhotoelastic) {
-    std::pair<double, double> range = automaticRange(mode, snapshots.front());
+    std::pair<double, double> range = colourRange(mode, s, snapshots.front());
     for (const Snapshot& snapshot : snapshots) {
-      const auto r = automaticRange(mode, snapshot);
+      const auto r = colourRange(mode, s, snapshot);
       range = {std::min(range.first, r.first), std::max(range.second, r.second)};
     }
     s.range = range;
+    s.range_is_automatic = true;
   }
   if (mode == ColourMode::kPhotoelastic && !s.fringe_value) {
     double fringe = 0.0;

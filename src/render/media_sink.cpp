@@ -66,6 +66,7 @@ RenderSettings settingsOf(const Def& def, const RenderSettings& style) {
   settings.height = def.height;
   settings.colour = def.colour;
   settings.colormap = def.colormap;
+  settings.colour_scale = def.colour_scale;
   settings.force_chains = def.force_chains;
   settings.camera = cameraOf(def.camera, style.camera);
   return settings;
@@ -213,7 +214,8 @@ class MediaSink final : public SnapshotSink {
       return std::tuple(c.mode, c.x0, c.y0, c.x1, c.y1, c.follow_width, c.margin, c.splash);
     };
     return a.width == b.width && a.height == b.height && a.colour == b.colour &&
-           a.colormap == b.colormap && a.force_chains == b.force_chains &&
+           a.colormap == b.colormap && a.colour_scale == b.colour_scale &&
+           a.force_chains == b.force_chains &&
            camera(a.camera) == camera(b.camera);
   }
 

@@ -109,7 +109,7 @@ void OverlayPass::addText(double x, double baseline, const std::string& text, Rg
 int colourBarStripWidth(const TextAtlas& atlas, const OverlayContent& content) {
   const int f = atlas.lineHeight();
   int widest = 0;
-  for (double t : niceTicks(content.range.first, content.range.second, 4)) {
+  for (double t : scaleTicks(content.scale, content.range.first, content.range.second)) {
     widest = std::max(widest, atlas.textWidth(formatTick(t)));
   }
   const int pad = std::max(2, f / 2);
@@ -183,8 +183,8 @@ void OverlayPass::addColourBar(const View& view, const OverlayContent& content, 
             bottom - height * k / Colormap::kEntries, {c[0], c[1], c[2], 255});
   }
   const auto [low, high] = content.range;
-  for (double t : niceTicks(low, high, 4)) {
-    const double y = std::round(bottom - (t - low) / (high - low) * height);
+  for (double t : scaleTicks(content.scale, low, high)) {
+    const double y = std::round(bottom - scaleFraction(content.scale, t, low, high) * height);
     addRect(x1, y - 0.5, x1 + pad / 2, y + 0.5, ink);
     addText(x1 + pad, y + atlas_.ascender() * 0.36, formatTick(t), ink);
   }

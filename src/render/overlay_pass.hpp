@@ -10,6 +10,7 @@
 
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
+#include "render/colour_scale.hpp"
 #include "render/render_settings.hpp"
 #include "render/shader_program.hpp"
 #include "render/text_atlas.hpp"
@@ -21,6 +22,7 @@ struct OverlayContent {
   double time = 0.0;                 ///< [s]
   std::string colour_label;          ///< the colour bar's title, with its unit
   std::pair<double, double> range{0.0, 1.0};  ///< in the label's unit
+  ColourScale scale = ColourScale::kLinear;   ///< how the bar's values are spaced
   const Colormap* colormap = nullptr;
   double chain_force = 0.0;          ///< [N] the widest chain; 0 = no chains drawn
 };

@@ -42,9 +42,15 @@ struct RenderSettings {
   /// intensity I/I0, see photoelastic.hpp).
   std::string colour = "force";
   std::string colormap = "viridis";  ///< viridis | inferno | magma | cividis
-  /// Colour range in the mode's unit (N, m/s, mm); absent: automatic (0..max for force and
-  /// speed, min..max for size, over the grains of the snapshot). Photoelastic is always 0..1.
+  /// "linear" or "log": how values are spread over the colour map (colour_scale.hpp).
+  std::string colour_scale = "linear";
+  /// Colour range in the mode's unit (N, m/s, mm); absent: automatic (0..99th percentile for
+  /// force, 0..max for speed, min..max for size, over the grains of the snapshot; see
+  /// automaticRange). Photoelastic is always 0..1.
   std::optional<std::pair<double, double>> range;
+  /// `range` holds automatic ranges fixed by the caller (a sheet's widest over its panels),
+  /// so the colour bar still says where an automatic range ends.
+  bool range_is_automatic = false;
   /// Contact segments between centres, wider and darker with the normal force.
   bool force_chains = false;
   /// Force that gives the widest, darkest chain [N]; absent: the snapshot's largest.

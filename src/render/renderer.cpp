@@ -54,6 +54,7 @@ void checkSettings(const RenderSettings& settings) {
                      std::to_string(settings.width) + "x" + std::to_string(settings.height));
   }
   parseColourMode(settings.colour);  // throws on an unknown mode
+  parseColourScale(settings.colour_scale);
   Colormap check(settings.colormap);
   if (settings.range && !(settings.range->second > settings.range->first)) {
     throw InputError("colour range must have its upper end above its lower end");
@@ -103,8 +104,10 @@ OverlayContent overlayContent(const RenderSettings& settings, const Snapshot& s,
   const ColourMode mode = parseColourMode(settings.colour);
   OverlayContent content;
   content.time = s.time;
-  content.colour_label = colourModeLabel(mode);
+  content.colour_label = colourBarLabel(mode, settings);
   content.range = colourRange(mode, settings, s);
+  content.scale = mode == ColourMode::kPhotoelastic ? ColourScale::kLinear
+                                                    : parseColourScale(settings.colour_scale);
   content.colormap = &colormap;
   if (settings.force_chains) {
     content.chain_force = settings.chain_force ? *settings.chain_force : largestNormalForce(s);
@@ -149,7 +152,7 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
                                                  : automaticFringeValue(s);
     g.photoelastic.draw(view, s, colormap, fringe);
   } else {
-    g.disks.draw(view, s, bodyColours(mode, colormap, content.range, s));
+    g.disks.draw(view, s, bodyColours(mode, colormap, content.range, s, content.scale));
   }
   if (settings_.force_chains) g.chains.draw(view, s, content.chain_force);
   g.projectile.draw(view, s);

@@ -153,6 +153,8 @@ struct FramesDef {
   int height = 1080;                   ///< output.frames.height [px]
   std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
   std::string colormap = "viridis";    ///< output.frames.colormap: viridis | inferno | magma | cividis
+  /// output.frames.colour_scale: linear | log (a log range spans three decades below its top)
+  std::string colour_scale = "linear";
   bool force_chains = false;           ///< output.frames.force_chains: draw contact segments
   CameraDef camera;                    ///< output.frames.camera
 
@@ -169,6 +171,7 @@ struct MovieDef {
   std::optional<double> interval;
   std::string colour = "force";        ///< output.movie.colour
   std::string colormap = "viridis";    ///< output.movie.colormap
+  std::string colour_scale = "linear";  ///< output.movie.colour_scale
   bool force_chains = false;           ///< output.movie.force_chains
   CameraDef camera;                    ///< output.movie.camera
 

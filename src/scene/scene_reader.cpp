@@ -38,9 +38,9 @@ const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};
 const Keys kFramesKeys{"interval", "width",        "height", "colour",
-                       "colormap", "force_chains", "camera"};
-const Keys kMovieKeys{"fps",      "width",        "height", "interval",
-                      "colour",   "colormap",     "force_chains", "camera"};
+                       "colormap", "colour_scale", "force_chains", "camera"};
+const Keys kMovieKeys{"fps",      "width",        "height",       "interval", "colour",
+                      "colormap", "colour_scale", "force_chains", "camera"};
 const Keys kCameraKeys{"mode", "window", "width", "splash"};
 
 const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
@@ -50,6 +50,7 @@ const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
 const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
 const Keys kCameraModes{"auto", "domain", "window", "follow"};
+const Keys kColourScales{"linear", "log"};
 const Keys kPreparations{"ballistic"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
@@ -278,10 +279,11 @@ CameraDef readCamera(const NodeRef& ref) {
   return c;
 }
 
-/// The look both frames and movie have: colour map, force chains, camera.
+/// The look both frames and movie have: colour map and scale, force chains, camera.
 template <class Def>
 void readLook(const MapReader& map, Def& def) {
   map.choice("colormap", def.colormap, kColormaps);
+  map.choice("colour_scale", def.colour_scale, kColourScales);
   map.flag("force_chains", def.force_chains);
   if (const auto camera = map.get("camera")) def.camera = readCamera(*camera);
 }

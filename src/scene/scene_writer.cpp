@@ -163,6 +163,7 @@ void writeTime(YAML::Emitter& out, const TimeDef& t) {
 template <class Def>
 void writeLook(YAML::Emitter& out, const Def& def) {
   putText(out, "colormap", def.colormap);
+  putText(out, "colour_scale", def.colour_scale);
   putFlag(out, "force_chains", def.force_chains);
   beginSection(out, "camera");
   putText(out, "mode", def.camera.mode);

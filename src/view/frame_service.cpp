@@ -59,7 +59,7 @@ FrameResult FrameService::describe(const FrameRequest& request, const Snapshot& 
   result.centre_y = view.centre_y;
   result.pixels_per_metre = view.pixels_per_metre;
   result.range = colourRange(mode, settings, s);
-  result.colour_label = colourModeLabel(mode);
+  result.colour_label = colourBarLabel(mode, settings);
   return result;
 }
 

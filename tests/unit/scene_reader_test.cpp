@@ -451,10 +451,10 @@ SceneDef fullScene() {
   s.time = {0.03, 1.0e-7, 0.05, "symplectic_euler", 0.25};
   s.output.interval = 2.0e-4;
   s.output.states = false;
-  s.output.frames = {true,  1.0e-3, 640, 480, "photoelastic", "inferno",
-                     true,  {"window", std::array<double, 4>{0.01, 0.02, 0.05, 0.04}, 0.03}};
-  s.output.movie = {true,      60.0, 1280, 720, 5.0e-4, "speed",
-                    "cividis", true, {"follow", std::nullopt, 0.025}};
+  s.output.frames = {true, 1.0e-3, 640,  480, "photoelastic", "inferno", "log",
+                     true, {"window", std::array<double, 4>{0.01, 0.02, 0.05, 0.04}, 0.03, 0.75}};
+  s.output.movie = {true,      60.0,     1280, 720, 5.0e-4, "speed",
+                    "cividis", "linear", true, {"follow", std::nullopt, 0.025, 0.5}};
   s.source_path = "round-trip.yaml";
   return s;
 }
