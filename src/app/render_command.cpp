@@ -40,7 +40,9 @@ Draws a run again from its stored states (RUN_DIR/states/), without simulating a
 The look comes from RUN_DIR/scene.yaml with every --set applied, so --set changes it:
   --set output.frames.colour=photoelastic     force | speed | size | photoelastic
   --set output.frames.width=640 --set output.frames.height=360
-  --set output.frames.colormap=inferno        viridis | inferno | magma | cividis
+  --set output.frames.colormap=inferno        viridis | inferno | magma | cividis | grey
+                                              | auto (grey for photoelastic, else viridis)
+  --set output.frames.fringe_value=200        photoelastic fringe value f_sigma [N/m]
   --set output.frames.colour_scale=log        linear | log (force: 0..99th percentile)
   --set output.frames.force_chains=true
   --set output.frames.camera.mode=follow      auto | domain | window | follow

@@ -6,12 +6,19 @@
 
 namespace crater {
 
-std::vector<std::string> Colormap::names() { return {"viridis", "inferno", "magma", "cividis"}; }
+std::vector<std::string> Colormap::names() {
+  return {"viridis", "inferno", "magma", "cividis", "grey"};
+}
+
+std::string colormapFor(const std::string& colour, const std::string& colormap) {
+  if (colormap != "auto") return colormap;
+  return colour == "photoelastic" ? "grey" : "viridis";
+}
 
 Colormap::Colormap(std::string_view name) : name_(name), table_(colormapTable(name)) {
   if (table_ == nullptr) {
     throw InputError("unknown colour map '" + std::string(name) +
-                     "': choose viridis, inferno, magma or cividis");
+                     "': choose viridis, inferno, magma, cividis or grey");
   }
 }
 

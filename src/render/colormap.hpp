@@ -1,5 +1,5 @@
 // Perceptually uniform colour maps (viridis, inferno, magma, cividis), tabulated at 256
-// entries as in matplotlib, and the mapping of a value onto them.
+// entries as in matplotlib, a linear grey, and the mapping of a value onto them.
 #pragma once
 
 #include <array>
@@ -16,7 +16,7 @@ class Colormap {
  public:
   static constexpr int kEntries = 256;
 
-  /// "viridis", "inferno", "magma" or "cividis"; throws InputError naming the choices.
+  /// "viridis", "inferno", "magma", "cividis" or "grey"; throws InputError naming the choices.
   explicit Colormap(std::string_view name);
 
   /// The table entry for a fraction t of the range: entry floor(t * 256) clamped to
@@ -34,6 +34,10 @@ class Colormap {
   std::string name_;
   const std::uint32_t* table_ = nullptr;  ///< 256 entries 0xRRGGBB
 };
+
+/// The map a colour mode is drawn with: `colormap` itself, or for "auto" grey for
+/// "photoelastic" (the dark-field light on black) and viridis for every other mode.
+std::string colormapFor(const std::string& colour, const std::string& colormap);
 
 /// The tables, defined in colormap_tables.cpp; nullptr for an unknown name.
 const std::uint32_t* colormapTable(std::string_view name);

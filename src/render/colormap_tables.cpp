@@ -1,6 +1,7 @@
 // The colour maps of Smith and van der Walt (viridis, inferno, magma) and Nunez, Anderton and
-// Renslow (cividis), as tabulated by matplotlib 3.6 (_cm_listed.py, CC0), rounded to 8 bits:
-// 256 entries 0xRRGGBB from the low end to the high end.
+// Renslow (cividis), as tabulated by matplotlib 3.6 (_cm_listed.py, CC0), rounded to 8 bits,
+// and a linear grey: 256 entries 0xRRGGBB from the low end to the high end.
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -151,7 +152,16 @@ constexpr std::uint32_t kCividis[256] = {
 
 }  // namespace
 
+// Grey: entry i is (i, i, i), black to white, the light a camera records from a dark-field
+// polariscope.
+constexpr auto kGrey = [] {
+  std::array<std::uint32_t, 256> table{};
+  for (std::uint32_t i = 0; i < 256; ++i) table[i] = (i << 16) | (i << 8) | i;
+  return table;
+}();
+
 const std::uint32_t* colormapTable(std::string_view name) {
+  if (name == "grey") return kGrey.data();
   if (name == "viridis") return kViridis;
   if (name == "inferno") return kInferno;
   if (name == "magma") return kMagma;

@@ -64,7 +64,7 @@ Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& 
   const int n = static_cast<int>(snapshots.size());
   Image sheet(n * panel.width + (n - 1) * options.gap + strip, panel.height);
   for (std::size_t p = 0; p < sheet.rgba.size(); p += 4) {
-    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = panel.background[c];
+    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = backgroundOf(panel)[c];
     sheet.rgba[p + 3] = 255;
   }
   Renderer renderer(panel);

@@ -67,6 +67,7 @@ RenderSettings settingsOf(const Def& def, const RenderSettings& style) {
   settings.colour = def.colour;
   settings.colormap = def.colormap;
   settings.colour_scale = def.colour_scale;
+  if (def.fringe_value) settings.fringe_value = def.fringe_value;
   settings.force_chains = def.force_chains;
   settings.camera = cameraOf(def.camera, style.camera);
   return settings;
@@ -215,7 +216,7 @@ class MediaSink final : public SnapshotSink {
     };
     return a.width == b.width && a.height == b.height && a.colour == b.colour &&
            a.colormap == b.colormap && a.colour_scale == b.colour_scale &&
-           a.force_chains == b.force_chains &&
+           a.force_chains == b.force_chains && a.fringe_value == b.fringe_value &&
            camera(a.camera) == camera(b.camera);
   }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace crater {
@@ -106,6 +107,27 @@ double fringeOrder(const ContactLoad* loads, int count, double px, double py, do
 double photoelasticIntensity(double fringe_order) {
   const double s = std::sin(std::numbers::pi * fringe_order);
   return s * s;
+}
+
+int unresolvedFringeDisks(const Snapshot& s, double fringe_value, double pixels_per_metre) {
+  const DiskLoads loads = gatherDiskLoads(s);
+  int unresolved = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != BodyKind::kGrain || loads.count[i] == 0) continue;
+    const double n_centre = fringeOrder(loads.loads.data() + loads.first[i], loads.count[i], 0.0,
+                                        0.0, s.radius[i], fringe_value);
+    if (n_centre > 0.5 * s.radius[i] * pixels_per_metre) ++unresolved;
+  }
+  return unresolved;
+}
+
+std::string photoelasticLabel(const Snapshot& s, double fringe_value, double pixels_per_metre) {
+  char text[128];
+  std::snprintf(text, sizeof text, "photoelastic I/I0 [-], f = %.3g N/m", fringe_value);
+  std::string label = text;
+  const int unresolved = unresolvedFringeDisks(s, fringe_value, pixels_per_metre);
+  if (unresolved > 0) label += "; N unresolved in " + std::to_string(unresolved) + " disks";
+  return label;
 }
 
 }  // namespace crater

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/snapshot.hpp"
@@ -50,5 +51,16 @@ double fringeOrder(const ContactLoad* loads, int count, double px, double py, do
 
 /// I / I0 = sin^2(pi N).
 double photoelasticIntensity(double fringe_order);
+
+/// How many grains have their fringes closer than two pixels: the fringe order at the
+/// centre, N_c, above half the radius in pixels, R ppm / 2 (fewer than 2 px a fringe along a
+/// radius, on average). Their fringe order cannot be counted from the picture, which shows
+/// them at the mean light, 1/2, where the fringes get that dense (photoelastic.frag).
+int unresolvedFringeDisks(const Snapshot& snapshot, double fringe_value, double pixels_per_metre);
+
+/// The colour bar's title: "photoelastic I/I0 [-], f = 120 N/m", and where some grains'
+/// fringes are not resolved, "; N unresolved in 37 disks".
+std::string photoelasticLabel(const Snapshot& snapshot, double fringe_value,
+                              double pixels_per_metre);
 
 }  // namespace crater

@@ -41,7 +41,8 @@ struct RenderSettings {
   /// "speed" [m/s], "size" (diameter [mm]) or "photoelastic" (synthetic polariscope light
   /// intensity I/I0, see photoelastic.hpp).
   std::string colour = "force";
-  std::string colormap = "viridis";  ///< viridis | inferno | magma | cividis
+  /// viridis | inferno | magma | cividis | grey | auto (grey for photoelastic, else viridis)
+  std::string colormap = "viridis";
   /// "linear" or "log": how values are spread over the colour map (colour_scale.hpp).
   std::string colour_scale = "linear";
   /// Colour range in the mode's unit (N, m/s, mm); absent: automatic (0..99th percentile for
@@ -57,12 +58,20 @@ struct RenderSettings {
   std::optional<double> chain_force;
   /// Photoelastic fringe value f_sigma [N/m] (the disk thickness cancels, see
   /// photoelastic.hpp); absent: one fringe at the centre of a disk loaded diametrically by
-  /// the 95th percentile contact force.
+  /// the 95th percentile contact force of the state drawn.
   std::optional<double> fringe_value;
   Camera camera;
   OverlayDef overlay;
-  std::array<std::uint8_t, 3> background{255, 255, 255};
+  /// Absent: white, and black for photoelastic (a dark-field polariscope's background).
+  std::optional<std::array<std::uint8_t, 3>> background;
   std::string font;  ///< TrueType font for the overlay; empty: DejaVu Sans (fonts-dejavu-core)
 };
+
+/// The background in use: settings.background, else white, or black for photoelastic.
+inline std::array<std::uint8_t, 3> backgroundOf(const RenderSettings& settings) {
+  if (settings.background) return *settings.background;
+  if (settings.colour == "photoelastic") return {0, 0, 0};
+  return {255, 255, 255};
+}
 
 }  // namespace crater

@@ -55,7 +55,7 @@ void checkSettings(const RenderSettings& settings) {
   }
   parseColourMode(settings.colour);  // throws on an unknown mode
   parseColourScale(settings.colour_scale);
-  Colormap check(settings.colormap);
+  Colormap check(colormapFor(settings.colour, settings.colormap));
   if (settings.range && !(settings.range->second > settings.range->first)) {
     throw InputError("colour range must have its upper end above its lower end");
   }
@@ -119,7 +119,7 @@ OverlayContent overlayContent(const RenderSettings& settings, const Snapshot& s,
 
 int colourBarStripWidth(const RenderSettings& settings, const Snapshot& snapshot) {
   if (!settings.overlay.colour_bar) return 0;
-  const Colormap colormap(settings.colormap);
+  const Colormap colormap(colormapFor(settings.colour, settings.colormap));
   const TextAtlas atlas(settings.font.empty() ? TextAtlas::defaultFontPath() : settings.font,
                         overlayFontSize(settings.height));
   return colourBarStripWidth(atlas, overlayContent(settings, snapshot, colormap));
@@ -128,8 +128,8 @@ int colourBarStripWidth(const RenderSettings& settings, const Snapshot& snapshot
 void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) {
   Gpu& g = gpu();
   const ColourMode mode = parseColourMode(settings_.colour);
-  const Colormap colormap(settings_.colormap);
-  const OverlayContent content = overlayContent(settings_, s, colormap);
+  const Colormap colormap(colormapFor(settings_.colour, settings_.colormap));
+  OverlayContent content = overlayContent(settings_, s, colormap);
   const int strip = settings_.overlay.colour_bar ? g.overlay->colourBarStripWidth(content) : 0;
   const int w = settings_.width, h = settings_.height;
   const View view = makeView(settings_.camera, s, w, h, 0, 0, w - strip, h);
@@ -139,7 +139,7 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
   gl::BufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STREAM_DRAW);
   gl::BindBufferBase(GL_UNIFORM_BUFFER, binding::kViewBlock, g.view_block);
 
-  const auto& bg = settings_.background;
+  const auto bg = backgroundOf(settings_);
   gl::ClearColor(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f, 1.0f);
   gl::Clear(GL_COLOR_BUFFER_BIT);
   gl::Enable(GL_BLEND);
@@ -151,12 +151,13 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
     const double fringe = settings_.fringe_value ? *settings_.fringe_value
                                                  : automaticFringeValue(s);
     g.photoelastic.draw(view, s, colormap, fringe);
+    content.colour_label = photoelasticLabel(s, fringe, view.pixels_per_metre);
   } else {
     g.disks.draw(view, s, bodyColours(mode, colormap, content.range, s, content.scale));
   }
   if (settings_.force_chains) g.chains.draw(view, s, content.chain_force);
   g.projectile.draw(view, s);
-  if (g.overlay) g.overlay->draw(view, parts, content, settings_.background);
+  if (g.overlay) g.overlay->draw(view, parts, content, bg);
   gl::checkError("drawing a frame");
 
   image.width = w;

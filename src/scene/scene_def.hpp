@@ -152,10 +152,15 @@ struct FramesDef {
   int width = 1920;                    ///< output.frames.width [px]
   int height = 1080;                   ///< output.frames.height [px]
   std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic
-  std::string colormap = "viridis";    ///< output.frames.colormap: viridis | inferno | magma | cividis
+  /// output.frames.colormap: viridis | inferno | magma | cividis | grey | auto (grey for
+  /// colour photoelastic, viridis for the others)
+  std::string colormap = "auto";
   /// output.frames.colour_scale: linear | log (a log range spans three decades below its top)
   std::string colour_scale = "linear";
   bool force_chains = false;           ///< output.frames.force_chains: draw contact segments
+  /// output.frames.fringe_value: photoelastic fringe value f_sigma [N/m]; absent: from each
+  /// state (one fringe at the centre of a disk loaded by its 95th percentile contact force)
+  std::optional<double> fringe_value;
   CameraDef camera;                    ///< output.frames.camera
 
   bool operator==(const FramesDef&) const = default;
@@ -170,9 +175,10 @@ struct MovieDef {
   /// output.movie.interval: simulated time between movie frames [s]; default frames.interval
   std::optional<double> interval;
   std::string colour = "force";        ///< output.movie.colour
-  std::string colormap = "viridis";    ///< output.movie.colormap
+  std::string colormap = "auto";       ///< output.movie.colormap
   std::string colour_scale = "linear";  ///< output.movie.colour_scale
   bool force_chains = false;           ///< output.movie.force_chains
+  std::optional<double> fringe_value;  ///< output.movie.fringe_value [N/m]
   CameraDef camera;                    ///< output.movie.camera
 
   bool operator==(const MovieDef&) const = default;

@@ -37,10 +37,10 @@ const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed"
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};
-const Keys kFramesKeys{"interval", "width",        "height", "colour",
-                       "colormap", "colour_scale", "force_chains", "camera"};
-const Keys kMovieKeys{"fps",      "width",        "height",       "interval", "colour",
-                      "colormap", "colour_scale", "force_chains", "camera"};
+const Keys kFramesKeys{"interval",     "width",        "height",       "colour", "colormap",
+                       "colour_scale", "force_chains", "fringe_value", "camera"};
+const Keys kMovieKeys{"fps",          "width",        "height",       "interval", "colour",
+                      "colormap",     "colour_scale", "force_chains", "fringe_value", "camera"};
 const Keys kCameraKeys{"mode", "window", "width", "splash"};
 
 const Keys kSizeKinds{"mono", "uniform", "discrete", "normal"};
@@ -48,7 +48,7 @@ const Keys kRotations{"free", "locked", "driven"};
 const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
 const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
-const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
+const Keys kColormaps{"auto", "viridis", "inferno", "magma", "cividis", "grey"};
 const Keys kCameraModes{"auto", "domain", "window", "follow"};
 const Keys kColourScales{"linear", "log"};
 const Keys kPreparations{"ballistic"};
@@ -285,6 +285,7 @@ void readLook(const MapReader& map, Def& def) {
   map.choice("colormap", def.colormap, kColormaps);
   map.choice("colour_scale", def.colour_scale, kColourScales);
   map.flag("force_chains", def.force_chains);
+  map.optionalNumber("fringe_value", def.fringe_value, Bound::positive());
   if (const auto camera = map.get("camera")) def.camera = readCamera(*camera);
 }
 

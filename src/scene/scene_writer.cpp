@@ -165,6 +165,7 @@ void writeLook(YAML::Emitter& out, const Def& def) {
   putText(out, "colormap", def.colormap);
   putText(out, "colour_scale", def.colour_scale);
   putFlag(out, "force_chains", def.force_chains);
+  putOptional(out, "fringe_value", def.fringe_value);
   beginSection(out, "camera");
   putText(out, "mode", def.camera.mode);
   if (def.camera.window) {

@@ -58,7 +58,7 @@ std::string ViewApi::runJson() {
       json["interval"] = scene.output.interval;
       json["end_time"] = scene.time.end;
       json["colour"] = scene.output.frames.colour;
-      json["colormap"] = scene.output.frames.colormap;
+      json["colormap"] = colormapFor(scene.output.frames.colour, scene.output.frames.colormap);
       json["force_chains"] = scene.output.frames.force_chains;
     } catch (const std::exception&) {
       // A scene this crater cannot read: the page's own defaults.

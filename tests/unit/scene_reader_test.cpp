@@ -386,14 +386,20 @@ TEST(SceneOverrides, SetChangesTheLookOfFramesAndMovie) {
                                 {"output.frames.colormap=magma", "output.frames.force_chains=true",
                                  "output.frames.camera.mode=window",
                                  "output.frames.camera.window=[0.01, 0.1, 0.05, 0.13]",
-                                 "output.movie.camera={mode: follow, width: 0.04}"});
+                                 "output.movie.camera={mode: follow, width: 0.04}",
+                                 "output.frames.colour_scale=log", "output.frames.fringe_value=80",
+                                 "output.frames.camera.splash=1.5"});
+  EXPECT_EQ(s.output.frames.colour_scale, "log");
+  EXPECT_EQ(s.output.frames.fringe_value, 80.0);
+  EXPECT_EQ(s.output.frames.camera.splash, 1.5);
+  EXPECT_EQ(s.output.movie.colour_scale, "linear");
   EXPECT_EQ(s.output.frames.colormap, "magma");
   EXPECT_TRUE(s.output.frames.force_chains);
   EXPECT_EQ(s.output.frames.camera.mode, "window");
   EXPECT_EQ(s.output.frames.camera.window, (std::array<double, 4>{0.01, 0.1, 0.05, 0.13}));
   EXPECT_EQ(s.output.movie.camera.mode, "follow");
   EXPECT_DOUBLE_EQ(s.output.movie.camera.width, 0.04);
-  EXPECT_EQ(s.output.movie.colormap, "viridis");  // each section keeps its own look
+  EXPECT_EQ(s.output.movie.colormap, "auto");  // each section keeps its own look
   EXPECT_FALSE(s.output.movie.force_chains);
 }
 
@@ -452,9 +458,9 @@ SceneDef fullScene() {
   s.output.interval = 2.0e-4;
   s.output.states = false;
   s.output.frames = {true, 1.0e-3, 640,  480, "photoelastic", "inferno", "log",
-                     true, {"window", std::array<double, 4>{0.01, 0.02, 0.05, 0.04}, 0.03, 0.75}};
+                     true, 250.0, {"window", std::array<double, 4>{0.01, 0.02, 0.05, 0.04}, 0.03, 0.75}};
   s.output.movie = {true,      60.0,     1280, 720, 5.0e-4, "speed",
-                    "cividis", "linear", true, {"follow", std::nullopt, 0.025, 0.5}};
+                    "cividis", "linear", true, std::nullopt, {"follow", std::nullopt, 0.025, 0.5}};
   s.source_path = "round-trip.yaml";
   return s;
 }
