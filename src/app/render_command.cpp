@@ -34,7 +34,7 @@ namespace crater {
 namespace {
 
 constexpr const char* kRenderHelp =
-    R"(crater render RUN_DIR [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk] [--quiet]
+    R"(crater render RUN_DIR [RUN_DIR2...] [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk] [--quiet]
 
 Draws a run again from its stored states (RUN_DIR/states/), without simulating again.
 The look comes from RUN_DIR/scene.yaml with every --set applied, so --set changes it:
@@ -55,8 +55,11 @@ Writes into DIR (default RUN_DIR/render):
   movie.mp4                  the movie output.movie asks for
 With --sheet or --vtk, only these are written:
   --sheet T1,T2,...  sheet.png: one panel per time [s] (the stored state nearest it), side
-                     by side on one colour scale, drawn like output.frames (or
-                     output.movie when the scene has only a movie)
+                     by side, lettered (a), (b)..., on one colour scale and in the run's
+                     auto window, drawn like output.frames (or output.movie when the
+                     scene has only a movie); --set output.sheet.title='...' puts a
+                     title above. With several run folders (RUN_DIR RUN_DIR2 ...), one
+                     row per run, captioned with its omega (a spin study) or its name
   --vtk              vtk/bodies_00000.vtp... (one per stored state) and vtk/bodies.pvd,
                      the series ParaView and OVITO open
 Progress goes to stderr unless --quiet.
@@ -148,6 +151,51 @@ class RenderProgress {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+/// A sheet's panels: the first run's picked states, then, for each further run folder given,
+/// a row of its states nearest the same times, captioned with the projectile's omega where
+/// the runs differ in it (a spin study), else with the folder's name.
+struct SheetPanels {
+  std::vector<Snapshot> snapshots;
+  SheetOptions options;
+};
+
+SheetPanels sheetPanels(const SheetPicker& first, const SceneDef& scene, const CommandLine& line) {
+  SheetPanels panels;
+  panels.snapshots = first.picked();
+  panels.options.title = scene.output.sheet.title;
+  if (line.positional.size() == 1) return panels;
+  std::vector<SceneDef> scenes{scene};
+  std::vector<std::vector<Snapshot>> rows{first.picked()};
+  for (std::size_t r = 1; r < line.positional.size(); ++r) {
+    const std::filesystem::path dir = line.positional[r];
+    scenes.push_back(readScene((dir / "scene.yaml").string(), line.sets));
+    SheetPicker picker(first.times());
+    const std::vector<std::filesystem::path> states = listStates(dir);
+    if (states.empty()) throw InputError(dir.string() + ": no stored states for the sheet");
+    for (const std::filesystem::path& state : states) picker.offer(readState(state));
+    rows.push_back(picker.picked());
+  }
+  auto omega = [](const SceneDef& s) { return s.projectiles.empty() ? 0.0 : s.projectiles[0].omega; };
+  bool same_omega = true;
+  for (const SceneDef& s : scenes) same_omega = same_omega && omega(s) == omega(scenes[0]);
+  panels.snapshots.clear();
+  panels.options.columns = static_cast<int>(first.times().size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    char caption[96];
+    if (same_omega) {
+      std::snprintf(caption, sizeof caption, "%s, ",
+                    std::filesystem::path(line.positional[r]).filename().string().c_str());
+    } else {
+      std::snprintf(caption, sizeof caption, "omega = %g rad/s, ", omega(scenes[r]));
+    }
+    for (const Snapshot& s : rows[r]) {
+      panels.snapshots.push_back(s);
+      panels.options.captions.push_back(caption);
+    }
+  }
+  return panels;
+}
+
 std::size_t countFiles(const std::filesystem::path& dir, const std::string& suffix) {
   std::size_t n = 0;
   std::error_code error;
@@ -173,8 +221,9 @@ int renderCommand(int argc, char** argv) {
   throw InputError(
       "crater render: this crater was built without the renderer (CRATER_WITH_RENDER=OFF)");
 #else
-  if (line.positional.size() != 1) {
-    throw InputError("crater render takes one run folder (see crater render --help)");
+  if (line.positional.empty() || (line.positional.size() > 1 && !line.value("--sheet"))) {
+    throw InputError("crater render takes one run folder, or several with --sheet (one row "
+                     "of panels each; see crater render --help)");
   }
   const std::filesystem::path run_dir = line.positional[0];
   std::error_code error;
@@ -273,11 +322,12 @@ int renderCommand(int argc, char** argv) {
   }
   if (sheet) {
     std::filesystem::create_directories(out_dir);
-    writePng(out_dir / "sheet.png", renderSheet(sheet->picked(), sheet_settings));
+    const SheetPanels panels = sheetPanels(*sheet, scene, line);
+    writePng(out_dir / "sheet.png", renderSheet(panels.snapshots, sheet_settings, panels.options));
     if (!quiet) {
-      std::printf("crater: sheet of %zu panels -> %s (t =", sheet->picked().size(),
+      std::printf("crater: sheet of %zu panels -> %s (t =", panels.snapshots.size(),
                   (out_dir / "sheet.png").string().c_str());
-      for (const Snapshot& s : sheet->picked()) std::printf(" %.4g ms", s.time * 1.0e3);
+      for (const Snapshot& s : panels.snapshots) std::printf(" %.4g ms", s.time * 1.0e3);
       std::printf(")\n");
     }
   }

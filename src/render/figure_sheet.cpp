@@ -1,19 +1,26 @@
 #include "render/figure_sheet.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "core/errors.hpp"
+#include "render/auto_camera.hpp"
 #include "render/body_colours.hpp"
 #include "render/force_chain_pass.hpp"
+#include "render/overlay_pass.hpp"
 #include "render/photoelastic.hpp"
 #include "render/renderer.hpp"
+#include "render/text_atlas.hpp"
 
 namespace crater {
 namespace {
 
-// The settings with every automatic range fixed to its value over all the snapshots.
+// The settings with the camera and every automatic range fixed over all the snapshots.
 RenderSettings commonScales(const std::vector<Snapshot>& snapshots, RenderSettings s) {
+  s.camera = fixedCamera(s.camera, s.camera.mode == Camera::Mode::kAuto
+                                       ? autoWindow(s.camera, snapshots.front())
+                                       : std::nullopt);
   const ColourMode mode = parseColourMode(s.colour);
   if (!s.range && mode != ColourMode::kPhotoelastic) {
     std::pair<double, double> range = colourRange(mode, s, snapshots.front());
@@ -37,50 +44,103 @@ RenderSettings commonScales(const std::vector<Snapshot>& snapshots, RenderSettin
   return s;
 }
 
-void blit(const Image& panel, Image& sheet, int x0) {
+void blit(const Image& panel, Image& sheet, int x0, int y0) {
   const std::size_t row_bytes = static_cast<std::size_t>(panel.width) * 4;
   for (int y = 0; y < panel.height; ++y) {
-    std::memcpy(sheet.rgba.data() + sheet.offset(x0, y), panel.rgba.data() + panel.offset(0, y),
-                row_bytes);
+    std::memcpy(sheet.rgba.data() + sheet.offset(x0, y0 + y),
+                panel.rgba.data() + panel.offset(0, y), row_bytes);
+  }
+}
+
+// Text drawn on the CPU from the glyph atlas: each pixel blends towards `ink` by the glyph's
+// coverage. The title is the one piece of text outside every panel's GL overlay.
+void drawText(Image& image, const TextAtlas& atlas, int x, int baseline, const std::string& text,
+              std::array<std::uint8_t, 3> ink) {
+  int pen = x;
+  for (const char c : text) {
+    const Glyph& g = atlas.glyph(c);
+    for (int row = 0; row < g.height; ++row) {
+      for (int col = 0; col < g.width; ++col) {
+        const int px = pen + g.bearing_x + col, py = baseline - g.bearing_y + row;
+        if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
+        const double a =
+            atlas.coverage()[static_cast<std::size_t>(g.y + row) * atlas.width() + g.x + col] / 255.0;
+        const std::size_t o = image.offset(px, py);
+        for (int k = 0; k < 3; ++k) {
+          image.rgba[o + k] = static_cast<std::uint8_t>(
+              std::lround(image.rgba[o + k] * (1.0 - a) + ink[static_cast<std::size_t>(k)] * a));
+        }
+      }
+    }
+    pen += g.advance;
   }
 }
 
 }  // namespace
 
+std::string panelLetter(int k) {
+  std::string letters;
+  for (int n = k + 1; n > 0; n = (n - 1) / 26) letters.insert(letters.begin(), char('a' + (n - 1) % 26));
+  return "(" + letters + ") ";
+}
+
 Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& per_panel,
                   const SheetOptions& options) {
   if (snapshots.empty()) throw InputError("a figure sheet needs at least one snapshot");
   if (options.gap < 0) throw InputError("sheet gap must be >= 0 px");
+  if (options.columns < 0) throw InputError("sheet columns must be >= 0");
   RenderSettings panel = commonScales(snapshots, per_panel);
   const bool colour_bar = panel.overlay.colour_bar;
   panel.overlay.time = true;  // every panel says when it is
   panel.overlay.colour_bar = false;
 
-  RenderSettings last = panel;
-  last.overlay.colour_bar = colour_bar;
-  const int strip = colour_bar ? colourBarStripWidth(last, snapshots.back()) : 0;
-  last.width = panel.width + strip;
-
   const int n = static_cast<int>(snapshots.size());
-  Image sheet(n * panel.width + (n - 1) * options.gap + strip, panel.height);
+  const int columns = options.columns > 0 ? std::min(options.columns, n) : n;
+  const int rows = (n + columns - 1) / columns;
+  RenderSettings with_bar = panel;
+  with_bar.overlay.colour_bar = colour_bar;
+  const int strip = colour_bar ? colourBarStripWidth(with_bar, snapshots.back()) : 0;
+  with_bar.width = panel.width + strip;
+
+  const std::array<std::uint8_t, 3> background = backgroundOf(panel);
+  std::optional<TextAtlas> title_font;
+  int band = 0;
+  if (!options.title.empty()) {
+    title_font.emplace(panel.font.empty() ? TextAtlas::defaultFontPath() : panel.font,
+                       std::lround(1.25 * overlayFontSize(panel.height)));
+    band = title_font->lineHeight() * 3 / 2;
+  }
+  Image sheet(columns * panel.width + (columns - 1) * options.gap + strip,
+              band + rows * panel.height + (rows - 1) * options.gap);
   for (std::size_t p = 0; p < sheet.rgba.size(); p += 4) {
-    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = backgroundOf(panel)[c];
+    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = background[c];
     sheet.rgba[p + 3] = 255;
   }
   Renderer renderer(panel);
   Image image;
-  const bool scale_bar = panel.overlay.scale_bar;
   for (int k = 0; k < n; ++k) {
-    const bool is_last = k == n - 1;
-    OverlayDef parts{true, scale_bar && k == 0, false};
-    if (is_last && strip > 0) {
-      parts.colour_bar = true;
-      Renderer with_bar(last);  // wider: the same scale as the others plus the strip
-      with_bar.render(snapshots[static_cast<std::size_t>(k)], parts, image);
-    } else {
-      renderer.render(snapshots[static_cast<std::size_t>(k)], parts, image);
+    OverlayDef parts{true, panel.overlay.scale_bar && k == 0, false};
+    if (options.letters) parts.time_prefix = panelLetter(k);
+    if (static_cast<std::size_t>(k) < options.captions.size()) {
+      parts.time_prefix += options.captions[static_cast<std::size_t>(k)];
     }
-    blit(image, sheet, k * (panel.width + options.gap));
+    const Snapshot& snapshot = snapshots[static_cast<std::size_t>(k)];
+    if (k == columns - 1 && strip > 0) {
+      parts.colour_bar = true;
+      Renderer bar_renderer(with_bar);  // wider: the same scale as the others plus the strip
+      bar_renderer.render(snapshot, parts, image);
+    } else {
+      renderer.render(snapshot, parts, image);
+    }
+    blit(image, sheet, (k % columns) * (panel.width + options.gap),
+         band + (k / columns) * (panel.height + options.gap));
+  }
+  if (title_font) {
+    const double luma = 0.2126 * background[0] + 0.7152 * background[1] + 0.0722 * background[2];
+    const std::array<std::uint8_t, 3> ink =
+        luma > 128 ? std::array<std::uint8_t, 3>{25, 25, 28} : std::array<std::uint8_t, 3>{235, 235, 235};
+    const int x = std::max(0, (sheet.width - title_font->textWidth(options.title)) / 2);
+    drawText(sheet, *title_font, x, (band + title_font->ascender()) / 2, options.title, ink);
   }
   return sheet;
 }

@@ -117,9 +117,11 @@ int colourBarStripWidth(const TextAtlas& atlas, const OverlayContent& content) {
   return pad + bar + pad / 2 + pad / 2 + widest + pad;
 }
 
-void OverlayPass::addTimeStamp(const View&, const OverlayContent& content, Rgba ink, Rgba box) {
-  char text[64];
-  std::snprintf(text, sizeof text, "t = %.3f ms", content.time * 1.0e3);
+void OverlayPass::addTimeStamp(const View&, const OverlayDef& parts, const OverlayContent& content,
+                               Rgba ink, Rgba box) {
+  char stamp[64];
+  std::snprintf(stamp, sizeof stamp, "t = %.3f ms", content.time * 1.0e3);
+  const std::string text = parts.time_prefix + stamp;
   const double pad = std::max(2, atlas_.lineHeight() / 2);
   const double w = atlas_.textWidth(text);
   addRect(pad / 2, pad / 2, pad * 1.5 + w, pad * 1.5 + atlas_.lineHeight(), box);
@@ -164,18 +166,37 @@ void OverlayPass::addColourBar(const View& view, const OverlayContent& content, 
   const double strip_x = std::min<double>(view.image_width - colourBarStripWidth(content),
                                           view.content_right + 2 * pad);
   const double x0 = strip_x + pad, x1 = x0 + bar_w;
-  const double title_w = atlas_.textWidth(content.colour_label);
+  // A title wider than the picture (a sheet's narrow panel) goes on two lines, split after
+  // its last ", " or "; " that leaves a first line which fits.
+  std::vector<std::string> lines{content.colour_label};
+  const double room = view.image_width - 2 * pad;
+  if (atlas_.textWidth(content.colour_label) > room) {
+    for (std::size_t cut = content.colour_label.size(); cut-- > 1;) {
+      const char c = content.colour_label[cut - 1];
+      if ((c == ',' || c == ';') && content.colour_label[cut] == ' ' &&
+          atlas_.textWidth(content.colour_label.substr(0, cut)) <= room) {
+        lines = {content.colour_label.substr(0, cut), content.colour_label.substr(cut + 1)};
+        break;
+      }
+    }
+  }
+  double title_w = 0;
+  for (const std::string& line : lines) title_w = std::max<double>(title_w, atlas_.textWidth(line));
+  const double title_h = f * static_cast<double>(lines.size());
   // The title starts over the bar and runs right, or ends at the image's edge.
   const double title_x = std::max(pad, std::min(x0, view.image_width - pad - title_w));
   // The title shares the top line with the time stamp when both fit, else goes below it.
   const double title_top = title_x < time_right_ + pad ? pad + f : 0.0;
-  const double top = title_top + pad * 2.5 + f, bottom = view.image_height - pad * 2 - f;
-  legend_top_ = title_top > 0.0 ? title_top + pad + f : pad * 1.5 + f;
+  const double top = title_top + pad * 2.5 + title_h, bottom = view.image_height - pad * 2 - f;
+  legend_top_ = title_top > 0.0 ? title_top + pad + title_h : pad * 1.5 + title_h;
   if (bottom - top < 16) return;
   const double height = bottom - top;
   addRect(title_x - pad / 2, title_top + pad / 2, title_x + title_w + pad / 2,
-          title_top + pad * 1.5 + f, box);
-  addText(title_x, title_top + pad + atlas_.ascender(), content.colour_label, ink);
+          title_top + pad * 1.5 + title_h, box);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    addText(title_x, title_top + pad + atlas_.ascender() + f * static_cast<double>(k), lines[k],
+            ink);
+  }
   addRect(x0 - 1, top - 1, x1 + 1, bottom + 1, ink);
   for (int k = 0; k < Colormap::kEntries; ++k) {
     const Rgb8 c = content.colormap->entry(k);
@@ -208,7 +229,7 @@ void OverlayPass::draw(const View& view, const OverlayDef& parts, const OverlayC
   const Rgba box = {background[0], background[1], background[2], 200};
   batch_.clear();
   time_right_ = 0.0;
-  if (parts.time) addTimeStamp(view, content, ink, box);
+  if (parts.time) addTimeStamp(view, parts, content, ink, box);
   if (parts.scale_bar) addScaleBar(view, ink, box);
   if (parts.colour_bar) addColourBar(view, content, ink, box);
   if (parts.colour_bar && content.chain_force > 0.0) addChainLegend(view, content, ink, box);

@@ -58,7 +58,8 @@ class OverlayPass {
   void addRect(double x0, double y0, double x1, double y1, Rgba colour);
   /// Text with its baseline at y, starting at x (all rounded to whole pixels).
   void addText(double x, double baseline, const std::string& text, Rgba colour);
-  void addTimeStamp(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
+  void addTimeStamp(const View& view, const OverlayDef& parts, const OverlayContent& content,
+                    Rgba ink, Rgba box);
   void addScaleBar(const View& view, Rgba ink, Rgba box);
   void addColourBar(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
   void addChainLegend(const View& view, const OverlayContent& content, Rgba ink, Rgba box);

@@ -31,6 +31,8 @@ struct OverlayDef {
   bool time = true;        ///< "t = 1.250 ms" in the top-left corner
   bool scale_bar = true;   ///< a bar of round length in mm, bottom left
   bool colour_bar = true;  ///< the colour map with its range and unit, on the right
+  /// Text before the time stamp: a sheet panel's letter and caption, "(a) " [ASCII].
+  std::string time_prefix;
   bool any() const { return time || scale_bar || colour_bar; }
 };
 

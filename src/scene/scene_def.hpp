@@ -193,12 +193,20 @@ struct CheckpointDef {
   bool operator==(const CheckpointDef&) const = default;
 };
 
+/// output.sheet: the figure sheet `crater render --sheet` makes.
+struct SheetDef {
+  std::string title;                   ///< output.sheet.title: text above the panels; empty: none
+
+  bool operator==(const SheetDef&) const = default;
+};
+
 struct OutputDef {
   double interval = 1.0e-4;            ///< output.interval: trajectory, energy, states [s]
   bool states = true;                  ///< output.states: write states/ for render and view
   CheckpointDef checkpoint;
   FramesDef frames;
   MovieDef movie;
+  SheetDef sheet;
 
   bool operator==(const OutputDef&) const = default;
 };

@@ -35,7 +35,8 @@ const Keys kProjectileKeys{"diameter", "density", "velocity",   "omega",     "ro
                            "y",        "gap",     "stop_speed", "stop_hold", "end_at_stop"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
-const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
+const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
+const Keys kSheetKeys{"title"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};
 const Keys kFramesKeys{"interval",     "width",        "height",       "colour", "colormap",
                        "colour_scale", "force_chains", "fringe_value", "camera"};
@@ -326,6 +327,10 @@ OutputDef readOutput(const NodeRef& ref) {
   }
   if (const auto frames = map.get("frames")) o.frames = readFrames(*frames);
   if (const auto movie = map.get("movie")) o.movie = readMovie(*movie);
+  if (const auto sheet = map.get("sheet")) {
+    const MapReader s(*sheet, kSheetKeys);
+    if (const auto title = s.get("title")) o.sheet.title = readText(*title);
+  }
   return o;
 }
 

@@ -206,6 +206,11 @@ void writeOutput(YAML::Emitter& out, const OutputDef& o) {
     writeLook(out, o.movie);
     out << YAML::EndMap;
   }
+  if (!o.sheet.title.empty()) {
+    beginSection(out, "sheet");
+    putText(out, "title", o.sheet.title);
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 

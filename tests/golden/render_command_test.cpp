@@ -170,6 +170,21 @@ TEST_F(RenderCommand, SheetOfTheStatesNearestTheTimes) {
   EXPECT_FALSE(fs::exists(out / "frames"));  // only what was asked
 }
 
+TEST_F(RenderCommand, SheetOfTwoRunsHasARowEachAndATitle) {
+  const fs::path out = root_ / "rows";
+  const auto result = runCrater("render " + quoted(run()) + " " + quoted(bare()) + " --quiet --out " +
+                                quoted(out) + " --sheet 0,1e-4 --set output.frames.width=160"
+                                " --set output.frames.height=96 --set 'output.sheet.title=Two runs'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Image sheet = readPng(out / "sheet.png");
+  EXPECT_GT(sheet.height, 2 * 96 + 8);  // two rows, the gap and the title's band
+  EXPECT_LT(sheet.height, 3 * 96);
+  EXPECT_GT(sheet.width, 2 * 160 + 8);  // two columns (the times) and the colour bar
+  EXPECT_LT(sheet.width, 3 * 160);
+  // Several folders are for sheets only.
+  EXPECT_EQ(runCrater("render " + quoted(run()) + " " + quoted(bare()) + " --quiet").exit_code, 2);
+}
+
 TEST_F(RenderCommand, VtkSeriesOfEveryStoredState) {
   const fs::path out = root_ / "vtk";
   const auto result = runCrater("render " + quoted(bare()) + " --quiet --vtk --out " + quoted(out));

@@ -40,6 +40,47 @@ TEST(FigureSheet, ThreePanelsOnOneScale) {
   EXPECT_TRUE(matchesGolden(sheet, "sheet_three_panels"));
 }
 
+TEST(FigureSheet, LetteredRowsWithATitleAndOneColourBar) {
+  RenderSettings panel;
+  panel.width = 160;
+  panel.height = 128;
+  panel.overlay = {};
+  panel.camera.mode = Camera::Mode::kAuto;
+  SheetOptions options;
+  options.gap = 4;
+  options.columns = 2;
+  options.title = "Pile, three times";
+  std::vector<Snapshot> four = fallingProjectile();
+  four.push_back(four.back());
+  const Image sheet = renderSheet(four, panel, options);
+  const int band = sheet.height - (2 * 128 + 4);
+  EXPECT_GT(band, 10);  // the title's band above two rows of panels
+  EXPECT_GT(sheet.width, 2 * 160 + 4);  // two columns and the one colour bar strip
+  EXPECT_TRUE(matchesGolden(sheet, "sheet_lettered_rows"));
+
+  // The letters: against the same sheet without them, only the time stamps' boxes differ,
+  // in every panel, and only in its top-left corner.
+  options.letters = false;
+  const Image plain = renderSheet(four, panel, options);
+  ASSERT_EQ(plain.width, sheet.width);
+  for (int k = 0; k < 4; ++k) {
+    const int x0 = (k % 2) * (160 + 4), y0 = band + (k / 2) * (128 + 4);
+    int differing = 0, outside = 0;
+    for (int y = y0; y < y0 + 128; ++y) {
+      for (int x = x0; x < x0 + 160; ++x) {
+        if (sheet.pixel(x, y) == plain.pixel(x, y)) continue;
+        ++differing;
+        if (y > y0 + 20 || x > x0 + 110) ++outside;
+      }
+    }
+    EXPECT_GT(differing, 20) << "panel " << k << " has no letter";
+    EXPECT_EQ(outside, 0) << "panel " << k;
+  }
+  EXPECT_EQ(panelLetter(0), "(a) ");
+  EXPECT_EQ(panelLetter(25), "(z) ");
+  EXPECT_EQ(panelLetter(26), "(aa) ");
+}
+
 TEST(FigureSheet, NeedsSnapshots) {
   EXPECT_THROW(renderSheet({}, RenderSettings{}), InputError);
 }
