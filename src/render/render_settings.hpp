@@ -23,7 +23,7 @@ struct Camera {
   double follow_width = 0.05;                     ///< width of the followed view [m]
   double margin = 0.02;  ///< space added around the domain, fraction of its size [-]
   /// Room kept above the bed's top for the splash (kAuto), fraction of the bed's depth [-].
-  double splash = 0.5;
+  double splash = 1.0;
 };
 
 /// Which overlay items are drawn; all false draws no overlay (and loads no font).

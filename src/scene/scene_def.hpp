@@ -140,7 +140,7 @@ struct CameraDef {
   std::optional<std::array<double, 4>> window;
   double width = 0.05;                 ///< camera.width: width of the followed view [m]
   /// camera.splash: room above the bed's top for the splash, fraction of the bed's depth [-]
-  double splash = 0.5;
+  double splash = 1.0;
 
   bool operator==(const CameraDef&) const = default;
 };

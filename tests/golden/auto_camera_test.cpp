@@ -70,7 +70,7 @@ TEST(AutoCamera, StoredWindowReadsBackExactlyForTheSameParameters) {
   const WorldWindow w = *autoWindow(camera, bedUnderSky());
   storeAutoWindow(dir, "frames", camera, w);
   Camera other = camera;
-  other.splash = 1.0;
+  other.splash = 2.0;
   storeAutoWindow(dir, "movie", other, {0.1, 0.2, 0.3, 0.4});
   const std::optional<WorldWindow> back = storedAutoWindow(dir, "frames", camera);
   ASSERT_TRUE(back.has_value());
