@@ -18,13 +18,8 @@ namespace {
 /// and a 2 mm projectile whose centre is 20 mm up: most of the box is sky.
 Snapshot bedUnderSky() {
   Snapshot s = emptyBox(0.016, 0.100);
-  const double r = 1.0e-3;
-  for (int row = 0; row < 4; ++row) {
-    for (int column = 0; column < 8; ++column) {
-      const int i = addBody(s, r + 2 * r * column, r + 2 * r * row, r);
-      if (row == 0) addContact(s, i, -3, 0.5f);
-    }
-  }
+  const std::vector<int> grains = addGrid(s, 8, 4, 1.0e-3);
+  for (int column = 0; column < 8; ++column) addContact(s, grains[column], -3, 0.5f);
   addBody(s, 0.008, 0.020, 2.0e-3, BodyKind::kProjectile, 0.0f, -10.0f);
   return s;
 }

@@ -22,11 +22,8 @@ namespace {
 /// k + 1 N on the floor wall.
 Snapshot hundredForces() {
   Snapshot s = emptyBox(0.020, 0.020);
-  const double r = 1.0e-3;
-  for (int k = 0; k < 100; ++k) {
-    const int i = addBody(s, r + 2 * r * (k % 10), r + 2 * r * (k / 10), r);
-    addContact(s, i, -3, static_cast<float>(k + 1));
-  }
+  const std::vector<int> grains = addGrid(s, 10, 10, 1.0e-3);
+  for (int k = 0; k < 100; ++k) addContact(s, grains[k], -3, static_cast<float>(k + 1));
   return s;
 }
 

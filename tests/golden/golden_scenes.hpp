@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "core/snapshot.hpp"
 
@@ -31,6 +32,16 @@ inline void addContact(Snapshot& s, int i, int j, float normal_force) {
   s.contacts.push_back({i, j, normal_force, 0.0f});
   s.contact_force[static_cast<std::size_t>(i)] += normal_force;
   if (j >= 0) s.contact_force[static_cast<std::size_t>(j)] += normal_force;
+}
+
+/// A grid of touching disks of radius r from the box's bottom-left corner, `columns` wide and
+/// `rows` high; returns their indices, row by row from the bottom.
+inline std::vector<int> addGrid(Snapshot& s, int columns, int rows, double r) {
+  std::vector<int> indices;
+  for (int k = 0; k < columns * rows; ++k) {
+    indices.push_back(addBody(s, r + 2 * r * (k % columns), r + 2 * r * (k / columns), r));
+  }
+  return indices;
 }
 
 inline Snapshot emptyBox(double width, double height, double time = 0.0) {
