@@ -49,7 +49,7 @@ const Keys kRotations{"free", "locked", "driven"};
 const Keys kIntegrators{"velocity_verlet", "symplectic_euler"};
 const Keys kFrictionCaps{"elastic", "total"};
 const Keys kColours{"force", "speed", "size", "photoelastic"};
-const Keys kColormaps{"auto", "viridis", "inferno", "magma", "cividis", "grey"};
+const Keys kColormaps{"viridis", "inferno", "magma", "cividis", "grey", "auto"};
 const Keys kCameraModes{"auto", "domain", "window", "follow"};
 const Keys kColourScales{"linear", "log"};
 const Keys kPreparations{"ballistic"};

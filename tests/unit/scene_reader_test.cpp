@@ -127,7 +127,7 @@ const std::vector<BadCase> kBadCases = {
      {"output.movie.height", "even integer up to 8192", "got 10000"}},
     {"zero fps", "output:\n  movie: {fps: 0}\n", {}, {"output.movie.fps: must be > 0"}},
     {"colour map", "output:\n  frames: {colormap: jet}\n", {},
-     {"output.frames.colormap: must be one of viridis | inferno | magma | cividis, got 'jet'"}},
+     {"output.frames.colormap: must be one of viridis | inferno | magma | cividis | grey | auto, got 'jet'"}},
     {"camera mode", "output:\n  movie: {camera: {mode: folow}}\n", {},
      {"output.movie.camera.mode", "domain | window | follow", "did you mean 'follow'?"}},
     {"camera window missing", "output:\n  frames: {camera: {mode: window}}\n", {},
