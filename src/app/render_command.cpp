@@ -22,6 +22,7 @@
 #include "scene/scene_reader.hpp"
 #ifdef CRATER_HAVE_RENDER
 #include "io/state_store.hpp"
+#include "render/auto_camera.hpp"
 #include "render/figure_sheet.hpp"
 #include "render/media_sink.hpp"
 #include "render/png_io.hpp"
@@ -33,15 +34,19 @@ namespace crater {
 namespace {
 
 constexpr const char* kRenderHelp =
-    R"(crater render RUN_DIR [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk] [--quiet]
+    R"(crater render RUN_DIR [RUN_DIR2...] [--out DIR] [--set KEY=VALUE]... [--sheet T1,T2,...] [--vtk] [--quiet]
 
 Draws a run again from its stored states (RUN_DIR/states/), without simulating again.
 The look comes from RUN_DIR/scene.yaml with every --set applied, so --set changes it:
   --set output.frames.colour=photoelastic     force | speed | size | photoelastic
   --set output.frames.width=640 --set output.frames.height=360
-  --set output.frames.colormap=inferno        viridis | inferno | magma | cividis
+  --set output.frames.colormap=inferno        viridis | inferno | magma | cividis | grey
+                                              | auto (grey for photoelastic, else viridis)
+  --set output.frames.fringe_value=200        photoelastic fringe value f_sigma [N/m]
+  --set output.frames.colour_scale=log        linear | log (force: 0..99th percentile)
   --set output.frames.force_chains=true
-  --set output.frames.camera.mode=follow      domain | window | follow
+  --set output.frames.camera.mode=follow      auto | domain | window | follow
+                                              (auto: the run's window, camera_window.txt)
   --set output.frames.camera.window=[0.02,0.1,0.06,0.13]   (mode window) [m]
   --set output.movie.fps=24                   (output.movie.* likewise for the movie)
 Writes into DIR (default RUN_DIR/render):
@@ -50,8 +55,11 @@ Writes into DIR (default RUN_DIR/render):
   movie.mp4                  the movie output.movie asks for
 With --sheet or --vtk, only these are written:
   --sheet T1,T2,...  sheet.png: one panel per time [s] (the stored state nearest it), side
-                     by side on one colour scale, drawn like output.frames (or
-                     output.movie when the scene has only a movie)
+                     by side, lettered (a), (b)..., on one colour scale and in the run's
+                     auto window, drawn like output.frames (or output.movie when the
+                     scene has only a movie); --set output.sheet.title='...' puts a
+                     title above. With several run folders (RUN_DIR RUN_DIR2 ...), one
+                     row per run, captioned with its omega (a spin study) or its name
   --vtk              vtk/bodies_00000.vtp... (one per stored state) and vtk/bodies.pvd,
                      the series ParaView and OVITO open
 Progress goes to stderr unless --quiet.
@@ -143,6 +151,51 @@ class RenderProgress {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+/// A sheet's panels: the first run's picked states, then, for each further run folder given,
+/// a row of its states nearest the same times, captioned with the projectile's omega where
+/// the runs differ in it (a spin study), else with the folder's name.
+struct SheetPanels {
+  std::vector<Snapshot> snapshots;
+  SheetOptions options;
+};
+
+SheetPanels sheetPanels(const SheetPicker& first, const SceneDef& scene, const CommandLine& line) {
+  SheetPanels panels;
+  panels.snapshots = first.picked();
+  panels.options.title = scene.output.sheet.title;
+  if (line.positional.size() == 1) return panels;
+  std::vector<SceneDef> scenes{scene};
+  std::vector<std::vector<Snapshot>> rows{first.picked()};
+  for (std::size_t r = 1; r < line.positional.size(); ++r) {
+    const std::filesystem::path dir = line.positional[r];
+    scenes.push_back(readScene((dir / "scene.yaml").string(), line.sets));
+    SheetPicker picker(first.times());
+    const std::vector<std::filesystem::path> states = listStates(dir);
+    if (states.empty()) throw InputError(dir.string() + ": no stored states for the sheet");
+    for (const std::filesystem::path& state : states) picker.offer(readState(state));
+    rows.push_back(picker.picked());
+  }
+  auto omega = [](const SceneDef& s) { return s.projectiles.empty() ? 0.0 : s.projectiles[0].omega; };
+  bool same_omega = true;
+  for (const SceneDef& s : scenes) same_omega = same_omega && omega(s) == omega(scenes[0]);
+  panels.snapshots.clear();
+  panels.options.columns = static_cast<int>(first.times().size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    char caption[96];
+    if (same_omega) {
+      std::snprintf(caption, sizeof caption, "%s, ",
+                    std::filesystem::path(line.positional[r]).filename().string().c_str());
+    } else {
+      std::snprintf(caption, sizeof caption, "omega = %g rad/s, ", omega(scenes[r]));
+    }
+    for (const Snapshot& s : rows[r]) {
+      panels.snapshots.push_back(s);
+      panels.options.captions.push_back(caption);
+    }
+  }
+  return panels;
+}
+
 std::size_t countFiles(const std::filesystem::path& dir, const std::string& suffix) {
   std::size_t n = 0;
   std::error_code error;
@@ -168,8 +221,9 @@ int renderCommand(int argc, char** argv) {
   throw InputError(
       "crater render: this crater was built without the renderer (CRATER_WITH_RENDER=OFF)");
 #else
-  if (line.positional.size() != 1) {
-    throw InputError("crater render takes one run folder (see crater render --help)");
+  if (line.positional.empty() || (line.positional.size() > 1 && !line.value("--sheet"))) {
+    throw InputError("crater render takes one run folder, or several with --sheet (one row "
+                     "of panels each; see crater render --help)");
   }
   const std::filesystem::path run_dir = line.positional[0];
   std::error_code error;
@@ -205,16 +259,21 @@ int renderCommand(int argc, char** argv) {
   const bool quiet = line.has("--quiet");
 
   // Settings errors (an odd movie size, a bad camera) now, before any file is touched.
-  const RenderSettings sheet_settings = output.frames.present || !output.movie.present
-                                            ? frameSettings(output.frames)
-                                            : movieSettings(output.movie);
+  const bool sheet_from_frames = output.frames.present || !output.movie.present;
+  RenderSettings sheet_settings =
+      sheet_from_frames ? frameSettings(output.frames) : movieSettings(output.movie);
+  if (sheet) {
+    // Every panel in the run's one auto window, as the frames have.
+    sheet_settings.camera = runCamera(sheet_settings.camera, run_dir,
+                                      sheet_from_frames ? "frames" : "movie", readState(states[0]));
+  }
   if (sheet) Renderer check(sheet_settings);  // makes no GL context until it draws
   std::unique_ptr<SnapshotSink> sink;
   if (media) {
     if (output.frames.present) removeOldOutputs(out_dir / "frames", "frame_", ".png");
     // States are taken at the step nearest each multiple of output.interval (a little
     // before it as often as after), so each frame takes the stored state nearest its time.
-    sink = makeMediaSink(output, out_dir, {}, 0.5 * output.interval);
+    sink = makeMediaSink(output, out_dir, {}, 0.5 * output.interval, run_dir);
   }
   const std::filesystem::path vtk_dir = out_dir / "vtk";
   std::vector<PvdEntry> pvd;
@@ -263,11 +322,12 @@ int renderCommand(int argc, char** argv) {
   }
   if (sheet) {
     std::filesystem::create_directories(out_dir);
-    writePng(out_dir / "sheet.png", renderSheet(sheet->picked(), sheet_settings));
+    const SheetPanels panels = sheetPanels(*sheet, scene, line);
+    writePng(out_dir / "sheet.png", renderSheet(panels.snapshots, sheet_settings, panels.options));
     if (!quiet) {
-      std::printf("crater: sheet of %zu panels -> %s (t =", sheet->picked().size(),
+      std::printf("crater: sheet of %zu panels -> %s (t =", panels.snapshots.size(),
                   (out_dir / "sheet.png").string().c_str());
-      for (const Snapshot& s : sheet->picked()) std::printf(" %.4g ms", s.time * 1.0e3);
+      for (const Snapshot& s : panels.snapshots) std::printf(" %.4g ms", s.time * 1.0e3);
       std::printf(")\n");
     }
   }

@@ -10,6 +10,7 @@
 
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
+#include "render/colour_scale.hpp"
 #include "render/render_settings.hpp"
 #include "render/shader_program.hpp"
 #include "render/text_atlas.hpp"
@@ -21,6 +22,7 @@ struct OverlayContent {
   double time = 0.0;                 ///< [s]
   std::string colour_label;          ///< the colour bar's title, with its unit
   std::pair<double, double> range{0.0, 1.0};  ///< in the label's unit
+  ColourScale scale = ColourScale::kLinear;   ///< how the bar's values are spaced
   const Colormap* colormap = nullptr;
   double chain_force = 0.0;          ///< [N] the widest chain; 0 = no chains drawn
 };
@@ -56,7 +58,8 @@ class OverlayPass {
   void addRect(double x0, double y0, double x1, double y1, Rgba colour);
   /// Text with its baseline at y, starting at x (all rounded to whole pixels).
   void addText(double x, double baseline, const std::string& text, Rgba colour);
-  void addTimeStamp(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
+  void addTimeStamp(const View& view, const OverlayDef& parts, const OverlayContent& content,
+                    Rgba ink, Rgba box);
   void addScaleBar(const View& view, Rgba ink, Rgba box);
   void addColourBar(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
   void addChainLegend(const View& view, const OverlayContent& content, Rgba ink, Rgba box);

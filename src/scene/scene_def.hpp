@@ -145,12 +145,16 @@ struct TimeDef {
 
 /// output.frames.camera, output.movie.camera: which part of the world a picture shows.
 struct CameraDef {
-  /// camera.mode: "domain" (the whole box, or every body in free space), "window" (the
-  /// rectangle camera.window) or "follow" (a view camera.width wide centred on the projectile)
-  std::string mode = "domain";
+  /// camera.mode: "auto" (the bed, the splash room above it and the projectile's start, from
+  /// the run's first state, fixed for the run), "domain" (the whole box, or every body in free
+  /// space), "window" (the rectangle camera.window) or "follow" (a view camera.width wide
+  /// centred on the projectile)
+  std::string mode = "auto";
   /// camera.window: [x0, y0, x1, y1] [m], x0 < x1 and y0 < y1; required by mode window
   std::optional<std::array<double, 4>> window;
   double width = 0.05;                 ///< camera.width: width of the followed view [m]
+  /// camera.splash: room above the bed's top for the splash, fraction of the bed's depth [-]
+  double splash = 1.0;
 
   bool operator==(const CameraDef&) const = default;
 };
@@ -162,8 +166,15 @@ struct FramesDef {
   int width = 1920;                    ///< output.frames.width [px]
   int height = 1080;                   ///< output.frames.height [px]
   std::string colour = "force";        ///< output.frames.colour: force | speed | size | photoelastic | order
-  std::string colormap = "viridis";    ///< output.frames.colormap: viridis | inferno | magma | cividis
+  /// output.frames.colormap: viridis | inferno | magma | cividis | grey | auto (grey for
+  /// colour photoelastic, viridis for the others)
+  std::string colormap = "auto";
+  /// output.frames.colour_scale: linear | log (a log range spans three decades below its top)
+  std::string colour_scale = "linear";
   bool force_chains = false;           ///< output.frames.force_chains: draw contact segments
+  /// output.frames.fringe_value: photoelastic fringe value f_sigma [N/m]; absent: from each
+  /// state (one fringe at the centre of a disk loaded by its 95th percentile contact force)
+  std::optional<double> fringe_value;
   CameraDef camera;                    ///< output.frames.camera
 
   bool operator==(const FramesDef&) const = default;
@@ -178,8 +189,10 @@ struct MovieDef {
   /// output.movie.interval: simulated time between movie frames [s]; default frames.interval
   std::optional<double> interval;
   std::string colour = "force";        ///< output.movie.colour
-  std::string colormap = "viridis";    ///< output.movie.colormap
+  std::string colormap = "auto";       ///< output.movie.colormap
+  std::string colour_scale = "linear";  ///< output.movie.colour_scale
   bool force_chains = false;           ///< output.movie.force_chains
+  std::optional<double> fringe_value;  ///< output.movie.fringe_value [N/m]
   CameraDef camera;                    ///< output.movie.camera
 
   bool operator==(const MovieDef&) const = default;
@@ -194,12 +207,20 @@ struct CheckpointDef {
   bool operator==(const CheckpointDef&) const = default;
 };
 
+/// output.sheet: the figure sheet `crater render --sheet` makes.
+struct SheetDef {
+  std::string title;                   ///< output.sheet.title: text above the panels; empty: none
+
+  bool operator==(const SheetDef&) const = default;
+};
+
 struct OutputDef {
   double interval = 1.0e-4;            ///< output.interval: trajectory, energy, states [s]
   bool states = true;                  ///< output.states: write states/ for render and view
   CheckpointDef checkpoint;
   FramesDef frames;
   MovieDef movie;
+  SheetDef sheet;
 
   bool operator==(const OutputDef&) const = default;
 };

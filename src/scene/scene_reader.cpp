@@ -38,17 +38,19 @@ const Keys kProjectileKeys{"diameter",          "density",           "velocity",
                            "stop_depth_window", "end_at_stop"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
-const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint"};
+const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
+const Keys kSheetKeys{"title"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};
-const Keys kFramesKeys{"interval", "width",        "height", "colour",
-                       "colormap", "force_chains", "camera"};
-const Keys kMovieKeys{"fps",      "width",        "height", "interval",
-                      "colour",   "colormap",     "force_chains", "camera"};
-const Keys kCameraKeys{"mode", "window", "width"};
+const Keys kFramesKeys{"interval",     "width",        "height",       "colour", "colormap",
+                       "colour_scale", "force_chains", "fringe_value", "camera"};
+const Keys kMovieKeys{"fps",          "width",        "height",       "interval", "colour",
+                      "colormap",     "colour_scale", "force_chains", "fringe_value", "camera"};
+const Keys kCameraKeys{"mode", "window", "width", "splash"};
 
 const Keys kColours{"force", "speed", "size", "photoelastic", "order"};
-const Keys kColormaps{"viridis", "inferno", "magma", "cividis"};
-const Keys kCameraModes{"domain", "window", "follow"};
+const Keys kColormaps{"viridis", "inferno", "magma", "cividis", "grey", "auto"};
+const Keys kCameraModes{"auto", "domain", "window", "follow"};
+const Keys kColourScales{"linear", "log"};
 const Keys kPackingFormats{"csv", "lammps-data", "lammps-dump"};
 
 constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
@@ -278,7 +280,7 @@ void readImageSize(const MapReader& map, std::string_view key, int& out) {
   out = static_cast<int>(*value);
 }
 
-/// camera: {mode, window: [x0, y0, x1, y1], width}; mode window needs a proper rectangle.
+/// camera: {mode, window: [x0, y0, x1, y1], width, splash}; mode window needs a proper rectangle.
 CameraDef readCamera(const NodeRef& ref) {
   CameraDef c;
   const MapReader map(ref, kCameraKeys);
@@ -294,17 +296,20 @@ CameraDef readCamera(const NodeRef& ref) {
     c.window = std::array<double, 4>{w[0], w[1], w[2], w[3]};
   }
   map.number("width", c.width, Bound::positive());
+  map.number("splash", c.splash, Bound::nonNegative());
   if (c.mode == "window" && !c.window) {
     ref.fail("mode window needs window: [x0, y0, x1, y1] [m]");
   }
   return c;
 }
 
-/// The look both frames and movie have: colour map, force chains, camera.
+/// The look both frames and movie have: colour map and scale, force chains, camera.
 template <class Def>
 void readLook(const MapReader& map, Def& def) {
   map.choice("colormap", def.colormap, kColormaps);
+  map.choice("colour_scale", def.colour_scale, kColourScales);
   map.flag("force_chains", def.force_chains);
+  map.optionalNumber("fringe_value", def.fringe_value, Bound::positive());
   if (const auto camera = map.get("camera")) def.camera = readCamera(*camera);
 }
 
@@ -345,6 +350,10 @@ OutputDef readOutput(const NodeRef& ref) {
   }
   if (const auto frames = map.get("frames")) o.frames = readFrames(*frames);
   if (const auto movie = map.get("movie")) o.movie = readMovie(*movie);
+  if (const auto sheet = map.get("sheet")) {
+    const MapReader s(*sheet, kSheetKeys);
+    if (const auto title = s.get("title")) o.sheet.title = readText(*title);
+  }
   return o;
 }
 

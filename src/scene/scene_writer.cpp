@@ -177,7 +177,9 @@ void writeTime(YAML::Emitter& out, const TimeDef& t) {
 template <class Def>
 void writeLook(YAML::Emitter& out, const Def& def) {
   putText(out, "colormap", def.colormap);
+  putText(out, "colour_scale", def.colour_scale);
   putFlag(out, "force_chains", def.force_chains);
+  putOptional(out, "fringe_value", def.fringe_value);
   beginSection(out, "camera");
   putText(out, "mode", def.camera.mode);
   if (def.camera.window) {
@@ -187,6 +189,7 @@ void writeLook(YAML::Emitter& out, const Def& def) {
         << YAML::EndSeq;
   }
   putNumber(out, "width", def.camera.width);
+  putNumber(out, "splash", def.camera.splash);
   out << YAML::EndMap;
 }
 
@@ -215,6 +218,11 @@ void writeOutput(YAML::Emitter& out, const OutputDef& o) {
     putOptional(out, "interval", o.movie.interval);
     putText(out, "colour", o.movie.colour);
     writeLook(out, o.movie);
+    out << YAML::EndMap;
+  }
+  if (!o.sheet.title.empty()) {
+    beginSection(out, "sheet");
+    putText(out, "title", o.sheet.title);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
