@@ -1,6 +1,7 @@
 # The seed's figure 1 (impact, penetration, collapse): one 12 mm glass disk at 40 m/s into
-# the first bed of penetration_sweep.yaml (same bed keys, so the cached bed is reused), with
-# stored states for the figure sheet and a movie:
+# the first primary bed of penetration_sweep.yaml (uniform 1.35-1.65 mm: same bed keys, so
+# the cached bed is reused), with stored states for the figure sheet and a movie
+# (figure1_mono.yaml is the same on the seed-literal mono-sized bed):
 #   crater run scenes/reproduction/figure1.yaml --out runs/figure1
 #   crater render runs/figure1 --sheet 0,0.0005,0.002,0.006,0.015 ... (docs/reproduction.md)
 name: figure1
@@ -10,7 +11,7 @@ contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
 domain: {width: 0.144, height: 0.25}
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
-  size: {kind: mono, diameter: 1.5e-3}
+  size: {kind: uniform, min: 1.35e-3, max: 1.65e-3}
   density: 2500
   count: 8030
   seed: 1

@@ -1,5 +1,7 @@
 # Base scene of the seed's figure 2 (docs/reproduction.md): a glass disk shot straight down
-# into a mono-sized bed of 1.5 mm glass disks. penetration_sweep.yaml varies the speed
+# into a bed of glass disks of 1.5 mm mean diameter, uniform in 1.35-1.65 mm (w = 10 %: 4.4 %
+# of the bulk grains crystalline against 34 % for mono-sized grains, docs/reproduction.md#bed-structure).
+# The seed-literal mono-sized bed is penetration_mono.yaml. penetration_sweep.yaml varies the speed
 # (5..65 m/s), the diameter (with the box and the grain count scaled with it) and the bed
 # seed. Parameters the seed does not give are chosen in docs/reproduction.md#parameters.
 name: penetration
@@ -13,7 +15,7 @@ contact:
 domain: {width: 0.144, height: 0.25}   # 12 projectile diameters wide (12 mm)
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
-  size: {kind: mono, diameter: 1.5e-3}
+  size: {kind: uniform, min: 1.35e-3, max: 1.65e-3}   # primary bed: w = 10 % around 1.5 mm
   density: 2500                   # kg/m^3 (glass)
   count: 8030                     # 10 projectile diameters deep (12 mm)
   seed: 1
@@ -22,9 +24,13 @@ projectile:
   density: 2500                   # kg/m^3 (glass, as the grains)
   velocity: [0, -35]              # m/s
   omega: 0
-  end_at_stop: true               # the run ends 2 ms after the speed falls below 5 cm/s ...
+  stop_depth_change: 0.01         # at rest once the depth stays within 0.01 D (0.12 mm for 12 mm) ...
+  stop_depth_window: 5.0e-3       # s ... for 5 ms (the stop time is the window's start): a 6 mm
+                                  # disk at 5 m/s sinks 0.06 D in the 5 ms to 35 ms, then stays
+                                  # within 0.011 D; at 65 m/s it sinks >= 0.047 D per 5 ms to 60 ms
+  end_at_stop: true               # the run ends there, or 2 ms after the speed falls below 5 cm/s,
 time:
-  end: 0.06                       # s ... or here (the slowest stop seen was 41 ms)
+  end: 0.06                       # s, or here (the 6 mm disk at 65 m/s still sinks at 60 ms)
   dt_fraction: 0.1                # dt = t_c / 10: its depth error is below the bed-to-bed
                                   # spread (docs/accuracy.md), limit 0.19 t_c
 output:

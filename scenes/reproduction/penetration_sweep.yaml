@@ -1,4 +1,6 @@
-# The seed's figure 2: depth against impact speed, three diameters, five beds each.
+# The seed's figure 2: depth against impact speed, three diameters, five beds each, on the
+# primary beds (penetration.yaml: uniform 1.35-1.65 mm, 4.4 % crystalline). The seed-literal
+# mono-sized beds are penetration_mono_sweep.yaml.
 #   crater sweep scenes/reproduction/penetration_sweep.yaml --out runs/penetration
 # The box width and grain count follow the diameter (12 D wide, 10 D deep), so that each
 # projectile sees the same walls and floor in its own units at the least cost.

@@ -87,17 +87,78 @@ vary:
 }
 
 // The studies of docs/reproduction.md: their size and their beds, as the report states.
+// Every run's index, for firstRunOfEachBed.
+std::vector<std::size_t> allRuns(const RunPlan& plan) {
+  std::vector<std::size_t> all(plan.runs.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  return all;
+}
+
+// A size distribution of one kind, the other fields at their defaults.
+SizeDistributionDef monoSize(double diameter) {
+  SizeDistributionDef size;
+  size.diameter = diameter;
+  return size;
+}
+SizeDistributionDef uniformSize(double min, double max) {
+  SizeDistributionDef size;
+  size.kind = "uniform";
+  size.min = min;
+  size.max = max;
+  return size;
+}
+
+// The relative half-width w of a uniform size distribution in [d(1-w), d(1+w)].
+double halfWidth(const SizeDistributionDef& size) { return (size.max - size.min) / (size.max + size.min); }
+
+// The studies run on the primary beds (uniform, w = 10 % around 1.5 mm and 0.9 mm) with the
+// depth rest criterion; the seed-literal mono-sized beds are separate sweeps whose runs are
+// the primary ones with only the bed's size distribution changed.
 TEST(SweepPlan, ShippedStudies) {
   const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
-  std::vector<std::size_t> all(pen.runs.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   EXPECT_EQ(pen.runs.size(), 3u * 13u * 5u);
-  EXPECT_EQ(firstRunOfEachBed(pen, all).size(), 15u);
+  EXPECT_EQ(firstRunOfEachBed(pen, allRuns(pen)).size(), 15u);
+  const RunPlan pen_mono = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_mono_sweep.yaml"));
+  ASSERT_EQ(pen_mono.runs.size(), pen.runs.size());
+  EXPECT_EQ(firstRunOfEachBed(pen_mono, allRuns(pen_mono)).size(), 15u);
+  for (std::size_t k = 0; k < pen.runs.size(); ++k) {
+    const SceneDef& primary = pen.runs[k].scene;
+    EXPECT_EQ(primary.bed.size.kind, "uniform") << k;
+    EXPECT_NEAR(meanDiameter(primary.bed.size), 1.5e-3, 1e-15) << k;
+    EXPECT_NEAR(halfWidth(primary.bed.size), 0.10, 1e-12) << k;
+    EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_change, 0.01) << k;
+    EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_window, 5.0e-3) << k;
+    SceneDef mono = pen_mono.runs[k].scene;
+    EXPECT_EQ(mono.bed.size, monoSize(1.5e-3)) << k;
+    mono.bed.size = primary.bed.size;
+    mono.name = primary.name;
+    mono.source_path = primary.source_path;
+    EXPECT_EQ(mono, primary) << k;
+  }
   const RunPlan spin = buildRunPlan(readSweep(kScenes + "/reproduction/spin_sweep.yaml"));
-  all.resize(spin.runs.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-  EXPECT_EQ(spin.runs.size(), 2u * 5u * 5u);
-  EXPECT_EQ(firstRunOfEachBed(spin, all).size(), 10u);
+  EXPECT_EQ(spin.runs.size(), 5u * 5u);
+  EXPECT_EQ(firstRunOfEachBed(spin, allRuns(spin)).size(), 5u);
+  for (const PlannedRun& run : spin.runs) {
+    EXPECT_EQ(run.scene.bed.size.kind, "uniform");
+    EXPECT_NEAR(meanDiameter(run.scene.bed.size), 0.9e-3, 1e-15);
+    EXPECT_NEAR(halfWidth(run.scene.bed.size), 0.10, 1e-12);
+    EXPECT_DOUBLE_EQ(run.scene.projectiles.front().stop_depth_change, 0.01);
+  }
+  // The seed-literal spin beds: mono-sized 0.9 mm and the seed's uniform 0.7-1.1 mm, each
+  // with the primary scene's other keys (same omegas and seeds).
+  const RunPlan spin_mono = buildRunPlan(readSweep(kScenes + "/reproduction/spin_mono_sweep.yaml"));
+  ASSERT_EQ(spin_mono.runs.size(), 2u * 5u * 5u);
+  EXPECT_EQ(firstRunOfEachBed(spin_mono, allRuns(spin_mono)).size(), 10u);
+  EXPECT_EQ(spin_mono.runs.front().scene.bed.size, monoSize(0.9e-3));
+  EXPECT_EQ(spin_mono.runs.back().scene.bed.size, uniformSize(0.7e-3, 1.1e-3));
+  for (std::size_t k = 0; k < spin_mono.runs.size(); ++k) {
+    SceneDef literal = spin_mono.runs[k].scene;
+    const SceneDef& primary = spin.runs[k % spin.runs.size()].scene;
+    literal.bed.size = primary.bed.size;
+    literal.name = primary.name;
+    literal.source_path = primary.source_path;
+    EXPECT_EQ(literal, primary) << k;
+  }
   // The structure sweep: the penetration study's bed, 1.5 mm mean diameter in every case:
   // mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50 mix in ratio 1.4.
   const RunPlan structure = buildRunPlan(readSweep(kScenes + "/reproduction/bed_structure_sweep.yaml"));

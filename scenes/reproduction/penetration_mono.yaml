@@ -1,0 +1,38 @@
+# The seed-literal case of the seed's figure 2 (docs/reproduction.md): penetration.yaml with
+# the seed's mono-sized bed of 1.5 mm glass disks, a polycrystal (34 % of the bulk grains
+# crystalline, docs/reproduction.md#bed-structure), in place of the primary 10 % uniform bed;
+# every other key is the primary scene's. penetration_mono_sweep.yaml varies the speed
+# (5..65 m/s), the diameter (with the box and the grain count scaled with it) and the bed
+# seed. Parameters the seed does not give are chosen in docs/reproduction.md#parameters.
+name: penetration-mono
+thickness: 1.5e-3                 # m (one grain diameter)
+gravity: [0, -9.81]               # m/s^2
+contact:
+  kn: 1.0e6                       # N/m: overlaps < 1/3 of a grain radius at 65 m/s
+  kt_ratio: 0.2857                # k_t / k_n
+  restitution: 0.5
+  friction: 0.5
+domain: {width: 0.144, height: 0.25}   # 12 projectile diameters wide (12 mm)
+walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
+bed:
+  size: {kind: mono, diameter: 1.5e-3}
+  density: 2500                   # kg/m^3 (glass)
+  count: 8030                     # 10 projectile diameters deep (12 mm)
+  seed: 1
+projectile:
+  diameter: 12.0e-3               # m
+  density: 2500                   # kg/m^3 (glass, as the grains)
+  velocity: [0, -35]              # m/s
+  omega: 0
+  stop_depth_change: 0.01         # at rest once the depth stays within 0.01 D (0.12 mm for 12 mm) ...
+  stop_depth_window: 5.0e-3       # s ... for 5 ms (the stop time is the window's start): a 6 mm
+                                  # disk at 5 m/s sinks 0.06 D in the 5 ms to 35 ms, then stays
+                                  # within 0.011 D; at 65 m/s it sinks >= 0.047 D per 5 ms to 60 ms
+  end_at_stop: true               # the run ends there, or 2 ms after the speed falls below 5 cm/s,
+time:
+  end: 0.06                       # s, or here (the 6 mm disk at 65 m/s still sinks at 60 ms)
+  dt_fraction: 0.1                # dt = t_c / 10: its depth error is below the bed-to-bed
+                                  # spread (docs/accuracy.md), limit 0.19 t_c
+output:
+  interval: 2.5e-4                # s
+  states: false                   # 195 runs: no stored states (render one run by hand)
