@@ -111,9 +111,18 @@ SizeDistributionDef uniformSize(double min, double max) {
 // The relative half-width w of a uniform size distribution in [d(1-w), d(1+w)].
 double halfWidth(const SizeDistributionDef& size) { return (size.max - size.min) / (size.max + size.min); }
 
-// The studies run on the primary beds (uniform, w = 10 % around 1.5 mm and 0.9 mm) with the
-// depth rest criterion; the seed-literal mono-sized beds are separate sweeps whose runs are
-// the primary ones with only the bed's size distribution changed.
+// `scene` with the bed size distribution, name and source file of `like`: a seed-literal run
+// equals its primary run after this when only the bed's sizes differ.
+SceneDef withBedSizeOf(SceneDef scene, const SceneDef& like) {
+  scene.bed.size = like.bed.size;
+  scene.name = like.name;
+  scene.source_path = like.source_path;
+  return scene;
+}
+
+// The penetration study runs on the primary bed (uniform, w = 10 % around 1.5 mm) with the
+// depth rest criterion; the seed-literal mono-sized bed is a separate sweep whose runs are the
+// primary ones with only the bed's size distribution changed.
 TEST(SweepPlan, ShippedStudies) {
   const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
   EXPECT_EQ(pen.runs.size(), 3u * 13u * 5u);
@@ -128,13 +137,31 @@ TEST(SweepPlan, ShippedStudies) {
     EXPECT_NEAR(halfWidth(primary.bed.size), 0.10, 1e-12) << k;
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_change, 0.01) << k;
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_window, 5.0e-3) << k;
-    SceneDef mono = pen_mono.runs[k].scene;
-    EXPECT_EQ(mono.bed.size, monoSize(1.5e-3)) << k;
-    mono.bed.size = primary.bed.size;
-    mono.name = primary.name;
-    mono.source_path = primary.source_path;
-    EXPECT_EQ(mono, primary) << k;
+    EXPECT_EQ(pen_mono.runs[k].scene.bed.size, monoSize(1.5e-3)) << k;
+    EXPECT_EQ(withBedSizeOf(pen_mono.runs[k].scene, primary), primary) << k;
   }
+  // The structure sweep: the penetration study's bed, 1.5 mm mean diameter in every case:
+  // mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50 mix in ratio 1.4.
+  const RunPlan structure = buildRunPlan(readSweep(kScenes + "/reproduction/bed_structure_sweep.yaml"));
+  ASSERT_EQ(structure.runs.size(), 6u * 3u);
+  const double half_width[] = {0.02, 0.05, 0.10, 0.20};
+  for (std::size_t b = 0; b < 6; ++b) {
+    const BedDef& bed = structure.runs[3 * b].scene.bed;
+    EXPECT_NEAR(meanDiameter(bed.size), 1.5e-3, 1e-15) << b;
+    EXPECT_EQ(bed.count, pen.runs.back().scene.bed.count);
+    EXPECT_DOUBLE_EQ(structure.runs[3 * b].scene.domain.width, pen.runs.back().scene.domain.width);
+    if (b >= 1 && b <= 4) {
+      EXPECT_NEAR(halfWidth(bed.size), half_width[b - 1], 1e-12);
+    }
+  }
+  const SizeDistributionDef& mix = structure.runs[15].scene.bed.size;
+  ASSERT_EQ(mix.diameters.size(), 2u);
+  EXPECT_NEAR(mix.diameters[1] / mix.diameters[0], 1.4, 1e-12);
+  EXPECT_EQ(mix.fractions, (std::vector<double>{0.5, 0.5}));
+}
+
+// The spin study likewise: the primary bed is uniform, w = 10 % around 0.9 mm.
+TEST(SweepPlan, ShippedSpinStudies) {
   const RunPlan spin = buildRunPlan(readSweep(kScenes + "/reproduction/spin_sweep.yaml"));
   EXPECT_EQ(spin.runs.size(), 5u * 5u);
   EXPECT_EQ(firstRunOfEachBed(spin, allRuns(spin)).size(), 5u);
@@ -152,31 +179,9 @@ TEST(SweepPlan, ShippedStudies) {
   EXPECT_EQ(spin_mono.runs.front().scene.bed.size, monoSize(0.9e-3));
   EXPECT_EQ(spin_mono.runs.back().scene.bed.size, uniformSize(0.7e-3, 1.1e-3));
   for (std::size_t k = 0; k < spin_mono.runs.size(); ++k) {
-    SceneDef literal = spin_mono.runs[k].scene;
     const SceneDef& primary = spin.runs[k % spin.runs.size()].scene;
-    literal.bed.size = primary.bed.size;
-    literal.name = primary.name;
-    literal.source_path = primary.source_path;
-    EXPECT_EQ(literal, primary) << k;
+    EXPECT_EQ(withBedSizeOf(spin_mono.runs[k].scene, primary), primary) << k;
   }
-  // The structure sweep: the penetration study's bed, 1.5 mm mean diameter in every case:
-  // mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50 mix in ratio 1.4.
-  const RunPlan structure = buildRunPlan(readSweep(kScenes + "/reproduction/bed_structure_sweep.yaml"));
-  ASSERT_EQ(structure.runs.size(), 6u * 3u);
-  const double half_width[] = {0.02, 0.05, 0.10, 0.20};
-  for (std::size_t b = 0; b < 6; ++b) {
-    const BedDef& bed = structure.runs[3 * b].scene.bed;
-    EXPECT_NEAR(meanDiameter(bed.size), 1.5e-3, 1e-15) << b;
-    EXPECT_EQ(bed.count, pen.runs.back().scene.bed.count);
-    EXPECT_DOUBLE_EQ(structure.runs[3 * b].scene.domain.width, pen.runs.back().scene.domain.width);
-    if (b >= 1 && b <= 4) {
-      EXPECT_NEAR((bed.size.max - bed.size.min) / (bed.size.max + bed.size.min), half_width[b - 1], 1e-12);
-    }
-  }
-  const SizeDistributionDef& mix = structure.runs[15].scene.bed.size;
-  ASSERT_EQ(mix.diameters.size(), 2u);
-  EXPECT_NEAR(mix.diameters[1] / mix.diameters[0], 1.4, 1e-12);
-  EXPECT_EQ(mix.fractions, (std::vector<double>{0.5, 0.5}));
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
@@ -189,10 +194,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
-    std::vector<std::size_t> all(plan.runs.size());
-    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
-    EXPECT_EQ(firstRunOfEachBed(plan, all).size(), f.beds) << f.file;
+    EXPECT_EQ(firstRunOfEachBed(plan, allRuns(plan)).size(), f.beds) << f.file;
     EXPECT_EQ(plan.def.plot.kind, "convergence") << f.file;
     std::map<std::string, std::set<std::uint64_t>> seeds;  // set-up -> its bed seeds
     for (const PlannedRun& run : plan.runs) seeds[run.labels.front()].insert(run.scene.bed.seed);
