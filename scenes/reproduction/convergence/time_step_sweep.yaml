@@ -4,16 +4,16 @@
 # paired difference is that of the whole set-up. Pass: the 95 % interval of the paired
 # relative difference in depth within +-5 %.
 #   crater sweep scenes/reproduction/convergence/time_step_sweep.yaml --out runs/convergence-time-step
-# The bed is the base scene's, so these sweeps follow the study's primary bed. On the
-# seed-literal mono-sized bed the 6 mm disk rebounds at 65 m/s (seed 1: max depth 0.94 mm,
-# then it leaves the bed); on a 10 % uniform bed (1.35-1.65 mm) it reaches 20.1 mm in 60 ms
-# (13.6 s wall for the run, bed preparation included).
+# The bed is the base scene's, so these sweeps follow the study's primary bed. The 9 mm disk
+# (12 D x 10 D bed, 4,517 grains): on this bed at 65 m/s the 6 mm disk rebounds on seeds 2
+# and 3 (final depth -10 and -41 mm: above the surface) and the 9 mm disk on seeds 1 and 2
+# (-33 and -76 mm), so the pairs mix outcomes; docs/reproduction.md#convergence-of-the-set-up.
 name: convergence-time-step
 scene: ../penetration.yaml
 set:
-  projectile.diameter: 6.0e-3
-  domain.width: 0.072
-  bed.count: 2008
+  projectile.diameter: 9.0e-3
+  domain.width: 0.108
+  bed.count: 4517
   projectile.velocity: [0, -65]
 vary:
   - {key: time.dt_fraction, column: dt_fraction, values: [0.1, 0.02]}
