@@ -9,6 +9,8 @@
 name: bed-structure
 scene: penetration.yaml
 set:
+  contact.kn: 1.0e6               # N/m and t_c/10: the set-up the table was measured at
+  time.dt_fraction: 0.1
   time.end: 1.0e-5
 vary:
   - key: bed.size

@@ -7,7 +7,7 @@
 name: figure1
 thickness: 1.5e-3
 gravity: [0, -9.81]
-contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
+contact: {kn: 4.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
 domain: {width: 0.144, height: 0.25}
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
@@ -20,7 +20,7 @@ projectile:
   density: 2500
   velocity: [0, -40]
   end_at_stop: false              # show the collapse after the stop too
-time: {end: 0.015, dt_fraction: 0.1}
+time: {end: 0.015, dt_fraction: 0.02}
 output:
   interval: 2.5e-4                # s: states for the sheet, movie frames
   movie:

@@ -121,7 +121,7 @@ SceneDef withBedSizeOf(SceneDef scene, const SceneDef& like) {
 }
 
 // The penetration study runs on the primary bed (uniform, w = 10 % around 1.5 mm) with the
-// depth rest criterion; the seed-literal mono-sized bed is a separate sweep whose runs are the
+// depth rest criterion, k_n = 4e6 N/m and dt = t_c/50; the seed-literal mono-sized bed is a separate sweep whose runs are the
 // primary ones with only the bed's size distribution changed.
 TEST(SweepPlan, ShippedStudies) {
   const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
@@ -137,6 +137,8 @@ TEST(SweepPlan, ShippedStudies) {
     EXPECT_NEAR(halfWidth(primary.bed.size), 0.10, 1e-12) << k;
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_change, 0.01) << k;
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_window, 5.0e-3) << k;
+    EXPECT_DOUBLE_EQ(primary.contact.kn, 4.0e6) << k;  // the finer set-up of the convergence rows
+    EXPECT_DOUBLE_EQ(primary.time.dt_fraction, 0.02) << k;
     EXPECT_EQ(pen_mono.runs[k].scene.bed.size, monoSize(1.5e-3)) << k;
     EXPECT_EQ(withBedSizeOf(pen_mono.runs[k].scene, primary), primary) << k;
   }
