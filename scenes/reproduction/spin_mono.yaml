@@ -7,12 +7,13 @@ name: spin-mono
 thickness: 1.5e-3
 gravity: [0, -9.81]
 contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
-domain: {width: 0.08, height: 0.15}    # 10 projectile diameters
+domain: {width: 0.12, height: 0.15}    # 15 projectile diameters: the larger bed of the
+                                       # spin-bed convergence sweep, since the 10 D x 5 D one failed
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
   size: {kind: mono, diameter: 0.9e-3}
   density: 2500
-  count: 4300                     # about 4.2 cm deep (5 D)
+  count: 9675                     # about 6.3 cm deep (7.5 D)
   seed: 1
 projectile:
   diameter: 8.0e-3

@@ -172,6 +172,9 @@ TEST(SweepPlan, ShippedSpinStudies) {
     EXPECT_NEAR(meanDiameter(run.scene.bed.size), 0.9e-3, 1e-15);
     EXPECT_NEAR(halfWidth(run.scene.bed.size), 0.10, 1e-12);
     EXPECT_DOUBLE_EQ(run.scene.projectiles.front().stop_depth_change, 0.01);
+    // The larger bed of the spin-bed convergence sweep: 15 D x 7.5 D for the 8 mm disk.
+    EXPECT_DOUBLE_EQ(run.scene.domain.width, 0.12);
+    EXPECT_EQ(run.scene.bed.count, 9675);
   }
   // The seed-literal spin beds: mono-sized 0.9 mm and the seed's uniform 0.7-1.1 mm, each
   // with the primary scene's other keys (same omegas and seeds).
