@@ -33,7 +33,7 @@ projectile:
                                   # (both at the former k_n = 1e6, t_c/10)
   end_at_stop: true               # the run ends there, or 2 ms after the speed falls below 5 cm/s,
 time:
-  end: 0.06                       # s, or here (the 6 mm disk at 65 m/s still sinks at 60 ms)
+  end: 0.06                       # s, or here (the 6 mm disk at 65 m/s still moves at 60 ms)
   dt_fraction: 0.02               # dt = t_c / 50: t_c / 10 was not shown converged (the same
                                   # section); the limit is 0.19 t_c
 output:
