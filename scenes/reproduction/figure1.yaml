@@ -1,16 +1,17 @@
 # The seed's figure 1 (impact, penetration, collapse): one 12 mm glass disk at 40 m/s into
-# the first bed of penetration_sweep.yaml (same bed keys, so the cached bed is reused), with
-# stored states for the figure sheet and a movie:
+# the first primary bed of penetration_sweep.yaml (uniform 1.35-1.65 mm: same bed keys, so
+# the cached bed is reused), with stored states for the figure sheet and a movie
+# (figure1_mono.yaml is the same on the seed-literal mono-sized bed):
 #   crater run scenes/reproduction/figure1.yaml --out runs/figure1
 #   crater render runs/figure1 --sheet 0,0.0005,0.002,0.006,0.015 ... (docs/reproduction.md)
 name: figure1
 thickness: 1.5e-3
 gravity: [0, -9.81]
-contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
+contact: {kn: 4.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
 domain: {width: 0.144, height: 0.25}
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
-  size: {kind: mono, diameter: 1.5e-3}
+  size: {kind: uniform, min: 1.35e-3, max: 1.65e-3}
   density: 2500
   count: 8030
   seed: 1
@@ -19,7 +20,7 @@ projectile:
   density: 2500
   velocity: [0, -40]
   end_at_stop: false              # show the collapse after the stop too
-time: {end: 0.015, dt_fraction: 0.1}
+time: {end: 0.015, dt_fraction: 0.02}
 output:
   interval: 2.5e-4                # s: states for the sheet, movie frames
   movie:
