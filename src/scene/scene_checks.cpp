@@ -72,9 +72,10 @@ double leastMeanSquareDiameter(const SizeDistributionDef& size) {
 
 /// The least depth [m] a bed of `count` grains can have in a box `width` wide: its grains'
 /// area count * pi/4 * E[d^2] at the densest packing of disks, phi = pi / (2 sqrt 3) = 0.9069,
-/// spread over the width. 0 without a bed.
+/// spread over the width. 0 without a bed, and for a given bed (bed.file), whose grains are
+/// only known once its file is read: the floor is then the bound.
 double leastBedDepth(const SceneDef& scene) {
-  if (!scene.bed.present) return 0.0;
+  if (!scene.bed.present || !scene.bed.file.empty()) return 0.0;
   const double phi = std::numbers::pi / (2.0 * std::sqrt(3.0));
   return static_cast<double>(scene.bed.count) * 0.25 * std::numbers::pi *
          leastMeanSquareDiameter(scene.bed.size) / (phi * scene.domain.width);

@@ -102,7 +102,7 @@ SizeDistributionDef monoSize(double diameter) {
 }
 SizeDistributionDef uniformSize(double min, double max) {
   SizeDistributionDef size;
-  size.kind = "uniform";
+  size.kind = SizeKind::kUniform;
   size.min = min;
   size.max = max;
   return size;
@@ -132,7 +132,7 @@ TEST(SweepPlan, ShippedStudies) {
   EXPECT_EQ(firstRunOfEachBed(pen_mono, allRuns(pen_mono)).size(), 15u);
   for (std::size_t k = 0; k < pen.runs.size(); ++k) {
     const SceneDef& primary = pen.runs[k].scene;
-    EXPECT_EQ(primary.bed.size.kind, "uniform") << k;
+    EXPECT_EQ(primary.bed.size.kind, SizeKind::kUniform) << k;
     EXPECT_NEAR(meanDiameter(primary.bed.size), 1.5e-3, 1e-15) << k;
     EXPECT_NEAR(halfWidth(primary.bed.size), 0.10, 1e-12) << k;
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_change, 0.01) << k;
@@ -168,7 +168,7 @@ TEST(SweepPlan, ShippedSpinStudies) {
   EXPECT_EQ(spin.runs.size(), 5u * 5u);
   EXPECT_EQ(firstRunOfEachBed(spin, allRuns(spin)).size(), 5u);
   for (const PlannedRun& run : spin.runs) {
-    EXPECT_EQ(run.scene.bed.size.kind, "uniform");
+    EXPECT_EQ(run.scene.bed.size.kind, SizeKind::kUniform);
     EXPECT_NEAR(meanDiameter(run.scene.bed.size), 0.9e-3, 1e-15);
     EXPECT_NEAR(halfWidth(run.scene.bed.size), 0.10, 1e-12);
     EXPECT_DOUBLE_EQ(run.scene.projectiles.front().stop_depth_change, 0.01);
