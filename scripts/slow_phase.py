@@ -24,7 +24,10 @@ Quantities (SI units in the files, mm and ms in the table):
 - the slow phase runs from 5 ms after impact to the run's end; its mean resistance is
   1 + (v_y(end) - v_y(5 ms)) / (g Delta t);
 - the late fraction (d_end - d(t_1%)) / d_end: the share of the final depth gained after
-  the bed has come to rest in this sense.
+  the bed has come to rest in this sense;
+- the friction share: the part of the energy dissipated in the slow phase that tangential
+  friction takes (dissipated_friction / (dissipated_normal + dissipated_friction), the
+  increments of energy.csv's columns from 5 ms after impact to the end).
 
     /usr/bin/python3 scripts/slow_phase.py [runs/slow_phase] [--out media/reproduction/slow_phase.png]
 """
@@ -98,6 +101,8 @@ def load_run(folder):
         "depth": p["surface_y"] - (traj["y"] - r), "e_bed": np.maximum(k_all - k_proj, 0.0),
         "t_mid": t_mid, "resistance": resistance, "wall_s": summary["wall_time_s"],
         "stop": p["stop_criterion"] if p["stopped"] else "cap",
+        "diss_n": np.interp(t, energy["t"], energy["dissipated_normal"]),
+        "diss_f": np.interp(t, energy["t"], energy["dissipated_friction"]),
         **in_bed_energy(folder, s, p["surface_y"]),
     }
 
@@ -148,7 +153,10 @@ def table_row(run):
         return ((d_end - np.interp(t_quiet, t, depth)) / d_end
                 if d_end > 0 and not math.isnan(t_quiet) else math.nan)
     ms = [(x - run["t_impact"]) * 1e3 for x in (first, stays, first_in, stays_in)]
-    return at + [d_end * 1e3, t[-1] * 1e3] + ms + [slow_r, late(stays), late(stays_in)]
+    d_n = run["diss_n"][-1] - np.interp(t5, t, run["diss_n"])
+    d_f = run["diss_f"][-1] - np.interp(t5, t, run["diss_f"])
+    return at + [d_end * 1e3, t[-1] * 1e3] + ms + [slow_r, late(stays), late(stays_in),
+                                                   d_f / (d_n + d_f)]
 
 
 def fmt(x, digits):
@@ -159,7 +167,7 @@ def print_table(runs):
     head = (["v [m/s]", "e"] + [f"d({ms} ms)" for ms in TABLE_TIMES_MS]
             + ["d end", "t end [ms]", "end by", "t_1% all: first, stays [ms]",
                "t_1% in bed: first, stays [ms]", "slow R [m g]", "late share: all, in bed",
-               "wall [s]"])
+               "friction share", "wall [s]"])
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for run in runs:
@@ -167,7 +175,7 @@ def print_table(runs):
         cells = [f"{run['v0']:g}", f"{run['e']:g}"] + [f"{x:.2f}" for x in row[:5]]
         cells += [f"{row[5]:.1f}", run["stop"], f"{fmt(row[6], 1)}, {fmt(row[7], 1)}",
                   f"{fmt(row[8], 1)}, {fmt(row[9], 1)}", f"{row[10]:.2f}",
-                  f"{fmt(row[11], 2)}, {fmt(row[12], 2)}", f"{run['wall_s']:.0f}"]
+                  f"{fmt(row[11], 2)}, {fmt(row[12], 2)}", f"{row[13]:.2f}", f"{run['wall_s']:.0f}"]
         print("| " + " | ".join(cells) + " |")
     print("(depths d in mm, times after impact except t end; d end <= 0: the disk is at or above the "
           "surface; never: not below 1 % to the run's end)")
@@ -186,11 +194,11 @@ def draw(runs, out):
         for run in sorted((r for r in runs if r["v0"] == v), key=lambda r: r["e"]):
             c, lab = COLOURS.get(run["e"], "k"), f"e = {run['e']:g}"
             t_ms = (run["t"] - run["t_impact"]) * 1e3
-            ke_ax.semilogy(t_ms, np.maximum(run["e_bed"], 1e-12), color=c, lw=1, label=lab + ", all grains")
+            ke_ax.semilogy(t_ms, np.maximum(run["e_bed"], 1e-12), color=c, lw=1)
             if len(run["t_in"]):
                 ke_ax.semilogy((run["t_in"] - run["t_impact"]) * 1e3, np.maximum(run["e_in"], 1e-12),
-                               color=c, ls="--", marker=".", ms=3, lw=1, label=lab + ", below the surface")
-            f_ax.plot((run["t_mid"] - run["t_impact"]) * 1e3, smooth(run["resistance"], FORCE_SMOOTHING), color=c, lw=1, label=lab)
+                               color=c, ls="--", marker=".", ms=3, lw=1)
+            f_ax.plot((run["t_mid"] - run["t_impact"]) * 1e3, smooth(run["resistance"], FORCE_SMOOTHING), color=c, lw=1)
             d_ax.plot(t_ms, run["depth"] * 1e3, color=c, lw=1.2, label=lab)
             _, stays = quiet_times(run, "t_in", "e_in")
             if not math.isnan(stays):
@@ -210,7 +218,10 @@ def draw(runs, out):
         d_ax.set_xlabel("time after impact [ms]")
         for ax in (ke_ax, f_ax, d_ax):
             ax.grid(alpha=0.3)
-        ke_ax.legend(fontsize=8)
+        ke_ax.plot([], [], color="k", lw=1, label="all grains (energy.csv)")
+        ke_ax.plot([], [], color="k", ls="--", marker=".", lw=1, label="grains below the surface")
+        ke_ax.legend(fontsize=8, loc="upper right")
+        d_ax.legend(fontsize=8, loc="lower right")
     fig.suptitle(f"The slow phase: primary bed (w = 10 %), seed {runs[0]['seed']:g}, k$_n$ = 4e6 N/m, dt = t$_c$/50")
     fig.tight_layout()
     os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
