@@ -191,6 +191,13 @@ BedDef readBed(const NodeRef& ref) {
     b.file = readText(*file);
     if (b.file.empty()) file->fail("must be the path of a packing file, got ''");
   }
+  // The given bed's own keys mean nothing to a deposited bed: refused there rather than
+  // ignored (and dropped when the scene is written back).
+  for (const char* key : {"format", "overlap_tolerance", "relax"}) {
+    if (b.file.empty() && map.has(key)) {
+      map.get(key)->fail(std::string("applies only to a given bed; add bed.file or remove bed.") + key);
+    }
+  }
   map.choice("format", b.format, kPackingFormats);
   map.number("overlap_tolerance", b.overlap_tolerance, Bound::unitOpenClosed());
   map.number("relax", b.relax, Bound::nonNegative());

@@ -59,6 +59,8 @@ const std::vector<BadCase> kBadCases = {
     {"unknown key, no near match", "zebra: 1\n", {}, {"1:1:", "unknown key 'zebra'; allowed:"}},
     {"negative depth rest band", "projectile: {stop_depth_change: -0.01}\n", {},
      {"scenes/a.yaml:1:33: projectile.stop_depth_change: must be >= 0, got -0.01"}},
+    {"given-bed key on a deposited bed", "bed:\n  relax: 0.01\n", {},
+     {"scenes/a.yaml:2:10: bed.relax: applies only to a given bed; add bed.file or remove bed.relax"}},
     {"typo in the depth rest window", "projectile: {stop_depth_windw: 0.005}\n", {},
      {"unknown key 'projectile.stop_depth_windw'", "did you mean 'projectile.stop_depth_window'?"}},
     {"syntax error", "contact: [1, 2\nbed: 3\n", {}, {"scenes/a.yaml:2:", "YAML syntax error"}},
