@@ -43,7 +43,8 @@ usage:
   crater --help | --version
 
   --set KEY=VALUE overrides one scene value; KEY is a dotted path (bed.seed=3,
-  projectile.velocity=[0,-35]); VALUE is read as YAML. Every subcommand has --help.
+  projectile.velocity=[0,-35]); VALUE is read as YAML, and null removes the key
+  (output.frames=null: no frames). Every subcommand has --help.
 
 exit codes: 0 done, 2 bad input, 3 numerical failure, 130 interrupted
 )";

@@ -89,12 +89,19 @@ std::size_t listIndex(const YAML::Node& node, const PathStep& step, const std::s
   return *index;
 }
 
+/// VALUE written as YAML's null (`null`, `Null`, `NULL`, `~`): the option removes KEY. An
+/// empty VALUE is not one: it stays a value, which a number then refuses ("got nothing").
+bool isNullText(const std::string& text) {
+  return text == "null" || text == "Null" || text == "NULL" || text == "~";
+}
+
 void applyOne(YAML::Node& root, const std::string& option, SceneSource& source) {
   const std::size_t equals = option.find('=');
   if (equals == std::string::npos || equals == 0) {
     throw InputError("--set " + option + ": expected KEY=VALUE, as in --set time.end=0.02");
   }
   const std::string key = option.substr(0, equals);
+  const bool remove = isNullText(option.substr(equals + 1));
   YAML::Node value;
   try {
     value = YAML::Load(option.substr(equals + 1));
@@ -127,11 +134,16 @@ void applyOne(YAML::Node& root, const std::string& option, SceneSource& source) 
                          step.name + "'");
       }
       path += (path.empty() ? "" : ".") + step.name;
+      if (last && remove) {
+        node.remove(step.name);
+        return;
+      }
       if (last) {
         node[step.name] = value;
         break;
       }
       std::optional<YAML::Node> child = findInMap(node, step.name);
+      if (remove && (!child || child->IsNull())) return;  // nothing there to remove
       if (!child || child->IsNull()) {
         // A missing section is created, so the override turns it on (output.frames...).
         YAML::Node created(YAML::NodeType::Map);

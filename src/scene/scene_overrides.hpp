@@ -15,7 +15,8 @@ namespace crater {
 /// Applies each "KEY=VALUE" in order to `root` (a map). KEY is a dotted path
 /// ("projectile.velocity", "bodies.0.vx" or "bodies[0].vx"); VALUE is read as YAML. Missing
 /// maps on the way are created (so output.frames.interval=1e-3 turns frames on); list
-/// entries must exist. Every node written is recorded in `source`, so messages about it
+/// entries must exist. VALUE `null` (or `~`) removes KEY from its map, as if the file never
+/// had it (output.frames=null turns frames off; a value takes its default). Every node written is recorded in `source`, so messages about it
 /// say "--set KEY" and unknown keys are reported when the tree is read.
 void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
                     SceneSource& source);

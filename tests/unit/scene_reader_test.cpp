@@ -456,6 +456,37 @@ TEST(SceneOverrides, SetCreatesMissingSectionsAndLaterOnesWin) {
   EXPECT_FALSE(s.time.dt.has_value());
 }
 
+// --set KEY=null removes KEY, as if the file never had it: frames and movie are then off,
+// an optional value is unset and a number takes its default. A null on a path that is
+// absent creates nothing on the way.
+TEST(SceneOverrides, SetNullRemovesTheKey) {
+  const std::string scene =
+      "output:\n  frames: {interval: 1e-3, width: 640}\n  movie: {fps: 24, interval: 2e-3}\n"
+      "projectile: {x: 0.1}\ntime: {end: 0.03}\n";
+  const SceneDef off = parseScene(scene, kFile, {"output.frames=null", "output.movie=~"});
+  EXPECT_FALSE(off.output.frames.present);
+  EXPECT_FALSE(off.output.movie.present);
+  EXPECT_EQ(writeScene(off).find("frames"), std::string::npos);
+  EXPECT_EQ(writeScene(off).find("movie"), std::string::npos);
+  const SceneDef unset = parseScene(scene, kFile, {"projectile.x=null", "time.end=NULL",
+                                                   "output.movie.interval=Null"});
+  EXPECT_FALSE(unset.projectiles.at(0).x.has_value());
+  EXPECT_DOUBLE_EQ(unset.time.end, TimeDef{}.end);
+  EXPECT_TRUE(unset.output.movie.present);
+  EXPECT_FALSE(unset.output.movie.interval.has_value());
+  EXPECT_EQ(unset.output.frames.width, 640);
+  // Nothing to remove: no section is created on the way, and a later --set turns it on again.
+  const SceneDef none = parseScene("name: a\n", kFile, {"output.frames.camera=null"});
+  EXPECT_FALSE(none.output.frames.present);
+  const SceneDef again =
+      parseScene(scene, kFile, {"output.frames=null", "output.frames.interval=5e-3"});
+  EXPECT_TRUE(again.output.frames.present);
+  EXPECT_EQ(again.output.frames.width, 1920);
+  EXPECT_DOUBLE_EQ(again.output.frames.interval, 5e-3);
+  // An empty VALUE is not null: a number still refuses it.
+  EXPECT_NE(errorOf(scene, {"time.end="}).find("got nothing"), std::string::npos);
+}
+
 TEST(SceneOverrides, SetChangesTheLookOfFramesAndMovie) {
   // What `crater render RUN_DIR --set ...` relies on: every look key is reachable by --set.
   const SceneDef s = parseScene(kFullScene, kFile,
