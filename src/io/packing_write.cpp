@@ -1,29 +1,19 @@
 // Writers of the three packing formats (packing_file.hpp). Every number has 17 significant
 // digits (%.17g), enough for any double to read back to the same bits.
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
+#include "io/number_columns.hpp"
 #include "io/packing_file.hpp"
 
 namespace crater {
 namespace {
 
-void put(std::string& out, double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  out += buffer;
-}
+void put(std::string& out, double v) { appendNumber(out, v, kExactDigits); }
 
 /// Numbers separated by `separator`, then a newline.
 void putRow(std::string& out, char separator, std::initializer_list<double> values) {
-  bool first = true;
-  for (const double v : values) {
-    if (!first) out += separator;
-    put(out, v);
-    first = false;
-  }
-  out += '\n';
+  appendRow(out, separator, values, kExactDigits);
 }
 
 const char* kindText(BodyKind kind) {

@@ -1,31 +1,11 @@
 #include "run/run_outputs.hpp"
 
-#include <cstdio>
 #include <string>
 
+#include "io/number_columns.hpp"
 #include "io/state_store.hpp"
 
 namespace crater {
-namespace {
-
-// Shortest text that reads back to nearly the same double, for tables.
-void appendNumber(std::string& line, double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  line += buffer;
-}
-
-void appendRow(std::string& line, std::initializer_list<double> values) {
-  bool first = true;
-  for (double v : values) {
-    if (!first) line += ',';
-    appendNumber(line, v);
-    first = false;
-  }
-  line += '\n';
-}
-
-}  // namespace
 
 const char* kindName(BodyKind kind) {
   switch (kind) {
@@ -63,12 +43,16 @@ void RunOutputs::record(const World& world, const EnergyReport& e, double relati
   if (trajectory_) {
     const Particles& p = world.particles();
     const std::uint32_t k = world.indexOf(*projectile_);
-    appendRow(line, {t, p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.sums[k].fx, p.sums[k].fy, p.sums[k].torque});
+    appendRow(line, ',',
+              {t, p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.sums[k].fx, p.sums[k].fy, p.sums[k].torque},
+              kTableDigits);
     trajectory_->write(line);
     line.clear();
   }
-  appendRow(line, {t, e.kinetic, e.rotational, e.elastic, e.gravitational, e.dissipated_normal,
-                   e.dissipated_friction, e.external_work, e.residual, relative_residual});
+  appendRow(line, ',',
+            {t, e.kinetic, e.rotational, e.elastic, e.gravitational, e.dissipated_normal,
+             e.dissipated_friction, e.external_work, e.residual, relative_residual},
+            kTableDigits);
   energy_->write(line);
   // Keep the .part files current on disk so that a killed run loses little.
   if (++rows_since_flush_ >= 50) {
@@ -97,7 +81,7 @@ void RunOutputs::finish(const World& world) {
   for (std::uint32_t id = 0; id < p.size(); ++id) {
     const std::uint32_t k = world.indexOf(id);
     text += std::to_string(id) + ',' + kindName(p.kind[k]) + ',';
-    appendRow(text, {p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.radius[k]});
+    appendRow(text, ',', {p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.radius[k]}, kTableDigits);
   }
   writeFileAtomically(dir_ / "final_state.csv", text);
   if (trajectory_) trajectory_->commit();
