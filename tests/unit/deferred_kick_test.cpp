@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "support/test_support.hpp"
@@ -53,6 +54,13 @@ struct Case {
   int threads;
   double damping;
 };
+
+// How a case reads in ctest's test names: "friction 0.5, Verlet, 2 threads, damping 30".
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "friction " << c.friction << ", "
+      << (c.integrator == Integrator::kVelocityVerlet ? "Verlet" : "Euler") << ", " << c.threads
+      << (c.threads == 1 ? " thread" : " threads") << ", damping " << c.damping;
+}
 
 class DeferredKick : public testing::TestWithParam<Case> {};
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <ostream>
 
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
@@ -32,6 +33,12 @@ struct ExtremeCase {
   double max_residual = 0.0;
   double min_overlap = 0.0, max_overlap = 0.0;
 };
+
+// How the case reads in ctest's test names and in failures: "kn_1e3 finishes" or
+// "speed_300 stops with exit 3" (the bounds are in the table below).
+void PrintTo(const ExtremeCase& c, std::ostream* os) {
+  *os << c.scene << (c.runs ? " finishes" : " stops with exit 3");
+}
 
 class Extreme : public ::testing::TestWithParam<ExtremeCase> {};
 
