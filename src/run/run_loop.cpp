@@ -109,8 +109,9 @@ RunLoop::RunLoop(const SceneDef& scene, RunOptions& options, std::optional<RunCh
 RunResult RunLoop::run() {
   try {
     start();
-    while (!endTimeReached() && step()) {
-    }
+    bool going = true;
+    while (going && !endTimeReached()) going = step();
+    // A run that ends between output times still gets a row of its last state.
     if (result_.status == "done" && world_.steps() != loop_.last_recorded_step) record();
   } catch (const NumericalFailure& failure) {
     result_ = {"failed", 3, failure.what() + keptCheckpoint(), 0};
@@ -145,7 +146,7 @@ bool RunLoop::step() {
   }
   if (!options_.sinks.empty()) feedSinks();
   progress_.update(world_.time(), scene_.time.end, world_.steps());
-  if (tracker_ && scene_.projectiles.front().end_at_stop && tracker_->atRest()) return false;
+  if (stoppedAtRest()) return false;
   if (options_.interrupted && options_.interrupted()) {
     result_ = {"interrupted", 130, "interrupted by a signal", 0};
     saveCheckpoint();
@@ -153,6 +154,11 @@ bool RunLoop::step() {
   }
   checkpointIfDue();
   return true;
+}
+
+// projectile.end_at_stop: the run ends once the tracker sees the projectile at rest.
+bool RunLoop::stoppedAtRest() const {
+  return tracker_ && scene_.projectiles.front().end_at_stop && tracker_->atRest();
 }
 
 // The end time, to within half a step.

@@ -39,6 +39,7 @@ class RunLoop {
   /// One step and what follows it; false when the run stops before its end time.
   bool step();
   bool endTimeReached() const;
+  bool stoppedAtRest() const;
   bool outputDue() const;
   void record();
   void observe();
