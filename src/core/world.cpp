@@ -20,6 +20,13 @@ std::uint32_t World::add(const BodySpec& spec) {
   return id;
 }
 
+void World::setVelocity(std::uint32_t id, double vx, double vy) {
+  settle();
+  const std::uint32_t k = index_of_id_.at(id);
+  particles_.vx[k] = particles_.vx_pred[k] = vx;
+  particles_.vy[k] = particles_.vy_pred[k] = vy;
+}
+
 StepChoice World::timeStep() const {
   const Particles& p = particles_;
   // The lightest mobile bodies make the fastest contacts.

@@ -96,6 +96,11 @@ class World {
   };
   Motion motion(std::uint32_t index) const;
 
+  /// Gives the body with this id the velocity (vx, vy) [m/s] between steps (a script driving
+  /// a projectile). Does the pending half-kick first, so the new velocity replaces a
+  /// full-step one; the next step kicks from it.
+  void setVelocity(std::uint32_t id, double vx, double vy);
+
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return dt_; }
