@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -17,6 +18,50 @@ std::uint32_t World::add(const BodySpec& spec) {
   if (started_) throw std::logic_error("World::add after start()");
   const std::uint32_t id = particles_.add(spec, config_.thickness);
   index_of_id_.push_back(id);
+  return id;
+}
+
+std::uint32_t World::addBody(const BodySpec& spec) {
+  if (!started_) return add(spec);
+  settle();
+  const Particles& p = particles_;
+  auto refuse = [&](const std::string& why) {
+    std::ostringstream msg;
+    msg << "the body added at (" << spec.x << ", " << spec.y << ") m with radius " << spec.radius
+        << " m " << why;
+    throw InputError(msg.str());
+  };
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double dx = p.x[k] - spec.x, dy = p.y[k] - spec.y, reach = p.radius[k] + spec.radius;
+    if (!(dx * dx + dy * dy >= reach * reach)) refuse("overlaps body " + std::to_string(p.id[k]));
+  }
+  static const char* kWallNames[] = {"left", "right", "bottom", "top"};
+  for (int w = 0; w < 4; ++w) {
+    if (config_.walls.present[w] && !(config_.walls.distance(w, spec.x, spec.y) >= spec.radius)) {
+      refuse(std::string("overlaps the ") + kWallNames[w] + " wall (or lies beyond it)");
+    }
+  }
+  Particles before = particles_;
+  const std::uint32_t id = particles_.add(spec, config_.thickness);
+  const StepChoice choice = timeStep();
+  if (dt_ > choice.limit) {
+    particles_ = std::move(before);
+    std::ostringstream why;
+    why << "would need a step of at most " << choice.limit << " s (set by the "
+        << choice.limiting_pair << "); the world steps dt = " << dt_ << " s";
+    refuse(why.str());
+  }
+  const std::uint32_t k = id;  // appended: its index is its id
+  index_of_id_.push_back(k);
+  min_radius_ = std::min(min_radius_, spec.radius);
+  if (p.inv_mass[k] == 0.0 || p.rotation[k] == RotationMode::kDriven) constrained_.push_back(k);
+  neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law, config_.neighbours);
+  // Its energy enters the balance as it enters the world (it touches nothing yet).
+  const double inertia = 0.5 * p.mass[k] * p.radius[k] * p.radius[k];
+  reference_energy_ += 0.5 * p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) +
+                       0.5 * inertia * p.omega[k] * p.omega[k] -
+                       p.gravity_scale[k] * p.mass[k] *
+                           (config_.gravity.x() * p.x[k] + config_.gravity.y() * p.y[k]);
   return id;
 }
 

@@ -96,6 +96,12 @@ class World {
   };
   Motion motion(std::uint32_t index) const;
 
+  /// Adds a body to a started world between steps (a script dropping a second projectile);
+  /// returns its id. The step stays as it is: InputError if the body's contacts would need
+  /// a shorter one (the stability limit with it is below dt), or if it overlaps a body or a
+  /// wall. The neighbour lists are built again with it (contact history kept), and the
+  /// energy balance's reference takes in its energy. Before start(), add() does.
+  std::uint32_t addBody(const BodySpec& spec);
   /// Gives the body with this id the velocity (vx, vy) [m/s] between steps (a script driving
   /// a projectile). Does the pending half-kick first, so the new velocity replaces a
   /// full-step one; the next step kicks from it.
