@@ -14,6 +14,7 @@ option(CRATER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CRATER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
 option(CRATER_BUILD_FUZZ "Build only the core and scene layers and the libFuzzer target (clang)" OFF)
+option(CRATER_WITH_PYTHON "Build the Python module crater (pybind11), where pybind11 and numpy are found" ON)
 option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 
 # Deliberate faults for scripts/mutations.sh, which shows that the validation tests catch
@@ -116,6 +117,9 @@ if(CRATER_WITH_RENDER)
 endif()
 if(TARGET crater_render)
   include(cmake/view.cmake OPTIONAL)
+endif()
+if(CRATER_WITH_PYTHON)
+  include(cmake/python.cmake)
 endif()
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

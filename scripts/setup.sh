@@ -22,6 +22,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
   libcpp-httplib-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-pytest
+  pybind11-dev python3-dev
   clang libclang-rt-dev llvm
   lammps
 )
