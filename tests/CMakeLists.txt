@@ -83,5 +83,19 @@ endif()
 # The sweep statistics of scripts/sweep_stats.py and plot_sweep.py, by pytest (tests/python/):
 # skipped (exit 77) where pytest is missing, failed then under CI=true.
 add_test(NAME python.sweep_stats
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh test_sweep_stats.py)
 set_tests_properties(python.sweep_stats PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The Python module crater (cmake/python.cmake) by pytest, imported from build/python, against
+# the crater program: tests/python/test_crater_*.py and the examples.
+if(TARGET crater_python)
+  add_test(NAME python.module
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh
+                   test_crater_scene.py test_crater_world.py test_crater_runs.py)
+  set_tests_properties(python.module PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "CRATER_PYTHON=${CRATER_PYTHON};CRATER_PYTHON_DIR=${CMAKE_BINARY_DIR}/python;CRATER_BINARY=$<TARGET_FILE:crater>;OMP_WAIT_POLICY=passive")
+elseif(NOT CRATER_WITH_PYTHON)
+  crater_family_not_built(python optional "the Python module is switched off (CRATER_WITH_PYTHON=OFF)")
+else()
+  crater_family_not_built(python required "${CRATER_PYTHON_MISSING}")
+endif()
