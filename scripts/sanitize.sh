@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer: configures build-asan/ with gcc
-# (-fsanitize=address,undefined, -O1 -g, assertions on; no renderer, no benchmarks), builds
+# (-fsanitize=address,undefined, -O1 -g, assertions on; no renderer, no Python module (an
+# ASan-built extension does not load into an uninstrumented python3), no benchmarks), builds
 # crater and the test programs and runs them through ctest. Fails on a failing test and on
 # any sanitizer report: one in ctest's log (also from a test that passed), or one logged
 # to build-asan/sanitizer-logs/ (ASAN_OPTIONS log_path: also from a crater process a test
@@ -20,7 +21,7 @@ cmake -S "$here" -B "$build_dir" "${generator[@]}" "${launcher[@]}" \
   -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCRATER_WITH_RENDER=OFF -DCRATER_BUILD_BENCH=OFF -DCRATER_BUILD_TESTS=ON \
+  -DCRATER_WITH_RENDER=OFF -DCRATER_WITH_PYTHON=OFF -DCRATER_BUILD_BENCH=OFF -DCRATER_BUILD_TESTS=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON >/dev/null
 # Without MPI: OpenMPI's own start-up allocations are reported as leaks by LeakSanitizer,
 # and the MPI sweep runs the same sweep code the thread tests cover (its test then skips).
