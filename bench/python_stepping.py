@@ -4,13 +4,16 @@
 
     PYTHONPATH=build/python python3 bench/python_stepping.py [--rounds R] [--steps S]
         [--threads T] [--chunk C] [--crater build/crater] [--cpu N]
+        [--scene SCENE.yaml] [--set KEY=VALUE]...
 
 Each round runs, in an order that alternates from round to round, `crater run` twice (A and
 A': the A/A pair, whose ratio shows the machine's noise floor) and a crater.World stepped
 from Python in chunks of C steps (default 100), S steps each (default 2000), on T threads.
 The Python side does what the CLI's loop does besides stepping: it takes the energy terms
-at every output.interval, as the CLI's energy.csv row; the CLI's figure is summary.json's
-particle_steps_per_s (its stepping loop, rows included), Python's the same over its loop.
+at every output.interval, as the CLI's energy.csv row. Each figure is the rate of steps
+S+1 to 2S, so that what a run does once drops out: for the CLI the difference of
+summary.json's run_wall_time_s between a run of 2S steps and one of S (the first row and
+the checkpoint written as its loop starts cancel), for Python the lap from step S to 2S.
 Prints each round's three rates, then the medians of Python/A and of A'/A over the rounds,
 with quartiles. The bed is prepared on first use and cached (minutes on a 2-core machine).
 Run it on an idle machine; the issue's bound is Python/A at most 1.02.
@@ -27,35 +30,49 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SCENE = os.path.join(ROOT, "scenes", "bench", "reference.yaml")
-DT = 7.4e-8  # the scene's time.dt [s]
 
 
-def cli_rate(crater, steps, threads, out, pin):
-    end = f"{steps * DT!r}"
-    cmd = pin + [crater, "run", SCENE, "--out", out, "--quiet", "--threads", str(threads),
-                 f"--set=time.end={end}"]
+def cli_seconds(crater, scene, sets, steps, dt, threads, out):
+    """summary.json's run_wall_time_s of `crater run` for `steps` steps: its loop [s]."""
+    cmd = [crater, "run", scene, "--out", out, "--quiet", "--threads", str(threads),
+           *[f"--set={s}" for s in sets], f"--set=time.end={steps * dt!r}"]
     subprocess.run(cmd, check=True)
     with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-        return json.load(f)["particle_steps_per_s"]
+        summary = json.load(f)
+    return summary["run_wall_time_s"], summary["n_particles"]
 
 
-def python_rate(crater_module, steps, threads, chunk):
-    scene = crater_module.Scene.load(SCENE).set("time.end", steps * DT)
-    world = crater_module.World(scene, threads=threads)
-    output_interval = 1.0e-4  # the scene's output.interval [s]
+def cli_rate(crater, scene, sets, steps, dt, threads, out):
+    """Particle-steps/s of the CLI's steps S+1..2S: the loop time of a run of 2S steps less
+    that of a run of S, so that what a run does once (the first row, the checkpoint written
+    as the loop starts) drops out."""
+    t1, n = cli_seconds(crater, scene, sets, steps, dt, threads, out + "-1")
+    t2, _ = cli_seconds(crater, scene, sets, 2 * steps, dt, threads, out + "-2")
+    return steps * n / (t2 - t1)
+
+
+def python_rate(scene, steps, dt, threads, chunk):
+    """Particle-steps/s of a World's steps S+1..2S, stepped in chunks, the energy taken at
+    every output interval as the CLI's rows take it."""
+    import crater
+
+    scene = scene.copy().set("time.end", 2 * steps * dt)
+    world = crater.World(scene, threads=threads)
+    output_interval = scene.output_interval
     next_output = 1
     done = 0
+    laps = []
     start = time.perf_counter()
-    while done < steps:
-        n = min(chunk, steps - done)
-        world.step(n)
-        done += n
-        if world.time >= next_output * output_interval - 0.5 * world.dt:
-            world.energy()
-            next_output += 1
-    world.energy()
-    elapsed = time.perf_counter() - start
-    return steps * len(world) / elapsed
+    for target in (steps, 2 * steps):
+        while done < target:
+            n = min(chunk, target - done)
+            world.step(n)
+            done += n
+            if world.time >= next_output * output_interval - 0.5 * world.dt:
+                world.energy()
+                next_output += 1
+        laps.append(time.perf_counter() - start)
+    return steps * len(world) / (laps[1] - laps[0])
 
 
 def quartiles(values):
@@ -71,25 +88,32 @@ def main():
     parser.add_argument("--chunk", type=int, default=100)
     parser.add_argument("--crater", default=os.path.join(ROOT, "build", "crater"))
     parser.add_argument("--cpu", type=int, default=None, help="pin every case to this CPU")
+    parser.add_argument("--scene", default=SCENE, help="another scene (default the reference)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a scene value for both sides, as crater run --set")
     args = parser.parse_args()
-    import crater as crater_module
+    import crater
 
-    pin = []
     if args.cpu is not None:
         os.sched_setaffinity(0, {args.cpu})  # this process (Python's case) and its children
+    scene = crater.Scene.load(args.scene)
+    for item in args.set:
+        key, _, value = item.partition("=")
+        scene.set(key, value)
+    dt = scene.check()["dt"]
     py_over_a, aa = [], []
     with tempfile.TemporaryDirectory() as work:
         # A first, unmeasured run prepares (or finds) the bed for both sides.
-        cli_rate(args.crater, 10, args.threads, os.path.join(work, "warm"), pin)
+        cli_seconds(args.crater, args.scene, args.set, 10, dt, args.threads, os.path.join(work, "warm"))
         for r in range(args.rounds):
             rates = {}
             order = ["A", "py", "A'"] if r % 2 == 0 else ["A'", "py", "A"]
             for case in order:
                 if case == "py":
-                    rates[case] = python_rate(crater_module, args.steps, args.threads, args.chunk)
+                    rates[case] = python_rate(scene, args.steps, dt, args.threads, args.chunk)
                 else:
-                    rates[case] = cli_rate(args.crater, args.steps, args.threads,
-                                           os.path.join(work, f"r{r}{case}"), pin)
+                    rates[case] = cli_rate(args.crater, args.scene, args.set, args.steps, dt,
+                                           args.threads, os.path.join(work, f"r{r}{case}"))
             # Cost ratios: time per particle-step, Python over A, and A' over A.
             py_over_a.append(rates["A"] / rates["py"])
             aa.append(rates["A"] / rates["A'"])

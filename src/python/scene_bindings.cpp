@@ -135,7 +135,10 @@ void bindScene(py::module_& m) {
                              "The KEY=VALUE overrides set so far, in order")
       .def_property_readonly("yaml", [](const PyScene& s) { return writeScene(s.def); },
                              "The scene as run (every default filled in), as YAML text")
-      .def_property_readonly("end_time", [](const PyScene& s) { return s.def.time.end; })
+      .def_property_readonly("end_time", [](const PyScene& s) { return s.def.time.end; },
+                             "time.end [s]")
+      .def_property_readonly("output_interval", [](const PyScene& s) { return s.def.output.interval; },
+                             "output.interval: the tables' and stored states' spacing [s]")
       .def("__repr__", [](const PyScene& s) {
         return "<crater.Scene " + s.def.name + (s.path.empty() ? "" : " from " + s.path) + ", " +
                std::to_string(s.sets.size()) + " values set>";
