@@ -179,3 +179,31 @@ def test_add_body_into_a_bed_gives_the_same_bits_on_two_threads(crater_module):
         assert len(world) == 152
         assert landed and world.vy[world.index_of(new)] > 0  # it struck the bed and bounced
     assert hashes[0] == hashes[1]
+
+
+def test_ctrl_c_stops_a_long_step(crater_module, scene_path):
+    # A child Python stepping far more than it could finish; SIGINT ends it with
+    # KeyboardInterrupt and the world settled (full-step velocities, steps counted).
+    import signal
+    import subprocess
+    import sys
+    script = (
+        "import crater, sys\n"
+        f"w = crater.World(crater.Scene.load({scene_path('two_disks.yaml')!r}))\n"
+        "print('stepping', flush=True)\n"
+        "try:\n"
+        "    w.step(10**12)\n"
+        "except KeyboardInterrupt:\n"
+        "    w2 = crater.World(crater.Scene.load(sys.argv[1]))\n"
+        "    w2.step(w.steps)\n"
+        "    print('stopped', w.steps > 0, w.state_hash() == w2.state_hash(), flush=True)\n"
+    )
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(crater_module.__file__)))
+    child = subprocess.Popen([sys.executable, "-c", script, scene_path("two_disks.yaml")],
+                             stdout=subprocess.PIPE, text=True, env=env)
+    assert child.stdout.readline().strip() == "stepping"
+    import time
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=60)
+    assert out.strip() == "stopped True True"
