@@ -71,9 +71,14 @@ target_compile_options(crater_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 
 # One library per layer; core depends on nothing of ours. Sources are listed by folder so that
 # a file added to a layer joins it without editing this file.
+# The layers are position-independent so that the Python module (a shared object) links the
+# very libraries the program links; -fno-semantic-interposition lets GCC inline a layer's
+# global functions into each other as it does in position-independent executable code.
 function(crater_layer name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${dir}/*.cpp)
   add_library(${name} STATIC ${sources})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${name} PRIVATE -fno-semantic-interposition)
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE crater_warnings)
 endfunction()

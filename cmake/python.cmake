@@ -8,11 +8,8 @@
 # CRATER_PYTHON_MISSING to the reason when the module cannot be built (no pybind11, or a
 # Python without numpy), so tests/CMakeLists.txt registers python.not_built instead.
 #
-# A shared module cannot take the project's static libraries as they are: Debian's GCC
-# compiles them as position-independent executable code, which a shared object refuses. The
-# module links copies of the layers it needs (`<layer>_pic`), compiled from the same sources
-# with -fPIC. -fno-semantic-interposition keeps their code the code of the program: without
-# it GCC may not inline a library's global functions into each other under -fPIC.
+# The module links the program's own layer libraries, which CMakeLists.txt builds
+# position-independent for it.
 
 # The Python the module is built for: Debian's (python3-numpy, python3-pytest are its
 # packages), not whatever python3 comes first on PATH.
@@ -37,43 +34,10 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 
-# <layer>_pic: the static library `layer` again, position-independent, linked to the _pic
-# copies of the crater layers it links.
-function(crater_pic_copy layer)
-  get_target_property(sources ${layer} SOURCES)
-  add_library(${layer}_pic STATIC EXCLUDE_FROM_ALL ${sources})
-  set_target_properties(${layer}_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(${layer}_pic PRIVATE -fno-semantic-interposition)
-  foreach(property INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS)
-    get_target_property(values ${layer} ${property})
-    if(values)
-      set_property(TARGET ${layer}_pic APPEND PROPERTY ${property} ${values})
-    endif()
-  endforeach()
-  get_target_property(public_includes ${layer} INTERFACE_INCLUDE_DIRECTORIES)
-  if(public_includes)
-    target_include_directories(${layer}_pic PUBLIC ${public_includes})
-  endif()
-  get_target_property(links ${layer} LINK_LIBRARIES)
-  foreach(link IN LISTS links)
-    if(link STREQUAL "crater_warnings")
-      target_link_libraries(${layer}_pic PRIVATE crater_warnings)
-    elseif(TARGET ${link}_pic)
-      target_link_libraries(${layer}_pic PUBLIC ${link}_pic)
-    elseif(link)
-      target_link_libraries(${layer}_pic PUBLIC ${link})
-    endif()
-  endforeach()
-endfunction()
-
-# In dependency order: each copy finds the copies of the layers below it.
 set(crater_python_layers crater_core crater_scene crater_io crater_analysis crater_bed crater_run)
 if(TARGET crater_render)
   list(APPEND crater_python_layers crater_render)
 endif()
-foreach(layer IN LISTS crater_python_layers)
-  crater_pic_copy(${layer})
-endforeach()
 
 set(crater_python_dir ${CMAKE_BINARY_DIR}/python/crater)
 file(GLOB crater_python_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp)
@@ -81,8 +45,7 @@ pybind11_add_module(crater_python MODULE ${crater_python_sources})
 set_target_properties(crater_python PROPERTIES OUTPUT_NAME _crater
                       LIBRARY_OUTPUT_DIRECTORY ${crater_python_dir})
 target_include_directories(crater_python PRIVATE ${CMAKE_SOURCE_DIR}/src)
-list(TRANSFORM crater_python_layers APPEND _pic OUTPUT_VARIABLE crater_python_links)
-target_link_libraries(crater_python PRIVATE ${crater_python_links} crater_warnings)
+target_link_libraries(crater_python PRIVATE ${crater_python_layers} crater_warnings)
 target_compile_definitions(crater_python PRIVATE CRATER_VERSION="${PROJECT_VERSION}")
 if(TARGET crater_render)
   target_compile_definitions(crater_python PRIVATE CRATER_HAVE_RENDER=1)

@@ -28,6 +28,9 @@ crater_embed_files(OUTPUT ${crater_embedded_cpp} HEADER render/shader_sources.hp
                    INPUTS ${crater_embed_inputs})
 
 add_library(crater_render STATIC ${crater_render_sources} ${crater_embedded_cpp})
+# Position-independent like the other layers (CMakeLists.txt), for the Python module.
+set_target_properties(crater_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(crater_render PRIVATE -fno-semantic-interposition)
 target_include_directories(crater_render PUBLIC ${crater_root}/src)
 target_link_libraries(crater_render
   PUBLIC crater_core
