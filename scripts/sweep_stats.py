@@ -185,3 +185,18 @@ def mean_se(values):
         return float("nan"), float("nan"), 0
     se = a.std(ddof=1) / math.sqrt(len(a)) if len(a) > 1 else 0.0
     return float(a.mean()), float(se), len(a)
+
+
+def paired_log_exponent(x_ref, x_other, reference, other):
+    """The exponent n of y ~ x^n from pairs measured at two values of x on the same seed:
+    n_i = ln(other_i / reference_i) / ln(x_other / x_ref), over the pairs where both are
+    positive; the mean, its 95 % half-width t_{0.975, n-1} s / sqrt(n), and the count."""
+    ref, oth = np.asarray(reference, float), np.asarray(other, float)
+    keep = np.isfinite(ref) & np.isfinite(oth) & (ref > 0) & (oth > 0)
+    n_i = np.log(oth[keep] / ref[keep]) / math.log(x_other / x_ref)
+    n = len(n_i)
+    if n < 2:
+        return {"n": n, "mean": float(n_i.mean()) if n else float("nan"), "ci": float("nan")}
+    mean = float(n_i.mean())
+    ci = float(t975(n - 1) * n_i.std(ddof=1) / math.sqrt(n))
+    return {"n": n, "mean": mean, "ci": ci, "low": mean - ci, "high": mean + ci}

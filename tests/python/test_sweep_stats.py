@@ -175,6 +175,29 @@ def test_pairs_with_a_missing_run_are_left_out():
     assert p["mean"] == pytest.approx(0.02, abs=1e-12)
 
 
+def test_paired_log_exponent_by_hand():
+    # x from 1 to 4 (ln 4), ratios 2, 4, 8: n_i = 0.5, 1, 1.5; mean 1, s = 0.5,
+    # half-width 4.303 * 0.5 / sqrt(3).
+    p = st.paired_log_exponent(1.0, 4.0, [1.0, 2.0, 3.0], [2.0, 8.0, 24.0])
+    assert p["n"] == 3
+    assert p["mean"] == pytest.approx(1.0, abs=1e-12)
+    assert p["ci"] == pytest.approx(4.303 * 0.5 / math.sqrt(3), rel=1e-9)
+
+
+def test_paired_log_exponent_recovers_a_known_exponent_and_drops_non_positive_pairs():
+    # y = c_i x^0.5 with beds c_i spread by +-30 % and 2 % noise per run; one pair has a
+    # rebound (negative depth) and one a missing run: both are left out.
+    rng = np.random.default_rng(5)
+    c = 1.0e-2 * (1 + 0.3 * rng.standard_normal(6)) ** 2
+    ref = c * 2500 ** 0.5 * (1 + 0.02 * rng.standard_normal(6))
+    oth = c * 7800 ** 0.5 * (1 + 0.02 * rng.standard_normal(6))
+    ref[4], oth[5] = -1.0e-3, float("nan")
+    p = st.paired_log_exponent(2500, 7800, ref, oth)
+    assert p["n"] == 4
+    assert p["low"] <= 0.5 <= p["high"]
+    assert p["ci"] < 0.1
+
+
 # ---------------------------------------------------------------- through plot_sweep.py
 def test_plot_sweep_reports_the_comparison_of_a_penetration_table(tmp_path):
     pytest.importorskip("matplotlib")
