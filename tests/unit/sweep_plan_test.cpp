@@ -196,7 +196,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
     const char* file;
     std::size_t runs, beds;
   } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
-                {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3}};
+                {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
+                {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
@@ -208,6 +209,24 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
       EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3})) << f.file << " " << setup;
     }
   }
+}
+
+// The density study: glass and steel 6 mm disks meet the same three primary beds (the bed
+// does not depend on the projectile), at the penetration study's set-up.
+TEST(SweepPlan, DensitySweepPairsBothDensitiesOnTheSameBeds) {
+  const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/density_sweep.yaml"));
+  const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
+  ASSERT_EQ(plan.runs.size(), 3u * 3u * 2u);
+  EXPECT_EQ(firstRunOfEachBed(plan, allRuns(plan)).size(), 3u);
+  std::set<double> densities;
+  for (const PlannedRun& run : plan.runs) {
+    densities.insert(run.scene.projectiles.at(0).density);
+    EXPECT_EQ(run.scene.projectiles.at(0).diameter, 6.0e-3);
+    EXPECT_EQ(run.scene.bed.size, uniformSize(1.35e-3, 1.65e-3));
+    EXPECT_EQ(run.scene.contact.kn, pen.runs.front().scene.contact.kn);
+    EXPECT_EQ(run.scene.time.dt_fraction, pen.runs.front().scene.time.dt_fraction);
+  }
+  EXPECT_EQ(densities, (std::set<double>{2500.0, 7800.0}));
 }
 
 TEST(SweepPlan, MistakesNameTheFileLineAndKey) {
