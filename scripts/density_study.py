@@ -116,6 +116,18 @@ def main(path):
                                  if r["density"] == rho and r["speed"] == label])[0] for rho in (lo, hi)]
             cells += [f"{ue[0]:.1f} / {ue[1]:.1f}", f"{means[0]:.1f} / {means[1]:.1f}"]
         print(f"| {label} | " + " | ".join(cells) + " |")
+    # The pairs of one seed share a bed, so the pooled row counts each bed three times; the
+    # per-bed means (one n per seed, averaged over the speeds) give the conservative interval.
+    per_bed = []
+    for s in seeds:
+        p = st.paired_log_exponent(float(lo), float(hi), *[
+            [f(at[(rho, v, s)], "max_depth") for v in speeds if (lo, v, s) in at and (hi, v, s) in at]
+            for rho in (lo, hi)])
+        per_bed.append(p["mean"])
+    m, se, k = st.mean_se(per_bed)
+    half = st.t975(k - 1) * se if k > 1 else float("nan")
+    print(f"| all, one n per bed (max depth) | {m:.2f} [{m - half:.2f}, {m + half:.2f}] ({k} beds: "
+          + ", ".join(f"{x:.2f}" for x in per_bed) + ") | – | – | – | – |")
     print("\nExpected: Poncelet drag m v' = -(F0 + c v^2) with F0, c set by the bed and D gives "
           "d = (m/2c) ln(1 + c v^2/F0), d ~ m ~ rho_p: n = 1; Uehara et al. 2003: n = 1/2.")
 

@@ -197,7 +197,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
     std::size_t runs, beds;
   } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
-                {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3}};
+                {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
+                {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
@@ -211,13 +212,13 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   }
 }
 
-// The density study: glass and steel 6 mm disks meet the same three primary beds (the bed
+// The density study: glass and steel 6 mm disks meet the same five primary beds (the bed
 // does not depend on the projectile), at the penetration study's set-up.
 TEST(SweepPlan, DensitySweepPairsBothDensitiesOnTheSameBeds) {
   const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/density_sweep.yaml"));
   const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
-  ASSERT_EQ(plan.runs.size(), 3u * 3u * 2u);
-  EXPECT_EQ(firstRunOfEachBed(plan, allRuns(plan)).size(), 3u);
+  ASSERT_EQ(plan.runs.size(), 5u * 3u * 2u);
+  EXPECT_EQ(firstRunOfEachBed(plan, allRuns(plan)).size(), 5u);
   std::set<double> densities;
   for (const PlannedRun& run : plan.runs) {
     densities.insert(run.scene.projectiles.at(0).density);
