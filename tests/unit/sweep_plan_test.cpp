@@ -190,7 +190,7 @@ TEST(SweepPlan, ShippedSpinStudies) {
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
-// three bed seeds (paired), and each (set-up, seed) has its own bed.
+// three bed seeds (paired), and each (set-up, seed) has its own bed where the set-up shapes it.
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
     const char* file;
@@ -198,7 +198,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
-                {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3}};
+                {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
+                {"perturbation_steel_sweep.yaml", 2 * 3, 3}};  // the start moves, the bed does not
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
