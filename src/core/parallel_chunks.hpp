@@ -25,6 +25,23 @@ constexpr std::size_t kBodyChunk = 1024;
 /// Number of chunks of `chunk` items covering [0, n).
 inline std::size_t chunkCount(std::size_t n, std::size_t chunk) { return (n + chunk - 1) / chunk; }
 
+/// Runs work(me, got) on each worker me in [0, got) of a team of up to `team` workers:
+/// OpenMP threads when the build has them and team > 1, else the caller alone (got = 1).
+/// OpenMP may give fewer than asked (a thread limit): `work` then does the missing workers'
+/// share too, and must not wait for a worker that may not exist. `work` must not throw.
+template <class Work>
+void runTeam(int team, const Work& work) {
+#ifdef _OPENMP
+  if (team > 1) {
+#pragma omp parallel num_threads(team)
+    work(omp_get_thread_num(), omp_get_num_threads());
+    return;
+  }
+#endif
+  (void)team;
+  work(0, 1);
+}
+
 /// Calls body(begin, end, c) for every chunk c = [c chunk, min((c + 1) chunk, n)) of [0, n),
 /// on up to `threads` threads, chunks in any order and each exactly once. Each thread takes
 /// one contiguous run of chunks, the same every call, so the bodies and pairs a thread

@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <thread>
 #include <utility>
 
 #include "core/parallel_chunks.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace crater {
 
@@ -49,8 +46,8 @@ std::size_t ThreadedPairForces::windowBytes() const {
 
 std::size_t ThreadedPairForces::helpBytes() const {
   std::size_t bytes = 0;
-  for (const auto& range : help_.results) {
-    for (const std::unique_ptr<PairForces[]>& block : range) {
+  for (std::size_t r = 0; r < sync_.size; ++r) {
+    for (const std::unique_ptr<PairForces[]>& block : sync_.ranges[r].results) {
       if (block) bytes += kPairBlock / kPairBatch * sizeof(PairForces);
     }
   }
@@ -92,7 +89,7 @@ void ThreadedPairForces::placeBorders(std::size_t bodies) {
 }
 
 void ThreadedPairForces::rebalance(std::size_t bodies) {
-  // Speed of thread t = the blocks it computed (its range's, less what the other took, plus
+  // Speed of worker t = the blocks it computed (its range's, less what others took, plus
   // what it took) / its time; the new weights are the speeds' shares, mixed with the old
   // ones so that one slow step (a time slice lost) moves little.
   // The speeds replace the times in seconds_ (the next call times anew): no allocation a step.
@@ -113,11 +110,17 @@ void ThreadedPairForces::rebalance(std::size_t bodies) {
   placeBorders(bodies);
 }
 
+std::size_t ThreadedPairForces::helpFloor(std::size_t r) const {
+  const std::size_t end = first_block_[r + 1];
+  if (team_ == 1) return end;  // no other worker to help
+  return end - std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
+}
+
 namespace {
 
 constexpr std::size_t kBatchesPerBlock = kPairBlock / kPairBatch;
 
-/// Waits for a flag another thread of the team sets (which may be off its core).
+/// Waits for a flag another worker sets (which may be off its core).
 template <class Ready>
 void waitFor(const Ready& ready) {
   for (int spins = 0; !ready(); ++spins) {
@@ -125,225 +128,203 @@ void waitFor(const Ready& ready) {
   }
 }
 
+double secondsNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 }  // namespace
 
+/// One call's work. work(me, got) is worker me's part of a team of `got`: its own ranges
+/// (every got-th, should the team be smaller than the ranges), then blocks claimed from the
+/// others' backs; worker 0 also adds the ranges' kept additions in range order, between the
+/// blocks it helps with, and waits for the last of them. Only an owner waiting for a block
+/// a helper has claimed, and worker 0 at the end, ever wait: neither waits for a worker
+/// that waits, so a team of any size, on any number of cores, finishes.
 template <bool kFriction>
-void ThreadedPairForces::evaluate(Particles& particles, PairList& pairs, const ContactLaw& law,
-                                  double dt, double worst_so_far, bool sums_zero,
-                                  const std::function<void(std::size_t, std::size_t)>& own_bodies) {
-  const BodyArrays p(particles);
-  const PairArrays q(pairs);
-  const std::size_t n = pairs.size();
-  const int team = team_;
-  auto zeroShare = [&](int t) {
-    // The zero the serial path fills the arrays with, on the thread's own bodies.
-    const std::size_t from = body_border_[static_cast<std::size_t>(t)];
-    const std::size_t to = body_border_[static_cast<std::size_t>(t) + 1];
-    std::fill(p.sums + from, p.sums + to, ContactSums{});
-  };
-  // Two ranges: their last blocks are taken through the claims, so that the thread done
-  // first can take the other's. The helper takes none below a range's help floor, so the
-  // owner runs the blocks before it without a claim: an atomic a block waits for every
-  // store before it to reach the cache, and the scatter's stores are many.
-  const std::int64_t call = ++help_.call;
-  auto helpFloor = [&](std::size_t r) {
-    const std::size_t end = first_block_[r + 1];
-    return end - std::clamp<std::size_t>((end - first_block_[r]) / kHelpShare, 1, kMaxHelpBlocks);
-  };
-  if (team == 2) {
-    for (std::size_t t = 0; t < 2; ++t) help_.claims[t].reset(helpFloor(t), first_block_[t + 1]);
+class ThreadedPairForces::Call {
+ public:
+  Call(ThreadedPairForces& self, Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
+       double worst_so_far, const std::function<void(std::size_t, std::size_t)>& own_bodies)
+      : s_(self), p_(particles), bodies_(particles), q_(pairs), law_(law), dt_(dt), n_(pairs.size()), own_bodies_(own_bodies),
+        call_(self.sync_.call) {
+    step_so_far_.worst = worst_so_far;
+    step_so_far_.worst_pair = n_;
   }
-  computed_.assign(static_cast<std::size_t>(team), 0);
-  // The kernel and the statistics of block c, exactly as the serial loop's block gathers
-  // them, each batch into `batch`, then use(begin, count, batch). The block's worst overlap
-  // starts from `from`: the step's so far, or, down a range, the range's so far (then a
-  // block that does not raise it repeats an earlier block's, which the ordered reduction in
-  // setForces passes over, and only a batch that may raise it divides out its ratios).
-  PairBlockStats step_so_far;
-  step_so_far.worst = worst_so_far;
-  step_so_far.worst_pair = n;
-  auto runBlock = [&](const BodyArrays& bodies, std::size_t c, PairBatch& batch, auto&& use,
-                      const PairBlockStats& from) {
-    const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
+
+  void work(int me, int got) {
+    const auto worker = static_cast<std::size_t>(me);
+    const auto team = static_cast<std::size_t>(s_.team_);
+    if (me == 0) s_.threads_ran_ = got;
+    const double start = secondsNow();
+    for (std::size_t r = worker; r < team; r += static_cast<std::size_t>(got)) ownRange(r, worker);
+    do {
+      if (me == 0) {
+        while (addNextKept()) {
+        }
+      }
+    } while (helpOnce(worker));
+    s_.seconds_[worker] = secondsNow() - start;
+    if (me == 0) {
+      while (next_kept_ < team) waitFor([&] { return addNextKept(); });
+    }
+  }
+
+  std::size_t helped() const { return helped_.load(std::memory_order_relaxed); }
+
+ private:
+  RangeSync& sync(std::size_t r) { return s_.sync_.ranges[r]; }
+
+  /// The kernel and the statistics of block c, exactly as the serial loop's block gathers
+  /// them, each batch into `batch`, then use(begin, count, batch). The block's worst overlap
+  /// starts from `from`: the step's so far, or, down a range, the range's so far (then a
+  /// block that does not raise it repeats an earlier block's, which the ordered reduction in
+  /// setForces passes over, and only a batch that may raise it divides out its ratios).
+  template <class Use>
+  void runBlock(const BodyArrays& bodies, std::size_t c, PairBatch& batch, const Use& use,
+                const PairBlockStats& from) {
+    const std::size_t block = c * kPairBlock, block_end = std::min(n_, block + kPairBlock);
     PairBlockStats s;
     s.worst = from.worst;
     s.worst_pair = from.worst_pair;
     for (std::size_t begin = block; begin < block_end; begin += kPairBatch) {
       const std::size_t count = std::min(kPairBatch, block_end - begin);
-      s.contacts += evaluatePairBatch<kFriction>(bodies, q, begin, count, law, dt, batch);
+      s.contacts += evaluatePairBatch<kFriction>(bodies, q_, begin, count, law_, dt_, batch);
       addBatchStats(batch, begin, count, s);
       use(begin, count, batch);
     }
-    blocks_[c] = s;
-  };
-  auto windowOf = [&](std::size_t thread) {
-    BodyArrays mine = p;
-    mine.window = &windows_[thread];
-    return mine;
-  };
-  // Range 1's kept additions are all written once its batches pass its shared limit: from
-  // then on (or from its end) range 0's thread may add them, still after range 0's own.
-  std::atomic<bool> range1_kept_all{false};
-  // Range t on thread `thread`: its blocks in order, each added to the bodies as the serial
-  // loop adds it, except what it keeps for later (bodies an earlier range touches).
-  auto ownRange = [&](int t, std::size_t thread) {
-    const auto r = static_cast<std::size_t>(t);
-    std::vector<DeferredForce>& deferred = deferred_[r];
+    s_.blocks_[c] = s;
+  }
+
+  /// Range r on `worker`: its blocks in order, each added to the bodies as the serial loop
+  /// adds it, except what it keeps for later (bodies an earlier range touches). The blocks
+  /// below the help floor go without a claim: an atomic a block waits for every store
+  /// before it to reach the cache, and the scatter's stores are many. Then its bodies past
+  /// the band are handed over.
+  void ownRange(std::size_t r, std::size_t worker) {
+    std::vector<DeferredForce>& deferred = s_.deferred_[r];
     deferred.clear();
-    const BodyArrays mine = windowOf(thread);
-    const std::int64_t limit = shared_limit_[r];
+    RangeSync& range = sync(r);
+    const BodyArrays mine(p_, &s_.windows_[worker]);
+    const std::int64_t limit = s_.shared_limit_[r];
     bool kept_all = false;
     auto scatter = [&](std::size_t begin, std::size_t count, const auto& batch) {
       // Pairs are sorted by i < j: past the limit, every body of the batch is this range's.
-      if (static_cast<std::int64_t>(q.i[begin]) > limit) {
-        if (t == 1 && !kept_all) range1_kept_all.store(kept_all = true, std::memory_order_release);
-        scatterBatch<kFriction>(p, q, begin, count, batch);
+      if (static_cast<std::int64_t>(q_.i[begin]) > limit) {
+        if (!kept_all) range.kept_all.store(kept_all = true, std::memory_order_release);
+        scatterBatch<kFriction>(bodies_, q_, begin, count, batch);
       } else {
-        scatterBatchDeferring<kFriction>(p, q, begin, count, batch, static_cast<std::uint32_t>(limit), deferred);
+        scatterBatchDeferring<kFriction>(bodies_, q_, begin, count, batch, static_cast<std::uint32_t>(limit), deferred);
       }
     };
     PairBatch batch;
-    PairBlockStats so_far = step_so_far;
-    const std::size_t end = first_block_[r + 1];
-    std::size_t c = first_block_[r];
-    // Counted here and stored once: the threads' counts share a cache line, and a store to
-    // it every block would take the line from the other thread's cache every block.
+    PairBlockStats so_far = step_so_far_;
+    const std::size_t end = s_.first_block_[r + 1];
+    std::size_t c = s_.first_block_[r];
+    // Counted here and stored once: the workers' counts share a cache line.
     std::size_t computed = 0;
-    if (team == 2) {
-      // The front, block by block: first the blocks no helper takes, then through the
-      // claims until it meets what the helper took.
-      for (const std::size_t floor = helpFloor(r); c < floor; ++c, ++computed) {
-        runBlock(mine, c, batch, scatter, so_far);
-        so_far = blocks_[c];
-      }
-      for (; help_.claims[r].takeFront(c); ++computed) {
-        runBlock(mine, c, batch, scatter, so_far);
-        so_far = blocks_[c];
-      }
-      // The helper's blocks [c, end), in order, each once it has written them.
-      for (; c < end; ++c) {
-        const std::size_t slot = end - 1 - c;
-        waitFor([&] { return help_.ready[r][slot].load(std::memory_order_acquire) == call; });
-        const PairForces* results = help_.results[r][slot].get();
-        const std::size_t block = c * kPairBlock, block_end = std::min(n, block + kPairBlock);
-        std::size_t b = 0;
-        for (std::size_t begin = block; begin < block_end; begin += kPairBatch, ++b) {
-          scatter(begin, std::min(kPairBatch, block_end - begin), results[b]);
-        }
-      }
-    } else {
-      for (; c < end; ++c, ++computed) {
-        runBlock(mine, c, batch, scatter, so_far);
-        so_far = blocks_[c];
+    for (const std::size_t floor = s_.helpFloor(r); c < floor; ++c, ++computed) {
+      runBlock(mine, c, batch, scatter, so_far);
+      so_far = s_.blocks_[c];
+    }
+    for (; range.claims.takeFront(c); ++computed) {
+      runBlock(mine, c, batch, scatter, so_far);
+      so_far = s_.blocks_[c];
+    }
+    // The helpers' blocks [c, end), in order, each once it has been written.
+    for (; c < end; ++c) {
+      const std::size_t slot = end - 1 - c;
+      waitFor([&] { return range.ready[slot].load(std::memory_order_acquire) == call_; });
+      const PairForces* results = range.results[slot].get();
+      const std::size_t block = c * kPairBlock, block_end = std::min(n_, block + kPairBlock);
+      std::size_t b = 0;
+      for (std::size_t begin = block; begin < block_end; begin += kPairBatch, ++b) {
+        scatter(begin, std::min(kPairBatch, block_end - begin), results[b]);
       }
     }
-    computed_[thread] += computed;
-    if (t == 1) range1_kept_all.store(true, std::memory_order_release);
-  };
-  // Thread `thread`, its own range done, computes range t's last blocks into the buffers.
-  std::atomic<std::size_t> helped{0};
-  auto helpRange = [&](int t, std::size_t thread) {
-    const auto r = static_cast<std::size_t>(t);
-    const std::size_t end = first_block_[r + 1];
-    const BodyArrays mine = windowOf(thread);
-    PairBatch batch;
-    // The back block while it lies above the help floor.
-    for (std::size_t c = 0; help_.claims[r].takeBack(c, helpFloor(r));) {
-      const std::size_t slot = end - 1 - c;
-      std::unique_ptr<PairForces[]>& results = help_.results[r][slot];
+    s_.computed_[worker] += computed;
+    range.kept_all.store(true, std::memory_order_release);
+    range.done.store(true, std::memory_order_release);
+    handOver(pastBand(r), s_.body_border_[r + 1]);
+  }
+
+  /// One block claimed from the back of another range, its kernel computed into the range's
+  /// buffer; false when no range has a claimable block left.
+  bool helpOnce(std::size_t worker) {
+    const auto team = static_cast<std::size_t>(s_.team_);
+    for (std::size_t k = 1; k < team; ++k) {
+      const std::size_t r = (worker + k) % team;
+      RangeSync& range = sync(r);
+      std::size_t c = 0;
+      if (!range.claims.takeBack(c, s_.helpFloor(r))) continue;
+      const std::size_t slot = s_.first_block_[r + 1] - 1 - c;
+      std::unique_ptr<PairForces[]>& results = range.results[slot];
       if (!results) results = std::make_unique_for_overwrite<PairForces[]>(kBatchesPerBlock);
       PairForces* const out = results.get();
       const std::size_t first_pair = c * kPairBlock;
+      BodyArrays mine(p_, &s_.windows_[worker]);
+      PairBatch batch;
       runBlock(
           mine, c, batch,
           [&](std::size_t begin, std::size_t count, const PairBatch& done) {
             out[(begin - first_pair) / kPairBatch].copyFrom(done, count);
           },
-          step_so_far);
-      help_.ready[r][slot].store(call, std::memory_order_release);
-      ++computed_[thread];
-      helped.fetch_add(1, std::memory_order_relaxed);
+          step_so_far_);
+      range.ready[slot].store(call_, std::memory_order_release);
+      ++s_.computed_[worker];
+      helped_.fetch_add(1, std::memory_order_relaxed);
+      return true;
     }
-  };
-  // Range t's bodies past its shared limit have all their additions once the range is
-  // done (no other range touches them); its bodies up to the limit (the band) once its kept
-  // additions are in.
-  auto pastBand = [&](int t) {
-    const auto r = static_cast<std::size_t>(t);
-    const auto past = static_cast<std::size_t>(shared_limit_[r] + 1);
-    return std::clamp(past, body_border_[r], body_border_[r + 1]);
-  };
-  auto ownBodies = [&](int t) {
-    if (own_bodies) own_bodies(pastBand(t), body_border_[static_cast<std::size_t>(t) + 1]);
-  };
-  auto bandBodies = [&](int t) {
-    if (own_bodies) own_bodies(body_border_[static_cast<std::size_t>(t)], pastBand(t));
-  };
-  for (BodyRecordWindow& window : windows_) window.invalidate();  // the bodies have moved
-  // With two ranges on two threads, range 0's thread adds range 1's kept additions as soon
-  // as both are ready, while range 1 goes on: no serial pass after the team. Otherwise (a
-  // larger team, or fewer threads than ranges) they are added after it, range by range.
-  bool kept_added = false;
-#ifdef _OPENMP
-#pragma omp parallel num_threads(team)
-  {
-    // Range t on thread t; should OpenMP give fewer threads (a thread limit), each takes
-    // every got-th range, so that every range is done whatever the team.
-    const int got = omp_get_num_threads();
-    const int me = omp_get_thread_num();
-    const auto thread = static_cast<std::size_t>(me);
-    if (me == 0) threads_ran_ = got;
-    if (!sums_zero) {
-      for (int t = me; t < team; t += got) zeroShare(t);
-#pragma omp barrier
+    return false;
+  }
+
+  /// Worker 0: the next range's kept additions and its band's hand-over, once the range
+  /// before it is done (its additions, and through it every earlier range's, are in) and the
+  /// range's own are all written; false if they must wait (or none are left).
+  bool addNextKept() {
+    const std::size_t t = next_kept_;
+    if (t >= static_cast<std::size_t>(s_.team_)) return false;
+    if (t > 0) {
+      if (!sync(t - 1).done.load(std::memory_order_acquire)) return false;
+      if (!sync(t).kept_all.load(std::memory_order_acquire)) return false;
+      addDeferred<kFriction>(bodies_, s_.deferred_[t]);
     }
-    const double start = omp_get_wtime();
-    for (int t = me; t < team; t += got) ownRange(t, thread);
-    for (int t = me; t < team; t += got) ownBodies(t);
-    if (team == 2 && got == 2) {
-      // Range 1's kept additions first if they are ready (they are, unless range 1's
-      // thread is far behind): thread 0 is then done with them before it helps, and the
-      // help evens out what they cost.
-      if (me == 0 && range1_kept_all.load(std::memory_order_acquire)) {
-        addDeferred<kFriction>(p, deferred_[1]);
-        bandBodies(1);
-        kept_added = true;
-      }
-      helpRange(1 - me, thread);
-      seconds_[thread] = omp_get_wtime() - start;
-      if (me == 0 && !kept_added) {
-        waitFor([&] { return range1_kept_all.load(std::memory_order_acquire); });
-        addDeferred<kFriction>(p, deferred_[1]);
-        bandBodies(1);
-        kept_added = true;
-      }
-    } else if (me < team) {
-      seconds_[thread] = omp_get_wtime() - start;
-    }
+    handOver(s_.body_border_[t], pastBand(t));
+    ++next_kept_;
+    return true;
   }
-#else
-  threads_ran_ = 1;
-  if (!sums_zero) {
-    for (int t = 0; t < team; ++t) zeroShare(t);
+
+  /// Range r's bodies past its shared limit have all their additions once the range is
+  /// done (no other range touches them); its bodies up to the limit (the band) once its kept
+  /// additions are in.
+  std::size_t pastBand(std::size_t r) const {
+    const auto past = static_cast<std::size_t>(s_.shared_limit_[r] + 1);
+    return std::clamp(past, s_.body_border_[r], s_.body_border_[r + 1]);
   }
-  for (int t = 0; t < team; ++t) ownRange(t, static_cast<std::size_t>(t));
-  for (int t = 0; t < team; ++t) ownBodies(t);
-#endif
-  helped_ = helped.load(std::memory_order_relaxed);
-  // What each range kept comes after every earlier range's additions: range by range.
-  if (!kept_added) {
-    for (int t = 1; t < team; ++t) addDeferred<kFriction>(p, deferred_[static_cast<std::size_t>(t)]);
-    for (int t = 0; t < team; ++t) bandBodies(t);
+  void handOver(std::size_t first, std::size_t end) {
+    if (own_bodies_ && first < end) own_bodies_(first, end);
   }
-}
+
+  ThreadedPairForces& s_;
+  Particles& p_;
+  const BodyArrays bodies_;  ///< the arrays themselves, for the additions
+  const PairArrays q_;
+  const ContactLaw& law_;
+  const double dt_;
+  const std::size_t n_;
+  const std::function<void(std::size_t, std::size_t)>& own_bodies_;
+  const std::int64_t call_;
+  PairBlockStats step_so_far_;
+  std::size_t next_kept_ = 0;  ///< worker 0's: the range whose kept additions come next
+  std::atomic<std::size_t> helped_{0};
+};
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                                   ForceStats& stats, std::int64_t list_generation, int threads,
+                                   ForceStats& stats, std::int64_t list_generation, int workers,
                                    bool sums_zero,
                                    const std::function<void(std::size_t, std::size_t)>& own_bodies) {
   const std::size_t n = pairs.size();
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
-                                                             static_cast<std::size_t>(std::max(threads, 1))));
+                                                             static_cast<std::size_t>(std::max(workers, 1))));
   if (list_generation != generation_ || n != split_pairs_ || team != team_) {
     indexBlocks(pairs, team, p.size());
     generation_ = list_generation;
@@ -351,13 +332,35 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
     rebalance(p.size());
   }
   blocks_.resize(chunkCount(n, kPairBlock));
-  const double worst_so_far = stats.max_overlap_ratio;
+  if (!sums_zero) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
+  const auto ranges = static_cast<std::size_t>(team);
+  if (sync_.size != ranges) {
+    sync_.ranges = std::make_unique<RangeSync[]>(ranges);
+    sync_.size = ranges;
+  }
+  ++sync_.call;
+  for (std::size_t r = 0; r < ranges; ++r) {
+    RangeSync& range = sync_.ranges[r];
+    range.claims.reset(helpFloor(r), first_block_[r + 1]);
+    range.kept_all.store(false, std::memory_order_relaxed);
+    range.done.store(false, std::memory_order_relaxed);
+  }
+  computed_.assign(ranges, 0);
+  std::fill(seconds_.begin(), seconds_.end(), 0.0);  // a worker OpenMP did not give stays 0
+  for (BodyRecordWindow& window : windows_) window.invalidate();  // the bodies have moved
+  auto run = [&](auto& call) {
+    runTeam(team, [&](int me, int got) { call.work(me, got); });
+    helped_ = call.helped();
+  };
   if (law.frictional()) {
-    evaluate<true>(p, pairs, law, dt, worst_so_far, sums_zero, own_bodies);
+    Call<true> call(*this, p, pairs, law, dt, stats.max_overlap_ratio, own_bodies);
+    run(call);
   } else {
-    evaluate<false>(p, pairs, law, dt, worst_so_far, sums_zero, own_bodies);
+    Call<false> call(*this, p, pairs, law, dt, stats.max_overlap_ratio, own_bodies);
+    run(call);
   }
   // The blocks in order, as the serial loop meets them.
+  const double worst_so_far = stats.max_overlap_ratio;
   double normal_dissipation = 0.0, slip_dissipation = 0.0, worst = worst_so_far;
   std::size_t worst_pair = n;
   for (const PairBlockStats& s : blocks_) {

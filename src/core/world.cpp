@@ -132,35 +132,41 @@ void World::sortSpatially() {
 }
 
 void World::computeForces(bool drifted) {
-  Particles& p = particles_;
   ForceStats stats;
+  addSmallBodyForces(drifted, stats);
+  addLargeBodyForces(stats);
+  finishForceStatistics(stats);
+}
+
+void World::addSmallBodyForces(bool drifted, ForceStats& stats) {
+  // Stages pair forces and wall forces: each body gets its body pairs' forces, then its
+  // walls'. The team's worker of a range of bodies adds their wall pairs too, whose state it
+  // just moved, once their body pairs are in, so that the bodies along the bed's sides and
+  // floor have their sums taken to no other core. The walls' statistics come in
+  // finishForceStatistics, in list order.
+  Particles& p = particles_;
   PairList& wall_pairs = neighbours_.smallWallPairs();
-  // Each body gets its body pairs' forces, then its walls', then the large bodies' pairs'
-  // (the large bodies' walls last), and the statistics come in that order too.
-  if (config_.threads > 1) {
-    // Sets the arrays, zero fill included, to what the serial lines below would give. Each
-    // thread adds the wall pairs of its own bodies too, whose state it just moved, once
-    // their body pairs are in: so the bodies along the bed's sides and floor no longer have
-    // their sums taken to one thread and back each step. Their statistics come below.
-    wall_results_.resize(wall_pairs.size());
-    threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                              neighbours_.stats().smallGeneration(), config_.threads, drifted,
-                              [&](std::size_t first, std::size_t end) {
-                                addWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_,
-                                                      first, end, wall_results_);
-                              });
-    addWallStats(wall_pairs, config_.wall_law, wall_results_, stats);
-    pair_threads_ = threaded_pairs_.threadsRan();
-  } else {
-    // The drift has cleared them (kickAndDrift); else torques too, +0.0 without friction.
-    if (!drifted) std::fill(p.sums.begin(), p.sums.end(), ContactSums{});
-    addPairForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats, &pair_window_);
-    addWallForces(p, wall_pairs, config_.walls, config_.wall_law, dt_, stats, &wall_results_);
-    pair_threads_ = 1;
-  }
-  // The few pairs of large bodies stay serial.
+  wall_results_.resize(wall_pairs.size());
+  threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
+                            neighbours_.stats().smallGeneration(), config_.threads, drifted,
+                            [&](std::size_t first, std::size_t end) {
+                              addWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_, first,
+                                                    end, wall_results_);
+                            });
+  addWallStats(wall_pairs, config_.wall_law, wall_results_, stats);
+  pair_threads_ = threaded_pairs_.threadsRan();
+}
+
+void World::addLargeBodyForces(ForceStats& stats) {
+  // Stage large bodies: their few pairs, on the calling thread, after every small body's
+  // (the large bodies' walls last), the statistics in that order too.
+  Particles& p = particles_;
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
   addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &large_wall_results_);
+}
+
+void World::finishForceStatistics(const ForceStats& stats) {
+  const Particles& p = particles_;
   last_stats_ = stats;
   max_overlap_seen_ = std::max(max_overlap_seen_, stats.max_overlap_ratio);
   // A fixed or driven body is held by a constraint that does the opposite of the contact

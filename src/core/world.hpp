@@ -38,8 +38,8 @@ struct WorldConfig {
   /// Drag on every mobile body, a -= c v and alpha -= c omega [1/s]. For bed preparation
   /// only (undamped tangential springs would ring for ever); not in the energy balance.
   double background_damping = 0.0;
-  /// Threads of the step loop. Any number gives the same bits as 1 (threaded_pair_forces.hpp);
-  /// 1 runs the serial code, without OpenMP.
+  /// Workers of the step's team (World::advance). Any number gives the same bits as 1
+  /// (threaded_pair_forces.hpp); 1 is the serial case, on the calling thread alone.
   int threads = 1;
 };
 
@@ -108,14 +108,14 @@ class World {
   std::uint32_t indexOf(std::uint32_t id) const { return index_of_id_[id]; }
   const NeighbourSearch& neighbours() const { return neighbours_; }
   /// Bytes of the pair loops' record windows (scratch, a few rows of bodies).
-  std::size_t recordWindowBytes() const { return pair_window_.bytes() + threaded_pairs_.windowBytes(); }
-  /// Bytes of the two threads' help buffers (scratch, about 10 bytes a pair at most: a
-  /// quarter of each range).
+  std::size_t recordWindowBytes() const { return threaded_pairs_.windowBytes(); }
+  /// Bytes of the workers' help buffers (scratch, about 10 bytes a pair at most: a quarter
+  /// of each range).
   std::size_t helpBufferBytes() const { return threaded_pairs_.helpBytes(); }
   const ForceStats& lastForces() const { return last_stats_; }
-  /// Threads that ran the body-pair loop at the latest force evaluation: 1 on the serial
-  /// path (threads = 1), else the team the threaded loop got (1 without OpenMP, fewer than
-  /// `threads` for a list of fewer blocks of pairs).
+  /// Threads that ran the body-pair loop at the latest force evaluation: the team the
+  /// pair-forces stage got (1 for threads = 1 or without OpenMP, fewer than `threads` for a
+  /// list of fewer blocks of pairs).
   int pairThreads() const { return pair_threads_; }
   double maxOverlapRatio() const { return max_overlap_seen_; }
 
@@ -145,8 +145,14 @@ class World {
   void resetEnergyAccounts();
 
  private:
-  /// `drifted`: right after kickAndDrift, which leaves every body's contact sums at zero.
+  /// The force stages of a step: pair forces and wall forces (addSmallBodyForces), large
+  /// bodies, then the statistics. `drifted`: right after kickAndDrift, which leaves every
+  /// body's contact sums at zero.
   void computeForces(bool drifted);
+  void addSmallBodyForces(bool drifted, ForceStats& stats);
+  void addLargeBodyForces(ForceStats& stats);
+  /// The forces' statistics, the constraints' external work and the overlap check.
+  void finishForceStatistics(const ForceStats& stats);
   void sortSpatially();
   void checkOverlap() const;
   /// The half-kick advance() left pending, if any: logically const (the state it gives is
@@ -160,6 +166,8 @@ class World {
   /// bodies' largest displacement since the last list build [m], which the neighbour search
   /// needs next.
   double kickAndDrift(bool pending, double h, double predict);
+  /// Stage predict of advance(): kickAndDrift with the integrator's kicks; returns its drift.
+  double predict();
   /// kickAndDrift on bodies [begin, end).
   template <bool kPending, bool kSpin>
   PassMaxima kickAndDriftRange(std::size_t begin, std::size_t end, double h, double predict);
@@ -188,9 +196,8 @@ class World {
   double dissipated_normal_ = 0.0, dissipated_friction_ = 0.0, external_work_ = 0.0;
   double last_external_work_ = 0.0;  ///< of the latest step [J]
   double reference_energy_ = 0.0;
-  ThreadedPairForces threaded_pairs_;
-  BodyRecordWindow pair_window_;  ///< scratch of the serial pair loop's gather  ///< scratch of threads > 1, rebuilt from the lists
-  std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the threaded pass over the bodies
+  ThreadedPairForces threaded_pairs_;  ///< the pair-forces stage and its team's scratch
+  std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the pass over the bodies, a chunk each
   std::vector<WallPairResult> wall_results_;  ///< scratch of the small bodies' wall forces
   /// The large bodies' own: one scratch for both lists was resized between their lengths,
   /// and the small list's entries written anew, twice a step.

@@ -159,13 +159,9 @@ void World::kick(double h) {
       kickRange<false>(begin, end, h);
     }
   };
-  if (config_.threads > 1) {
-    forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-      range(begin, end);
-    });
-  } else {
-    range(0, n);
-  }
+  forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    range(begin, end);
+  });
 }
 
 template <bool kSpin>
@@ -200,36 +196,25 @@ double World::kickAndDrift(bool pending, double h, double predict) {
   auto larger = [](double a, double b) {
     return std::bit_cast<double>(std::max(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)));
   };
+  // Each worker takes the bodies of its own pairs (the pair forces' split, the whole list
+  // for one worker, or before the first forces of a restored world), in pieces from the
+  // range's last bodies to its first, each in order. The pair forces that came before went
+  // up the bodies and those that come next go up them again, so this pass starts on the
+  // bodies whose lines the last one left in the cache and leaves the first bodies' lines
+  // there for the next. Every body's operations are its own, and a maximum is exact in any
+  // order (the pieces' maxima give the serial one), so the bits are the same for any team.
+  const std::vector<std::size_t>& split = threaded_pairs_.bodyBorders();
+  const std::vector<std::size_t> whole = {0, n};
+  const std::vector<std::size_t>& borders = split.size() >= 2 && split.back() == n ? split : whole;
+  chunk_maxima_.assign(rangeChunkCount(borders, kBodyChunk), PassMaxima{});
+  forEachRangeShared(
+      borders, kBodyChunk,
+      [&](std::size_t begin, std::size_t end, std::size_t c) { chunk_maxima_[c] = range(begin, end); },
+      /*descending=*/true);
   PassMaxima found;
-  if (config_.threads > 1) {
-    // A maximum is exact in any order: the chunks' maxima give the serial one. Each thread
-    // takes the bodies of its own pairs when the pair forces have placed their split.
-    const std::vector<std::size_t>& borders = threaded_pairs_.bodyBorders();
-    auto measure = [&](std::size_t begin, std::size_t end, std::size_t c) { chunk_maxima_[c] = range(begin, end); };
-    if (borders.size() > 2 && borders.back() == n) {
-      chunk_maxima_.assign(rangeChunkCount(borders, kBodyChunk), PassMaxima{});
-      forEachRangeShared(borders, kBodyChunk, measure, true);  // down each range, as below
-    } else {
-      chunk_maxima_.assign(chunkCount(n, kBodyChunk), PassMaxima{});
-      forEachChunk(config_.threads, n, kBodyChunk, measure);
-    }
-    for (const PassMaxima& m : chunk_maxima_) {
-      found.v2 = larger(found.v2, m.v2);
-      found.d2 = larger(found.d2, m.d2);
-    }
-  } else {
-    // Pieces from the last bodies to the first, each in order. The force loop that came
-    // before went up the bodies and the one that comes next goes up them again, so this
-    // pass starts on the bodies whose lines the last one left in the cache and leaves the
-    // first bodies' lines there for the next; every body's operations are its own, and a
-    // maximum is exact in any order, so the bits are the same.
-    for (std::size_t end = n; end > 0;) {
-      const std::size_t begin = (end - 1) / kBodyChunk * kBodyChunk;
-      const PassMaxima m = range(begin, end);
-      found.v2 = larger(found.v2, m.v2);
-      found.d2 = larger(found.d2, m.d2);
-      end = begin;
-    }
+  for (const PassMaxima& m : chunk_maxima_) {
+    found.v2 = larger(found.v2, m.v2);
+    found.d2 = larger(found.d2, m.d2);
   }
   // A body that moves more than half the smallest radius in one step can pass through
   // another between two force evaluations: stop rather than tunnel silently.
@@ -276,30 +261,36 @@ void World::step() {
 
 void World::advance() {
   if (!started_) throw std::logic_error("World::step before start()");
-  if (config_.integrator == Integrator::kVelocityVerlet) {
-    // Kick-drift-kick. The forces at x(t+dt) use the half-step velocity for the slip
-    // increment (it is the displacement over the step) and the predicted full-step
-    // velocity v(t) + dt a(t) in the dashpot. The closing half-kick is left pending.
-    const bool pending = kick_pending_;
-    kick_pending_ = false;
-    const double small_drift = kickAndDrift(pending, 0.5 * dt_, dt_);
-    neighbours_.update(particles_, small_drift);
-    time_ += dt_;
-    ++steps_;
-    computeForces(true);
-    kick_pending_ = true;
-  } else {
-    // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt. Forces at
-    // the start of the step were evaluated at the end of the previous one.
-    const double small_drift = kickAndDrift(false, dt_, dt_);
-    neighbours_.update(particles_, small_drift);
-    time_ += dt_;
-    ++steps_;
-    computeForces(true);
-  }
+  // The stages, in order: predict (the previous step's pending closing half-kick, the
+  // opening one and the drift, one pass over the bodies), neighbour update, pair forces
+  // with each body's wall forces, large bodies, the forces' statistics (computeForces),
+  // correct (the closing half-kick, left pending to the next predict or to settle()), and
+  // the energy accounts.
+  const bool verlet = config_.integrator == Integrator::kVelocityVerlet;
+  const double small_drift = predict();
+  neighbours_.update(particles_, small_drift);
+  time_ += dt_;
+  ++steps_;
+  computeForces(true);
+  // Velocity Verlet's closing half-kick; symplectic Euler has none (its kick and drift
+  // used the forces of the end of the previous step).
+  kick_pending_ = verlet;
   dissipated_normal_ += last_stats_.normal_dissipation;
   dissipated_friction_ += last_stats_.slip_dissipation;
   external_work_ += last_external_work_;
+}
+
+double World::predict() {
+  if (config_.integrator == Integrator::kVelocityVerlet) {
+    // Kick-drift-kick. The forces at x(t+dt) use the half-step velocity for the slip
+    // increment (it is the displacement over the step) and the predicted full-step
+    // velocity v(t) + dt a(t) in the dashpot.
+    const bool pending = kick_pending_;
+    kick_pending_ = false;
+    return kickAndDrift(pending, 0.5 * dt_, dt_);
+  }
+  // Symplectic Euler: v(t+dt) = v + a(x, v) dt, then x(t+dt) = x + v(t+dt) dt.
+  return kickAndDrift(false, dt_, dt_);
 }
 
 }  // namespace crater
