@@ -22,10 +22,10 @@ void requireFinite(const Particles& p, const std::vector<std::uint32_t>& members
   }
 }
 
-// takeHistoryFrom on several threads: each block of `fresh` looks up where its first key
-// lies in `old` (both sorted by key) and merges from there, so each pair finds the same
-// old pair as in the serial merge.
-void takeHistoryThreaded(PairList& fresh, const PairList& old, int threads) {
+// takeHistoryFrom by blocks, on up to `threads` threads: each block of `fresh` looks up
+// where its first key lies in `old` (both sorted by key) and merges from there, so each pair
+// finds the same old pair as in the one merge.
+void takeHistoryInBlocks(PairList& fresh, const PairList& old, int threads) {
   const bool with_xi = !fresh.xi.empty() && !old.xi.empty();
   forEachChunk(threads, fresh.size(), kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
     const std::uint64_t first = PairList::key(fresh.i[begin], fresh.j[begin]);
@@ -176,17 +176,13 @@ double NeighbourSearch::smallDrift(const Particles& p) {
     }
     return d2_max;
   };
+  // A maximum is exact in any order: the chunks' maxima give the serial one.
+  chunk_max_.assign(chunkCount(p.size(), kBodyChunk), 0.0);
+  forEachChunk(threads_, p.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
+    chunk_max_[c] = worst(begin, end);
+  });
   double d2_max = 0.0;
-  if (threads_ > 1) {
-    // A maximum is exact in any order: the chunks' maxima give the serial one.
-    chunk_max_.assign(chunkCount(p.size(), kBodyChunk), 0.0);
-    forEachChunk(threads_, p.size(), kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
-      chunk_max_[c] = worst(begin, end);
-    });
-    for (double d2 : chunk_max_) d2_max = std::max(d2_max, d2);
-  } else {
-    d2_max = worst(0, p.size());
-  }
+  for (double d2 : chunk_max_) d2_max = std::max(d2_max, d2);
   return std::sqrt(d2_max);
 }
 
@@ -240,17 +236,6 @@ void NeighbourSearch::findPartners(const Particles& p, std::uint32_t a,
 }
 
 void NeighbourSearch::findSmallPairs(const Particles& p) {
-  scratch_.clear();
-  std::vector<std::uint32_t> found;
-  LastDashpot last;
-  for (std::uint32_t a : small_) {
-    found.clear();
-    findPartners(p, a, found);
-    for (std::uint32_t b : found) scratch_.push(a, b, pairDashpot(p, a, b, last));
-  }
-}
-
-void NeighbourSearch::findSmallPairsThreaded(const Particles& p) {
   // Each chunk of bodies finds its pairs on its own; the chunks are then laid end to end in
   // body order, which is the list the serial search pushes.
   const std::size_t chunks = chunkCount(small_.size(), kBodyChunk);
@@ -291,13 +276,8 @@ void NeighbourSearch::buildSmall(const Particles& p) {
   ++stats_.small_builds;
   binSmall(p);
   scratch_.keep_history = body_law_.frictional();
-  if (threads_ > 1) {
-    findSmallPairsThreaded(p);
-    takeHistoryThreaded(scratch_, small_pairs_, threads_);
-  } else {
-    findSmallPairs(p);
-    scratch_.takeHistoryFrom(small_pairs_);
-  }
+  findSmallPairs(p);
+  takeHistoryInBlocks(scratch_, small_pairs_, threads_);
   std::swap(scratch_, small_pairs_);
 
   buildWalls(p, small_, skin_, scratch_);

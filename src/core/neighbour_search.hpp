@@ -89,7 +89,7 @@ class NeighbourSearch {
   };
   DriftReference driftReference() const { return {ref_x_.data(), ref_y_.data(), is_large_.data()}; }
   /// Threads of the displacement check and the small-body build; the lists are the same
-  /// for any number (1: the serial code).
+  /// for any number (the same chunks, 1 runs them on the calling thread).
   void setThreads(int threads) { threads_ = threads; }
   /// NeighbourSettings::partial_builds, for a search made by restore().
   void setPartialBuilds(bool on) { partial_builds_ = on; }
@@ -158,9 +158,9 @@ class NeighbourSearch {
   double wallDashpot(const Particles& p, std::uint32_t b) const;
   /// The keys of the pairs of small body m with every small body within reach now.
   void findAllPartners(const Particles& p, std::uint32_t m, std::vector<std::uint64_t>& keys) const;
-  /// scratch_ = the pairs of small bodies, sorted, with their dashpots (no history yet).
+  /// scratch_ = the pairs of small bodies, sorted, with their dashpots (no history yet):
+  /// each chunk of bodies finds its pairs on its own, on up to threads_ threads.
   void findSmallPairs(const Particles& p);
-  void findSmallPairsThreaded(const Particles& p);
   /// Appends to `out` the pairs (a, b > a) within reach of small body a, sorted by b.
   void findPartners(const Particles& p, std::uint32_t a, std::vector<std::uint32_t>& out) const;
   void buildLarge(const Particles& p, bool grid_is_current);
