@@ -50,11 +50,11 @@ struct WallPairResult {
 
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
 /// Each pair's force is evaluated from its body's state, then all are added in list order.
-/// A threaded step does this on its threads instead (addWallForcesOfBodies), each thread
-/// the pairs of its own bodies within the pair forces' team: a team of their own would cost
-/// a wake-up, a join and the reads of bodies another thread has just moved, more than the
-/// wall pairs themselves take. `scratch` keeps the per-pair results between calls (else
-/// they are allocated).
+/// The step does this for the small bodies on its team instead (addWallForcesOfBodies), each
+/// worker the pairs of its own bodies within the pair-forces stage: a team of their own
+/// would cost a wake-up, a join and the reads of bodies another worker has just moved, more
+/// than the wall pairs themselves take. `scratch` keeps the per-pair results between calls
+/// (else they are allocated).
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                    double dt, ForceStats& stats, std::vector<WallPairResult>* scratch = nullptr);
 

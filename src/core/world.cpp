@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "core/errors.hpp"
-#include "core/parallel_chunks.hpp"
 
 namespace crater {
 World::World(const WorldConfig& config) : config_(config) {}
