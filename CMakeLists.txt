@@ -16,6 +16,18 @@ option(CRATER_WITH_RENDER "Build the OSMesa renderer and movie writer" ON)
 option(CRATER_BUILD_FUZZ "Build only the core and scene layers and the libFuzzer target (clang)" OFF)
 option(CRATER_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 
+# The backend of the pair loop's wide type (src/core/wide.hpp): auto takes the widest the
+# compiler targets (AVX-512, else AVX2, else scalar; with CRATER_NATIVE that is this machine's);
+# scalar, avx2 or avx512 forces one. Every backend gives the same bits.
+set(CRATER_WIDE auto CACHE STRING "Backend of the pair loop's wide type: auto, scalar, avx2, avx512")
+set_property(CACHE CRATER_WIDE PROPERTY STRINGS auto scalar avx2 avx512)
+if(NOT CRATER_WIDE MATCHES "^(auto|scalar|avx2|avx512)$")
+  message(FATAL_ERROR "CRATER_WIDE=${CRATER_WIDE}: not one of auto, scalar, avx2, avx512")
+elseif(NOT CRATER_WIDE STREQUAL "auto")
+  string(TOUPPER "${CRATER_WIDE}" wide_upper)
+  add_compile_definitions(CRATER_WIDE_${wide_upper})
+endif()
+
 # Deliberate faults for scripts/mutations.sh, which shows that the validation tests catch
 # each one; empty (the default) builds the real engine. A name adds the definition
 # CRATER_MUTATION_<NAME> to every target; the sources it touches say what it breaks.

@@ -1,18 +1,42 @@
-// The contact law of the seed paper (eqs. 1-3), as pure functions the force loops call and
-// the tests call directly.
+// The contact law of the seed paper (eqs. 1-3), written once: stateless functions templated
+// on the number type, double for one contact at a time (walls, the snapshot's force query,
+// the kernel's tail) or a wide type (wide.hpp) for many pairs at a time (pair_kernel.hpp).
+// Every force of the engine comes from contactLaw below.
 //
-// Normal:     F_n = max(0, k_n delta + gamma v_n)            (damped linear spring, never attractive)
-//             gamma = 2 zeta sqrt(m* k_n), zeta from the clipped model (restitution_model.hpp)
-// Tangential: xi += v_t dt;  F_t = -k_t xi, capped |F_t| <= mu F_cap, F_cap = k_n delta
-//             ("elastic", seed eq. 3) or F_n ("total"); when sliding, xi is cut back to the cap.
+// Normal:     F_n = max(0, F_s(delta) + gamma v_n)       (damped spring, never attractive)
+//             F_s = k_n delta (LinearNormal); gamma = 2 zeta sqrt(m* k_n), zeta from the
+//             clipped model (restitution_model.hpp)
+// Tangential: xi += v_t dt;  F_t = -k_t xi, capped |F_t| <= mu F_cap, F_cap = F_s ("elastic",
+//             seed eq. 3) or F_n ("total"); when sliding, xi is cut back to the cap.
 // delta > 0 is the overlap [m], v_n > 0 the approach speed [m/s], v_t the tangential slip
-// speed of body i relative to j at the contact point [m/s].
+// speed of body a relative to b at the contact point [m/s].
+//
+// Contact edges. Each force sample stands for the impulse over one step centred on it, but a
+// contact begins s before the sample that first sees it (0 < s <= dt; s = delta / v with
+// the drift speed v that made the overlap). Taking the sample at face value makes the
+// restitution error first order in dt and lets energy wander with e = 1. On a contact's
+// first step the spring gets k_n v (s - dt/2)^2 / (2 dt) more (the impulse k_n v (s +
+// dt/2)^2 / 2 it really had, less the sample's k_n v s dt), and the dashpot acts at the speed
+// v_n (1/2 + s/dt) (for dt/2 + s of the step). The same spring impulse, mirrored, is given on
+// the first step after a loaded contact ends (e = 1), with s the time since it ended.
+//
+// The law is branch-free: every lane is evaluated as if touching, and selects keep what its
+// state asks for (apart, first step, touching, sliding, the first step apart after a loaded
+// contact). A wide backend may skip the edge terms in a group where no lane has an edge.
+//
+// A second normal law is a policy like LinearNormal (its spring force, edge impulse, elastic
+// cap, tangential stiffness and stored energy) passed as contactLaw's Normal parameter; the
+// loops that do not ask for it instantiate LinearNormal only and pay nothing.
+//
 // The CRATER_MUTATION_* blocks are deliberate faults that only scripts/mutations.sh builds
-// (CMake option CRATER_MUTATION); they act on the wall contacts, which these functions give.
+// (CMake option CRATER_MUTATION); they act on every contact.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include "core/pair_geometry.hpp"
+#include "core/wide_scalar.hpp"
 
 namespace crater {
 
@@ -37,91 +61,177 @@ struct ContactLaw {
   }
 };
 
-struct ContactForce {
-  double normal = 0.0;             ///< F_n >= 0, repulsive [N]
-  double tangential = 0.0;         ///< F_t on body i along the tangent t [N]
-  double normal_dissipation = 0.0; ///< energy lost in the dashpot this step [J]
-  double slip_dissipation = 0.0;   ///< energy lost in the slider this step [J]
-};
+// PairList::touching states: apart, touching with a repulsive force, touching but clipped.
+constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
 
-/// Contact edges. Each force sample stands for the impulse over one step centred on it,
-/// but a contact begins s before the sample that first sees it (0 < s <= dt; s =
-/// delta / v_n with the drift speed that made the overlap). Taking the sample at face
-/// value makes the restitution error first order in dt and lets energy wander with e = 1.
-/// The corrections below give the first sample the impulse the contact really had in its
-/// window and the one before. since_onset < 0 means "not the first step".
-///
-/// The dashpot acted for dt/2 + s of those windows: speed v_n (1/2 + s/dt).
-inline double dashpotSpeed(double vn, double since_onset, double dt) {
-  if (since_onset < 0.0) return vn;
-  return vn * (0.5 + std::min(since_onset, dt) / dt);
-}
+/// How the law divides by the step and by k_t. kExact divides (x / dt, x / k_t, and the
+/// edge impulse k_n v s^2 / (2 dt)): the one-contact-at-a-time callers (walls, the snapshot).
+/// kReciprocal multiplies by reciprocals taken once (x (1/dt), x (1/k_t), (k_n / (2 dt)) v
+/// s^2): the batched pair loop, where a division a lane costs. The two differ in the last
+/// bits only; each caller always uses the same one, so every run is reproducible bit for bit.
+enum class Quotients { kExact, kReciprocal };
 
-/// The spring: the sample k delta gives k v s dt, where the spring really gave
-/// k v (s + dt/2)^2 / 2; the difference, as a force over one step, is
-/// k v (s - dt/2)^2 / (2 dt). The same holds, mirrored, on the first step after a contact
-/// ends with the spring still loaded (e = 1), with s the time since it ended.
-/// Also gives the time since a contact edge from the overlap (or gap) `delta` made at
-/// drift speed `speed`; negative when the bodies were not moving in that sense.
-inline double sinceEdge(double delta, double speed, double dt, bool correction) {
-  if (!correction || !(speed > 0.0)) return -1.0;
-  return std::min(delta / speed, dt);
-}
+/// The law's constants in the number type V, for one step dt [s].
+template <class V, Quotients kQuotients = Quotients::kReciprocal>
+struct LawConstants {
+  V kn, kt, mu, dt, half_dt;
+  V edge_k;   ///< k_n (kExact) or k_n / (2 dt) (kReciprocal)
+  V two_dt;   ///< 2 dt, the edge impulse's divisor (kExact)
+  V inv_dt;   ///< 1 / dt (kReciprocal)
+  V inv_kt;   ///< 1 / k_t (kReciprocal, with friction)
+  MaskOf<V> correct;  ///< every lane: the contact-edge corrections are on
+  bool elastic_cap;
 
-inline double edgeSpringForce(double kn, double since_edge, double speed, double dt) {
-  const double s = std::min(since_edge, dt) - 0.5 * dt;
-  return kn * speed * s * s / (2.0 * dt);
-}
-
-/// Normal force and dashpot dissipation for overlap delta > 0 [m], approach speed vn [m/s];
-/// onset_speed [m/s]: on a contact's first step, the drift speed that made the overlap
-/// (> 0); otherwise 0.
-/// The dissipated power is (F_n - k_n delta) v_n: with the force clipped at zero it is the
-/// elastic energy given up while the bodies part freely.
-inline void normalForce(const ContactLaw& law, double gamma, double delta, double vn, double dt,
-                        double onset_speed, ContactForce& out) {
-  double elastic = law.kn * delta;
-  const double since_onset = sinceEdge(delta, onset_speed, dt, law.onset_correction);
-  if (since_onset >= 0.0) elastic += edgeSpringForce(law.kn, since_onset, onset_speed, dt);
-  const double total = elastic + gamma * dashpotSpeed(vn, since_onset, dt);
-#if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
-  out.normal = total;
-#else
-  out.normal = std::max(0.0, total);
-#endif
-  out.normal_dissipation = (out.normal - elastic) * vn * dt;
-}
-
-/// Advances the tangential displacement xi [m] by the slip speed vt [m/s] over dt and
-/// returns the capped spring force; needs out.normal from normalForce.
-inline void tangentialForce(const ContactLaw& law, double delta, double vt, double dt,
-                            double& xi, ContactForce& out) {
-  xi += vt * dt;
+  LawConstants(const ContactLaw& law, double step, MaskOf<V> all_lanes_on, MaskOf<V> all_lanes_off)
+      : kn(law.kn), kt(law.kt), mu(law.mu), dt(step), half_dt(0.5 * step),
+        edge_k(kQuotients == Quotients::kExact ? law.kn : law.kn / (2.0 * step)), two_dt(2.0 * step),
+        inv_dt(1.0 / step), inv_kt(law.kt > 0.0 ? 1.0 / law.kt : 0.0),
+        correct(law.onset_correction ? all_lanes_on : all_lanes_off),
+        elastic_cap(law.cap == FrictionCap::kElastic) {
 #if defined(CRATER_MUTATION_WRONG_MU)  // scripts/mutations.sh: mu 2 % too large
-  const double mu = 1.02 * law.mu;
-#else
-  const double mu = law.mu;
+    mu = V(1.02 * law.mu);
 #endif
 #if defined(CRATER_MUTATION_CAP_SWAPPED)  // scripts/mutations.sh: each cap acts as the other
-  const bool elastic_cap = law.cap != FrictionCap::kElastic;
-#else
-  const bool elastic_cap = law.cap == FrictionCap::kElastic;
+    elastic_cap = !elastic_cap;
 #endif
-  const double cap_force = mu * (elastic_cap ? law.kn * delta : out.normal);
-  const double spring = law.kt * std::abs(xi);
-  if (spring > cap_force) {
-    const double kept = cap_force / law.kt;  // |xi| after sliding
-    out.slip_dissipation = cap_force * (std::abs(xi) - kept);
-    xi = std::copysign(kept, xi);
-  } else {
-    out.slip_dissipation = 0.0;
   }
-  out.tangential = -law.kt * xi;
+
+  /// x / dt [1/s].
+  V perStep(V x) const {
+    if constexpr (kQuotients == Quotients::kExact) return x / dt;
+    else return x * inv_dt;
+  }
+  /// x / k_t [m/N].
+  V perTangentialStiffness(V x) const {
+    if constexpr (kQuotients == Quotients::kExact) return x / kt;
+    else return x * inv_kt;
+  }
+  /// k_n v s^2 / (2 dt) [N]: the spring impulse a sample misses at a contact edge, as a
+  /// force over one step, for drift speed v [m/s] and s = since - dt/2 [s].
+  V edgeForce(V speed, V s) const {
+    const V f = edge_k * speed * s * s;
+    if constexpr (kQuotients == Quotients::kExact) return f / two_dt;
+    else return f;
+  }
+};
+
+/// The linear spring of seed eq. 1, one k_n and k_t for every pair of the law.
+struct LinearNormal {
+  /// F_s = k_n delta [N]: the spring force, and the elastic cap of the friction.
+  template <class V, Quotients Q>
+  static V springForce(const LawConstants<V, Q>& c, V delta) { return c.kn * delta; }
+  /// Elastic energy stored in one contact [J].
+  static double energy(const ContactLaw& law, double delta, double xi) {
+    return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
+  }
+};
+
+/// What the law reads of a contact besides its geometry.
+template <class V>
+struct ContactState {
+  V gamma;  ///< dashpot [kg/s]
+  V xi;     ///< tangential displacement [m] (read with friction only)
+  V was;    ///< the state before the step: kPairApart, kPairLoaded or kPairClipped
+};
+
+/// What one step of the law gives a contact.
+template <class V>
+struct ContactResult {
+  V fx, fy;              ///< force on body a [N]; apart, the edge impulse or +0.0
+  V normal;              ///< F_n >= 0 [N], +0.0 apart
+  V tangential;          ///< F_t on body a along t [N], +0.0 apart
+  V normal_dissipation;  ///< energy lost in the dashpot this step [J], +0.0 apart
+  V slip_dissipation;    ///< energy lost in the slider this step [J], +0.0 apart or sticking
+  V xi;                  ///< tangential displacement after the step [m] (with friction)
+  V state;               ///< the state after the step
+  MaskOf<V> edge;        ///< apart, with the edge impulse of a loaded contact that ended
+};
+
+/// The spring, dashpot and slider of one step. The backend B says whether the edge terms
+/// may be skipped in a group where no lane has an edge (B::kSkipsQuietLanes): without an
+/// edge every select keeps the plain value and keep(.) adds +0.0, so a skipped lane has the
+/// bits of the full form.
+template <class B, bool kFriction, class Normal = LinearNormal, class V, Quotients Q>
+inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeometry<V>& g,
+                                   const ContactState<V>& s) {
+  using M = MaskOf<V>;
+  const V zero(0.0);
+  const M contact = g.contact;
+  const M onset = contact & (s.was == V(kPairApart)) & c.correct & (g.approach > zero);
+  const M edge = (!contact) & (s.was == V(kPairLoaded)) & c.correct & (g.approach < zero);
+  ContactResult<V> r;
+  r.edge = edge;
+  V elastic = Normal::springForce(c, g.delta);
+  V dashpot_speed = g.vn, edge_fx = zero, edge_fy = zero;
+  if (!B::kSkipsQuietLanes || anyLane(onset | edge)) {
+    const V speed = absOf(g.approach);
+    const V since = minOf(absOf(g.delta) / maxOf(speed, V(1e-300)), c.dt);
+    const V impulse = c.edgeForce(speed, since - c.half_dt);
+    elastic = elastic + keep(onset, impulse);
+    dashpot_speed = select(onset, g.vn * (V(0.5) + c.perStep(since)), g.vn);
+    const V fe = -impulse;  // repulsive, along -n
+    edge_fx = keep(edge, fe * g.nx);
+    edge_fy = keep(edge, fe * g.ny);
+  } else {
+    elastic = elastic + zero;
+  }
+  const V total = elastic + s.gamma * dashpot_speed;
+#if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
+  const V fn = keep(contact, total);
+#else
+  const V fn = keep(contact, maxOf(zero, total));
+#endif
+  // apart 0, loaded 1, clipped 2
+  r.state = keep(contact, select(fn > zero, V(kPairLoaded), V(kPairClipped)));
+  r.normal = fn;
+  // The dissipated power is (F_n - F_s) v_n: with the force clipped at zero it is the
+  // elastic energy given up while the bodies part freely.
+  r.normal_dissipation = keep(contact, (fn - elastic) * g.vn * c.dt);
+  V fx = -fn * g.nx, fy = -fn * g.ny;
+  if constexpr (kFriction) {
+    const V grown = s.xi + g.vt * c.dt;
+    const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g.delta) : fn);
+    const V magnitude = absOf(grown);
+    const M slide = c.kt * magnitude > cap;
+    const V kept = c.perTangentialStiffness(cap);  // |xi| after sliding
+    const V spring = select(slide, copySign(kept, grown), grown);
+    r.xi = keep(contact, spring);  // a contact over has no history left
+    const V ft = -c.kt * spring;
+    fx = fx + -ft * g.ny;
+    fy = fy + ft * g.nx;
+    r.tangential = keep(contact, ft);
+    r.slip_dissipation = keep(contact & slide, cap * (magnitude - kept));
+  } else {
+    r.xi = zero;
+    r.tangential = zero;
+    r.slip_dissipation = zero;
+  }
+  r.fx = select(contact, fx, edge_fx);
+  r.fy = select(contact, fy, edge_fy);
+  return r;
+}
+
+/// One contact's normal force and dashpot dissipation, pair at a time (the snapshot's force
+/// query): overlap delta > 0 [m], approach speed vn [m/s]; onset_speed [m/s]: on a contact's
+/// first step, the drift speed that made the overlap (> 0), otherwise 0.
+struct ContactForce {
+  double normal = 0.0;             ///< F_n >= 0, repulsive [N]
+  double normal_dissipation = 0.0; ///< energy lost in the dashpot this step [J]
+};
+inline void normalForce(const ContactLaw& law, double gamma, double delta, double vn, double dt,
+                        double onset_speed, ContactForce& out) {
+  const ContactGeometry<double> g{.nx = 1.0, .ny = 0.0, .delta = delta, .approach = onset_speed,
+                                  .vn = vn, .vt = 0.0, .contact = delta > 0.0};
+  const LawConstants<double, Quotients::kExact> c(law, dt, true, false);
+  const ContactResult<double> r =
+      contactLaw<ScalarBackend, false>(c, g, {.gamma = gamma, .xi = 0.0, .was = kPairApart});
+  out.normal = r.normal;
+  out.normal_dissipation = r.normal_dissipation;
 }
 
 /// Elastic energy stored in one contact [J].
 inline double contactElasticEnergy(const ContactLaw& law, double delta, double xi) {
-  return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
+  return LinearNormal::energy(law, delta, xi);
 }
 
 }  // namespace crater

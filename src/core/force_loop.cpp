@@ -9,8 +9,6 @@
 namespace crater {
 namespace {
 
-constexpr std::uint8_t kApart = kPairApart, kLoaded = kPairLoaded, kClipped = kPairClipped;
-
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
 void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
@@ -52,45 +50,33 @@ void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, doub
 template <bool kFriction>
 void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                        double dt, std::size_t begin, std::size_t end, WallPairResult* out) {
+  const LawConstants<double, Quotients::kExact> c(law, dt, true, false);
   for (std::size_t k = begin; k < end; ++k) {
     WallPairResult& r = out[k];
     const std::uint32_t a = pairs.i[k];
-    const int w = static_cast<int>(pairs.j[k]);
-    const double delta = p.radius[a] - walls.distance(w, p.x[a], p.y[a]);
-    const auto [nx, ny] = Walls::normal(w);  // from the body towards the wall
-    const double vn = p.vx_pred[a] * nx + p.vy_pred[a] * ny;
-    if (delta <= 0.0) {
-      const double parting = -(p.vx[a] * nx + p.vy[a] * ny);
-      const double since = sinceEdge(-delta, parting, dt, law.onset_correction);
-      r.kind = WallPairResult::kNone;
-      if (pairs.touching[k] == kLoaded && since >= 0.0) {
-        const double f = edgeSpringForce(law.kn, since, parting, dt);
-        r.kind = WallPairResult::kEdge;
-        r.fx = -(f * nx);  // added: sums - f n, the same bits as subtracting
-        r.fy = -(f * ny);
+    const ContactGeometry<double> g = wallGeometry<kFriction>(p, walls, a, static_cast<int>(pairs.j[k]));
+    const ContactState<double> state{.gamma = pairs.gamma[k], .xi = kFriction ? pairs.xi[k] : 0.0,
+                                     .was = static_cast<double>(pairs.touching[k])};
+    const ContactResult<double> f = contactLaw<ScalarBackend, kFriction>(c, g, state);
+    pairs.touching[k] = static_cast<std::uint8_t>(f.state);
+    if constexpr (kFriction) pairs.xi[k] = f.xi;
+    r.kind = g.contact ? WallPairResult::kContact : f.edge ? WallPairResult::kEdge : WallPairResult::kNone;
+    if (!g.contact) {
+      if (f.edge) {
+        r.fx = f.fx;
+        r.fy = f.fy;
       }
-      if constexpr (kFriction) pairs.xi[k] = 0.0;
-      pairs.touching[k] = kApart;
       continue;
     }
-    ContactForce f;
-    const double onset_speed = pairs.touching[k] == kApart ? p.vx[a] * nx + p.vy[a] * ny : 0.0;
-    normalForce(law, pairs.gamma[k], delta, vn, dt, onset_speed, f);
-    pairs.touching[k] = f.normal > 0.0 ? kLoaded : kClipped;
-    r.kind = WallPairResult::kContact;
-    r.fx = -f.normal * nx;
-    r.fy = -f.normal * ny;
+    r.fx = f.fx;
+    r.fy = f.fy;
     if constexpr (kFriction) {
-      const double vt = -p.vx[a] * ny + p.vy[a] * nx + p.omega[a] * p.radius[a];
-      tangentialForce(law, delta, vt, dt, pairs.xi[k], f);
-      r.fx += -f.tangential * ny;
-      r.fy += f.tangential * nx;
       r.torque = p.radius[a] * f.tangential;
       r.slip_dissipation = f.slip_dissipation;
     }
     r.normal = f.normal;
     r.normal_dissipation = f.normal_dissipation;
-    r.overlap_ratio = delta / p.radius[a];
+    r.overlap_ratio = g.delta / p.radius[a];
   }
 }
 

@@ -3,14 +3,13 @@
 // definition for both, so that they add the very same numbers (bit-identical runs for any
 // number of threads).
 //
-// The kernel works on a batch of pairs at a time and has no branch in its loop: every pair
-// is evaluated as if touching, and selects keep what its state asks for (apart, first step of
-// a contact, touching, sliding, the first step apart after a loaded contact). About 40 % of a
-// bed's list pairs are apart and which ones changes from pair to pair, so a branch on it was
-// mispredicted often; without branches the loop also vectorises.
-// With a record window on an AVX-512 machine, eight pairs at a time go from the records
-// through the law in registers, written by hand with the same operations in the same order
-// (pair_kernel_lanes.hpp), measurably faster on the reference problem.
+// The kernel works on a batch of pairs at a time: it gathers the pairs' bodies, takes their
+// geometry (pair_geometry.hpp) and puts them through the one contact law (contact_law.hpp),
+// a group of pairs at a time in the lanes of the build's wide type (wide.hpp). The law has no
+// branch on a pair's state: every pair is evaluated as if touching, and selects keep what
+// its state asks for. About 40 % of a bed's list pairs are apart and which ones changes from
+// pair to pair, so a branch on it would be mispredicted often. With a record window and the
+// AVX-512 backend, a group goes from the bodies' records into registers directly.
 #pragma once
 
 #include <algorithm>
@@ -22,12 +21,11 @@
 #include "core/contact_law.hpp"
 #include "core/pair_list.hpp"
 #include "core/particles.hpp"
+#include "core/pair_geometry.hpp"
 #include "core/simd_transpose.hpp"
+#include "core/wide.hpp"
 
 namespace crater {
-
-// PairList::touching states: apart, touching with a repulsive force, touching but clipped.
-constexpr std::uint8_t kPairApart = 0, kPairLoaded = 1, kPairClipped = 2;
 
 /// Pairs per block of a force loop. The energy a step dissipates is summed per block, then
 /// the blocks in order, by the serial and the threaded loop alike: a floating-point sum
@@ -73,6 +71,13 @@ struct PairArrays {
   explicit PairArrays(PairList& list)
       : i(list.i.data()), j(list.j.data()), gamma(list.gamma.data()), xi(list.xi.data()),
         touching(list.touching.data()) {}
+  PairArrays(const std::uint32_t* pi, const std::uint32_t* pj, const double* pgamma, double* pxi,
+             std::uint8_t* ptouching)
+      : i(pi), j(pj), gamma(pgamma), xi(pxi), touching(ptouching) {}
+  /// The pairs from pair `begin` on.
+  PairArrays from(std::size_t begin) const {
+    return {i + begin, j + begin, gamma + begin, xi + begin, touching + begin};
+  }
 };
 
 /// What the pairs of one batch give, struct of arrays: body a of pair k gets (fx, fy) and
@@ -105,11 +110,11 @@ struct PairBlockStats {
   std::size_t worst_pair = 0;  ///< pair index of `worst`; only meaningful if it rose
 };
 
-/// The body data of a batch's pairs, gathered into lanes, so that the compiler's vectorised
-/// loop reads contiguous arrays only, one pair at a time by scalar loads (faster than vector
-/// gathers on the machines measured). Where a window is given and the machine has
-/// AVX-512, pairGeometry (pair_kernel_lanes.hpp) reads the bodies' records straight
-/// into registers instead, two vector loads a pair. The same numbers either way.
+/// The body data of a batch's pairs, gathered into lanes, so that the law's groups read
+/// contiguous arrays only, one pair at a time by scalar loads (faster than vector gathers on
+/// the machines measured). Where a window is given and the backend gathers records (AVX-512),
+/// groupFromRecords reads the bodies' records straight into registers instead, two vector
+/// loads a pair. The same numbers either way.
 struct PairInputs {
   alignas(64) double dx[kPairBatch];   ///< x_b - x_a [m]
   alignas(64) double dy[kPairBatch];
@@ -170,111 +175,115 @@ CRATER_SCALAR_LOOP inline void gatherPairInputs(
   }
 }
 
-}  // namespace crater
+/// The geometry of a group of B::kLanes pairs and their radii.
+template <class B>
+struct PairGroup {
+  ContactGeometry<typename B::V> g;
+  typename B::V ra, rb;
+};
 
-#include "core/pair_kernel_lanes.hpp"  // needs PairBatch and the window
+/// The group of pairs [k, k + B::kLanes) from the gathered arrays.
+template <class B, bool kFriction>
+inline PairGroup<B> groupFromInputs(const PairInputs& in, std::size_t k) {
+  using V = typename B::V;
+  PairGroup<B> group;
+  group.ra = B::load(in.ra + k);
+  group.rb = B::load(in.rb + k);
+  group.g = pairGeometry<kFriction>(B::load(in.dx + k), B::load(in.dy + k), group.ra, group.rb,
+                                    B::load(in.rvx + k), B::load(in.rvy + k), B::load(in.pvx + k),
+                                    B::load(in.pvy + k), kFriction ? B::load(in.spin + k) : V(0.0));
+  return group;
+}
 
-namespace crater {
+/// The group of pairs pi[0..kLanes), pj[0..kLanes) from the bodies' records in the window.
+template <class B, bool kFriction>
+inline PairGroup<B> groupFromRecords(const BodyRecordWindow& window, const std::uint32_t* __restrict pi,
+                                     const std::uint32_t* __restrict pj) {
+  typename B::V rows[kRecordDoubles];
+  PairGroup<B> group;
+  B::gatherRecords(window, pi, pj, rows, group.rb);
+  group.ra = rows[kLaneRadius];
+  group.g = pairGeometry<kFriction>(rows[kLaneX], rows[kLaneY], group.ra, group.rb, rows[kLaneVx],
+                                    rows[kLaneVy], rows[kLanePvx], rows[kLanePvy], rows[kLaneSpin]);
+  return group;
+}
+
+/// The law (contact_law.hpp) of pairs [k, k + B::kLanes) of a batch from their geometry:
+/// their history (xi, touching) updated and their results stored at [k, k + kLanes) of
+/// `out`. Returns how many touch.
+template <class B, bool kFriction>
+inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, const LawConstants<typename B::V>& c,
+                               std::size_t k, PairBatch& out) {
+  using V = typename B::V;
+  const ContactGeometry<V>& g = group.g;
+  const ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
+                              .was = B::loadStates(q.touching + k)};
+  const ContactResult<V> r = contactLaw<B, kFriction>(c, g, state);
+  B::storeStates(q.touching + k, r.state);
+  B::store(out.normal + k, r.normal);
+  B::store(out.normal_dissipation + k, r.normal_dissipation);
+  B::store(out.overlap + k, keep(g.contact, g.delta));
+  B::store(out.smaller_radius + k, minOf(group.ra, group.rb));
+  if constexpr (kFriction) {
+    B::store(q.xi + k, r.xi);
+    B::store(out.torque_a + k, group.ra * r.tangential);
+    B::store(out.torque_b + k, group.rb * r.tangential);
+    B::store(out.slip_dissipation + k, r.slip_dissipation);
+  } else {
+    B::store(out.torque_a + k, V(0.0));
+    B::store(out.torque_b + k, V(0.0));
+    B::store(out.slip_dissipation + k, V(0.0));
+  }
+  B::store(out.fx + k, r.fx);
+  B::store(out.fy + k, r.fy);
+  return countLanes(g.contact);
+}
 
 /// Evaluates pairs [begin, begin + count) (count <= kPairBatch; bodies a < b) into `out`
-/// and updates their history (xi, touching); returns how many of them touch. The law is seed eqs. 1-3 with the contact-edge
-/// corrections of contact_law.hpp, the same operations as normalForce and tangentialForce.
+/// with backend B (wide.hpp) and updates their history (xi, touching); returns how many of
+/// them touch. Where B gathers records and the window covers the batch, whole groups come
+/// from the records, each group's geometry (its square root and division) computed while the
+/// group before goes through the law (software pipelining; the same operations). The rest
+/// is gathered into arrays, taken a group at a time, and the last pairs one at a time by the
+/// scalar backend: the same law, so the same bits on every path.
+template <class B, bool kFriction>
+inline std::int64_t evaluatePairBatchWith(const BodyArrays& p, const PairArrays& all, std::size_t begin,
+                                          std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
+  constexpr std::size_t kLanes = B::kLanes;
+  const PairArrays q = all.from(begin);
+  std::int64_t contacts = 0;
+  std::size_t k = 0;
+  if constexpr (B::kRecordGather) {
+    if (coverBatch(p, q.i, q.j, count)) {
+      const LawConstants<typename B::V> c(law, dt, B::mask(true), B::mask(false));
+      const std::size_t groups_end = count / kLanes * kLanes;
+      PairGroup<B> next = groupFromRecords<B, kFriction>(*p.window, q.i, q.j);
+      for (; k < groups_end; k += kLanes) {
+        const PairGroup<B> now = next;
+        if (k + 2 * kLanes <= groups_end) next = groupFromRecords<B, kFriction>(*p.window, q.i + k + kLanes, q.j + k + kLanes);
+        contacts += lawOfGroup<B, kFriction>(now, q, c, k, out);
+      }
+    }
+  }
+  if (k == count) return contacts;
+  PairInputs in;
+  gatherPairInputs<kFriction>(p, q.i, q.j, k, count, in);
+  if constexpr (kLanes > 1) {
+    const LawConstants<typename B::V> c(law, dt, B::mask(true), B::mask(false));
+    for (; k + kLanes <= count; k += kLanes) contacts += lawOfGroup<B, kFriction>(groupFromInputs<B, kFriction>(in, k), q, c, k, out);
+  }
+  const LawConstants<double> c(law, dt, true, false);
+  for (; k < count; ++k) {
+    contacts += lawOfGroup<ScalarBackend, kFriction>(groupFromInputs<ScalarBackend, kFriction>(in, k), q, c, k, out);
+  }
+  return contacts;
+}
+
+/// evaluatePairBatchWith the build's wide backend (wide.hpp): what the force loops call.
 template <bool kFriction>
 inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
-                              std::size_t count, const ContactLaw& law, double dt,
-                              PairBatch& out) {
-  const double kn = law.kn, kt = law.kt, mu = law.mu;
-  const bool correct = law.onset_correction;
-  const bool elastic_cap = law.cap == FrictionCap::kElastic;
-  const double inv_dt = 1.0 / dt, half_dt = 0.5 * dt, edge_scale = kn / (2.0 * dt);
-  const double inv_kt = kFriction ? 1.0 / kt : 0.0;
-  const std::uint32_t* __restrict pi = q.i + begin;
-  const std::uint32_t* __restrict pj = q.j + begin;
-  const double* __restrict gamma = q.gamma + begin;
-  double* __restrict xi = q.xi + begin;
-  std::uint8_t* __restrict touching = q.touching + begin;
-  std::int64_t contacts = 0;
-  std::size_t first = 0;  // the first pair the scalar loop takes
-#if defined(__AVX512F__)
-  if (coverBatch(p, pi, pj, count)) {
-    const LaneConstants c(law, dt);
-    const std::size_t groups_end = count / 8 * 8;
-    contacts += evaluatePairGroups<kFriction>(*p.window, pi, pj, gamma, xi, touching, c, 0, groups_end, out);
-    first = groups_end;
-  }
-#endif
-  if (first == count) return contacts;
-  PairInputs in;
-  gatherPairInputs<kFriction>(p, pi, pj, first, count, in);
-  // The states as 16-bit numbers while the loop runs. GCC picks how many pairs a vector
-  // iteration takes from the loop's narrowest type: with the list's bytes that is 64 pairs
-  // (eight registers a double), which spill; with 16 bits it is 32, which is faster than
-  // both bytes and 32-bit states. The same bits.
-  alignas(64) std::int16_t state[kPairBatch];
-  for (std::size_t k = first; k < count; ++k) state[k] = touching[k];
-  for (std::size_t k = first; k < count; ++k) {
-    const double dx = in.dx[k], dy = in.dy[k];
-    const double ra = in.ra[k], rb = in.rb[k];
-    const double reach = ra + rb;
-    const double d2 = dx * dx + dy * dy;
-    const bool contact = d2 < reach * reach;
-    const double d = std::max(std::sqrt(d2), 1e-300);
-    const double inv_d = 1.0 / d;
-    const double nx = dx * inv_d, ny = dy * inv_d;  // from a towards b
-    const double delta = reach - d;                 // overlap; minus the gap when apart
-    const double rvx = in.rvx[k], rvy = in.rvy[k];
-    const double approach = rvx * nx + rvy * ny;    // drift speed along n, > 0 closing
-    const double vn = in.pvx[k] * nx + in.pvy[k] * ny;
-    const std::int16_t was = state[k];
-    // Contact edges (contact_law.hpp): a contact that began, or a loaded one that ended,
-    // `since` before this sample, at drift speed |approach|, gets the spring impulse the
-    // sample misses: k_n |v| (since - dt/2)^2 / (2 dt), repulsive in both cases.
-    const bool onset = contact & (was == kPairApart) & correct & (approach > 0.0);
-    const bool edge = !contact & (was == kPairLoaded) & correct & (approach < 0.0);
-    const double speed = std::abs(approach);
-    const double since = std::min(std::abs(delta) / std::max(speed, 1e-300), dt);
-    const double s = since - half_dt;
-    const double edge_force = edge_scale * speed * s * s;
-    const double elastic = kn * delta + (onset ? edge_force : 0.0);
-    const double dashpot_speed = onset ? vn * (0.5 + since * inv_dt) : vn;
-    const double total = elastic + gamma[k] * dashpot_speed;
-    const double fn = contact ? std::max(0.0, total) : 0.0;
-    // apart 0, loaded 1, clipped 2, without a branch
-    state[k] = static_cast<std::int16_t>(contact * (kPairClipped - (fn > 0.0)));
-    const double fe = -edge_force;  // the edge impulse of a pair apart, along n
-    double fx = -fn * nx, fy = -fn * ny;
-    out.normal[k] = fn;
-    out.normal_dissipation[k] = contact ? (fn - elastic) * vn * dt : 0.0;
-    out.overlap[k] = contact ? delta : 0.0;
-    out.smaller_radius[k] = std::min(ra, rb);
-    if constexpr (kFriction) {
-      // Slip of a's contact point relative to b's, along t = z x n, over the step.
-      const double vt = -rvx * ny + rvy * nx + in.spin[k];
-      const double grown = xi[k] + vt * dt;
-      const double cap = mu * (elastic_cap ? kn * delta : fn);
-      const double magnitude = std::abs(grown);
-      const bool slide = kt * magnitude > cap;
-      const double kept = cap * inv_kt;  // |xi| after sliding
-      const double spring = slide ? std::copysign(kept, grown) : grown;
-      xi[k] = contact ? spring : 0.0;  // a contact over has no history left
-      const double ft = -kt * spring;
-      fx += -ft * ny;
-      fy += ft * nx;
-      const double tangential = contact ? ft : 0.0;
-      out.torque_a[k] = ra * tangential;
-      out.torque_b[k] = rb * tangential;
-      out.slip_dissipation[k] = (contact & slide) ? cap * (magnitude - kept) : 0.0;
-    } else {
-      out.torque_a[k] = 0.0;
-      out.torque_b[k] = 0.0;
-      out.slip_dissipation[k] = 0.0;
-    }
-    out.fx[k] = contact ? fx : (edge ? fe * nx : 0.0);
-    out.fy[k] = contact ? fy : (edge ? fe * ny : 0.0);
-    contacts += contact;
-  }
-  for (std::size_t k = first; k < count; ++k) touching[k] = static_cast<std::uint8_t>(state[k]);
-  return contacts;
+                                      std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
+  return evaluatePairBatchWith<WideBackend, kFriction>(p, q, begin, count, law, dt, out);
 }
 
 /// Whether some pair of a batch may have an overlap ratio above `worst` (never false when

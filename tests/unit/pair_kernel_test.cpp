@@ -1,17 +1,22 @@
-// The batched, branch-free pair kernel (core/pair_kernel.hpp) against a pair-at-a-time
-// evaluation written from the contact law's own functions (contact_law.hpp, the code the wall
-// loop and the analytic tests use): every pair state (apart, first step of a contact,
-// touching, clipped, sliding, the first step apart after a loaded contact), both friction
-// caps, with and without the edge corrections; through the bodies' record window (the
-// eight-lane kernel on AVX-512 machines), the same bits as from the arrays. And what a
-// frictionless scene does not pay for: no tangential history, no torques.
+// The one contact law (core/contact_law.hpp) through the batched pair kernel
+// (core/pair_kernel.hpp), held to two references in every pair state (apart, first step of a
+// contact, touching, clipped, sliding, the first step apart after a loaded contact), both
+// friction caps, with and without the edge corrections:
+// - every backend of the wide type this build targets (scalar, AVX2, AVX-512), from the
+//   arrays and through the bodies' record window, gives the scalar backend's bits exactly;
+// - the scalar backend agrees, to rounding, with a pair-at-a-time evaluation written here
+//   from the seed's equations with one branch per case (divisions where the kernel
+//   multiplies by reciprocals).
+// And what a frictionless scene does not pay for: no tangential history, no torques.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include "core/pair_kernel.hpp"
 #include "core/world.hpp"
@@ -28,7 +33,19 @@ struct Reference {
   double since = -1.0;  ///< apart: the time since the contact ended [s] (< 0: not closing)
 };
 
-// One pair, one branch per case, as the force loop did it before the kernel was batched.
+// The time since a contact edge from the overlap (or gap) `delta` made at drift speed
+// `speed` (< 0: not moving in that sense), and the spring impulse k v (s - dt/2)^2 / (2 dt)
+// the sample misses there (contact_law.hpp's header).
+double sinceEdge(double delta, double speed, double dt, bool correction) {
+  if (!correction || !(speed > 0.0)) return -1.0;
+  return std::min(delta / speed, dt);
+}
+double edgeSpringForce(double kn, double since, double speed, double dt) {
+  const double s = since - 0.5 * dt;
+  return kn * speed * s * s / (2.0 * dt);
+}
+
+// One pair, one branch per case, seed eqs. 1-3 with the edge corrections.
 Reference referencePair(const Particles& p, std::uint32_t a, std::uint32_t b, double gamma, double xi,
                         std::uint8_t touching, const ContactLaw& law, double dt) {
   Reference out;
@@ -52,23 +69,84 @@ Reference referencePair(const Particles& p, std::uint32_t a, std::uint32_t b, do
   out.contact = true;
   const double delta = reach - d;
   const double vn = (p.vx_pred[a] - p.vx_pred[b]) * nx + (p.vy_pred[a] - p.vy_pred[b]) * ny;
-  ContactForce f;
-  normalForce(law, gamma, delta, vn, dt, touching == kPairApart ? approach : 0.0, f);
-  out.touching = f.normal > 0.0 ? kPairLoaded : kPairClipped;
-  out.fx = -f.normal * nx;
-  out.fy = -f.normal * ny;
+  double elastic = law.kn * delta, dashpot_speed = vn;
+  const double since = touching == kPairApart ? sinceEdge(delta, approach, dt, law.onset_correction) : -1.0;
+  if (since >= 0.0) {
+    elastic += edgeSpringForce(law.kn, since, approach, dt);
+    dashpot_speed = vn * (0.5 + since / dt);
+  }
+  out.normal = std::max(0.0, elastic + gamma * dashpot_speed);
+  out.normal_dissipation = (out.normal - elastic) * vn * dt;
+  out.touching = out.normal > 0.0 ? kPairLoaded : kPairClipped;
+  out.fx = -out.normal * nx;
+  out.fy = -out.normal * ny;
   if (law.mu > 0.0) {
     const double vt = -(p.vx[a] - p.vx[b]) * ny + (p.vy[a] - p.vy[b]) * nx +
                       p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
-    tangentialForce(law, delta, vt, dt, out.xi, f);
-    out.fx += -f.tangential * ny;
-    out.fy += f.tangential * nx;
-    out.tangential = f.tangential;
-    out.slip_dissipation = f.slip_dissipation;
+    out.xi += vt * dt;
+    const double cap = law.mu * (law.cap == FrictionCap::kElastic ? law.kn * delta : out.normal);
+    if (law.kt * std::abs(out.xi) > cap) {
+      const double kept = cap / law.kt;
+      out.slip_dissipation = cap * (std::abs(out.xi) - kept);
+      out.xi = std::copysign(kept, out.xi);
+    }
+    out.tangential = -law.kt * out.xi;
+    out.fx += -out.tangential * ny;
+    out.fy += out.tangential * nx;
   }
-  out.normal = f.normal;
-  out.normal_dissipation = f.normal_dissipation;
   return out;
+}
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// What a backend makes of the pairs: every batch's results, the contacts and the history.
+struct Outcome {
+  std::vector<PairBatch> batches;
+  std::vector<std::int64_t> contacts;
+  PairList list;
+};
+
+template <class B>
+Outcome runBackend(Particles& p, const PairList& pairs, const ContactLaw& law, double dt, bool window) {
+  Outcome o;
+  o.list = pairs;
+  BodyRecordWindow records;
+  const BodyArrays bodies(p, window ? &records : nullptr);
+  const PairArrays q(o.list);
+  for (std::size_t begin = 0; begin < o.list.size(); begin += kPairBatch) {
+    const std::size_t count = std::min(kPairBatch, o.list.size() - begin);
+    o.batches.emplace_back();
+    o.contacts.push_back(law.mu > 0 ? evaluatePairBatchWith<B, true>(bodies, q, begin, count, law, dt, o.batches.back())
+                                    : evaluatePairBatchWith<B, false>(bodies, q, begin, count, law, dt, o.batches.back()));
+  }
+  return o;
+}
+
+// Every output of `got` has the bits of `want`'s.
+void expectSameBits(const Outcome& got, const Outcome& want, const std::string& what) {
+  ASSERT_EQ(got.batches.size(), want.batches.size());
+  EXPECT_EQ(got.contacts, want.contacts) << what;
+  for (std::size_t n = 0; n < want.batches.size(); ++n) {
+    const PairBatch& g = got.batches[n];
+    const PairBatch& w = want.batches[n];
+    const std::size_t count = std::min(kPairBatch, want.list.size() - n * kPairBatch);
+    for (std::size_t q = 0; q < count; ++q) {
+      const std::size_t k = n * kPairBatch + q;
+      for (const auto& [a, b, field] :
+           {std::tuple{g.fx[q], w.fx[q], "fx"}, {g.fy[q], w.fy[q], "fy"},
+            {g.torque_a[q], w.torque_a[q], "torque_a"}, {g.torque_b[q], w.torque_b[q], "torque_b"},
+            {g.normal[q], w.normal[q], "normal"},
+            {g.normal_dissipation[q], w.normal_dissipation[q], "normal dissipation"},
+            {g.slip_dissipation[q], w.slip_dissipation[q], "slip dissipation"},
+            {g.overlap[q], w.overlap[q], "overlap"}, {g.smaller_radius[q], w.smaller_radius[q], "smaller radius"}}) {
+        EXPECT_EQ(bits(a), bits(b)) << field << " of pair " << k << ", " << what << ": " << a << " against " << b;
+      }
+      if (!want.list.xi.empty()) {
+        EXPECT_EQ(bits(got.list.xi[k]), bits(want.list.xi[k])) << "xi of pair " << k << ", " << what;
+      }
+      EXPECT_EQ(got.list.touching[k], want.list.touching[k]) << "state of pair " << k << ", " << what;
+    }
+  }
 }
 
 // |got - want| within a few ulps of the pair's force scale (the kernel multiplies by
@@ -114,44 +192,25 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
     p.vx_pred[k] = p.vx[k] + 0.3 * (u(rng) - 0.5);
     p.vy_pred[k] = p.vy[k] + 0.3 * (u(rng) - 0.5);
   }
-  const BodyArrays bodies(p);
-  const PairArrays pairs(list);
-  // The same pairs through the record window too: on AVX-512 machines that is the
-  // eight-lane kernel (pair_kernel_lanes.hpp), which must give the scalar loop's bits in
-  // every state.
-  PairList through_window = list;
-  BodyRecordWindow window;
-  const BodyArrays windowed(p, &window);
-  const PairArrays window_pairs(through_window);
-  PairBatch batch, lanes;
+  // The scalar backend, pair at a time, is the reference of the others: each backend this
+  // build targets, from the arrays and through the record window, must give its bits.
+  const Outcome scalar = runBackend<ScalarBackend>(p, list, law, dt, false);
+  expectSameBits(runBackend<ScalarBackend>(p, list, law, dt, true), scalar, "scalar through the window");
+#if defined(__AVX2__)
+  expectSameBits(runBackend<Avx2Backend>(p, list, law, dt, false), scalar, "AVX2");
+  expectSameBits(runBackend<Avx2Backend>(p, list, law, dt, true), scalar, "AVX2 through the window");
+#endif
+#if defined(__AVX512F__)
+  expectSameBits(runBackend<Avx512Backend>(p, list, law, dt, false), scalar, "AVX-512");
+  expectSameBits(runBackend<Avx512Backend>(p, list, law, dt, true), scalar, "AVX-512 through the window");
+#endif
+  expectSameBits(runBackend<WideBackend>(p, list, law, dt, true), scalar, "the build's backend");
   std::int64_t contacts = 0, want_contacts = 0;
   int onsets = 0, edges = 0, edges_within_step = 0, slides = 0, clipped = 0;
   for (std::size_t begin = 0; begin < list.size(); begin += kPairBatch) {
     const std::size_t count = std::min(kPairBatch, list.size() - begin);
-    contacts += law.mu > 0 ? evaluatePairBatch<true>(bodies, pairs, begin, count, law, dt, batch)
-                           : evaluatePairBatch<false>(bodies, pairs, begin, count, law, dt, batch);
-    const std::int64_t lane_contacts =
-        law.mu > 0 ? evaluatePairBatch<true>(windowed, window_pairs, begin, count, law, dt, lanes)
-                   : evaluatePairBatch<false>(windowed, window_pairs, begin, count, law, dt, lanes);
-    std::int64_t batch_contacts = 0;
-    for (std::size_t q = 0; q < count; ++q) batch_contacts += list.touching[begin + q] != kPairApart;
-    EXPECT_EQ(lane_contacts, batch_contacts);
-    for (std::size_t q = 0; q < count; ++q) {
-      const std::size_t k = begin + q;
-      for (const auto& [got, want, what] :
-           {std::tuple{lanes.fx[q], batch.fx[q], "fx"}, {lanes.fy[q], batch.fy[q], "fy"},
-            {lanes.torque_a[q], batch.torque_a[q], "torque_a"}, {lanes.torque_b[q], batch.torque_b[q], "torque_b"},
-            {lanes.normal[q], batch.normal[q], "normal"},
-            {lanes.normal_dissipation[q], batch.normal_dissipation[q], "normal dissipation"},
-            {lanes.slip_dissipation[q], batch.slip_dissipation[q], "slip dissipation"},
-            {lanes.overlap[q], batch.overlap[q], "overlap"},
-            {lanes.smaller_radius[q], batch.smaller_radius[q], "smaller radius"},
-            {through_window.xi[k], list.xi[k], "xi"}}) {
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
-            << what << " of pair " << k << " through the window: " << got << " against " << want;
-      }
-      EXPECT_EQ(through_window.touching[k], list.touching[k]) << "state of pair " << k << " through the window";
-    }
+    const PairBatch& batch = scalar.batches[begin / kPairBatch];
+    contacts += scalar.contacts[begin / kPairBatch];
     for (std::size_t q = 0; q < count; ++q) {
       const std::size_t k = begin + q;
       const Reference want = referencePair(p, list.i[k], list.j[k], list.gamma[k], xi0[k], state0[k], law, dt);
@@ -170,8 +229,8 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
       expectClose(batch.torque_b[q], p.radius[list.j[k]] * want.tangential, scale * r, "torque on b", k);
       expectClose(batch.normal_dissipation[q], want.normal_dissipation, scale * r, "normal dissipation", k);
       expectClose(batch.slip_dissipation[q], want.slip_dissipation, scale * r, "slip dissipation", k);
-      if (law.mu > 0) expectClose(list.xi[k], want.xi, r, "xi", k);
-      EXPECT_EQ(list.touching[k], want.touching) << "state of pair " << k;
+      if (law.mu > 0) expectClose(scalar.list.xi[k], want.xi, r, "xi", k);
+      EXPECT_EQ(scalar.list.touching[k], want.touching) << "state of pair " << k;
     }
   }
   EXPECT_EQ(contacts, want_contacts);
@@ -236,8 +295,6 @@ TEST(PairKernel, FrictionlessWorldKeepsNoHistoryAndFormsNoTorque) {
   }
   EXPECT_EQ(copy.stateHash(), world.stateHash());
 }
-
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 // addBatchStats' definition: lane l sums pairs k = l (mod 8) in order, the lanes are then
 // added in order, and the worst overlap is the first pair that has the largest ratio.
