@@ -24,9 +24,10 @@
 // state asks for (apart, first step, touching, sliding, the first step apart after a loaded
 // contact). A wide backend may skip the edge terms in a group where no lane has an edge.
 //
-// A second normal law is a policy like LinearNormal (its spring force, edge impulse, elastic
-// cap, tangential stiffness and stored energy) passed as contactLaw's Normal parameter; the
-// loops that do not ask for it instantiate LinearNormal only and pay nothing.
+// A second normal law is a policy like LinearNormal (its spring force, which is also the
+// elastic cap, dashpot coefficient, edge impulse, tangential stiffness and stored energy)
+// passed as contactLaw's Normal parameter; loops that do not ask for it instantiate
+// LinearNormal only and pay nothing.
 //
 // The CRATER_MUTATION_* blocks are deliberate faults that only scripts/mutations.sh builds
 // (CMake option CRATER_MUTATION); they act on every contact.
@@ -115,23 +116,43 @@ struct LawConstants {
   }
 };
 
-/// The linear spring of seed eq. 1, one k_n and k_t for every pair of the law.
-struct LinearNormal {
-  /// F_s = k_n delta [N]: the spring force, and the elastic cap of the friction.
-  template <class V, Quotients Q>
-  static V springForce(const LawConstants<V, Q>& c, V delta) { return c.kn * delta; }
-  /// Elastic energy stored in one contact [J].
-  static double energy(const ContactLaw& law, double delta, double xi) {
-    return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
-  }
-};
-
 /// What the law reads of a contact besides its geometry.
 template <class V>
 struct ContactState {
   V gamma;  ///< dashpot [kg/s]
   V xi;     ///< tangential displacement [m] (read with friction only)
   V was;    ///< the state before the step: kPairApart, kPairLoaded or kPairClipped
+};
+
+/// The linear spring of seed eq. 1, one k_n and k_t for every pair of the law: the normal
+/// law's policy of contactLaw. Another normal law is a struct with the same five functions
+/// (and its own energy), each given the law's constants, the contact's geometry and state.
+struct LinearNormal {
+  /// F_s = k_n delta [N]: the spring force, and the elastic cap of the friction.
+  template <class V, Quotients Q>
+  static V springForce(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>&) {
+    return c.kn * g.delta;
+  }
+  /// The dashpot's coefficient gamma [kg/s]: the pair's own, whatever the overlap.
+  template <class V, Quotients Q>
+  static V dashpot(const LawConstants<V, Q>&, const ContactGeometry<V>&, const ContactState<V>& s) {
+    return s.gamma;
+  }
+  /// The spring impulse a sample misses at a contact edge, as a force over one step [N],
+  /// for drift speed v [m/s] and s = since - dt/2 [s]: k_n v s^2 / (2 dt).
+  template <class V, Quotients Q>
+  static V edgeForce(const LawConstants<V, Q>& c, V speed, V s) { return c.edgeForce(speed, s); }
+  /// The tangential stiffness k_t [N/m], and x / k_t.
+  template <class V, Quotients Q>
+  static V tangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&) { return c.kt; }
+  template <class V, Quotients Q>
+  static V perTangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&, V x) {
+    return c.perTangentialStiffness(x);
+  }
+  /// Elastic energy stored in one contact [J].
+  static double energy(const ContactLaw& law, double delta, double xi) {
+    return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
+  }
 };
 
 /// What one step of the law gives a contact.
@@ -161,12 +182,12 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   const M edge = (!contact) & (s.was == V(kPairLoaded)) & c.correct & (g.approach < zero);
   ContactResult<V> r;
   r.edge = edge;
-  V elastic = Normal::springForce(c, g.delta);
+  V elastic = Normal::springForce(c, g, s);
   V dashpot_speed = g.vn, edge_fx = zero, edge_fy = zero;
   if (!B::kSkipsQuietLanes || anyLane(onset | edge)) {
     const V speed = absOf(g.approach);
     const V since = minOf(absOf(g.delta) / maxOf(speed, V(1e-300)), c.dt);
-    const V impulse = c.edgeForce(speed, since - c.half_dt);
+    const V impulse = Normal::edgeForce(c, speed, since - c.half_dt);
     elastic = elastic + keep(onset, impulse);
     dashpot_speed = select(onset, g.vn * (V(0.5) + c.perStep(since)), g.vn);
     const V fe = -impulse;  // repulsive, along -n
@@ -175,7 +196,7 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   } else {
     elastic = elastic + zero;
   }
-  const V total = elastic + s.gamma * dashpot_speed;
+  const V total = elastic + Normal::dashpot(c, g, s) * dashpot_speed;
 #if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
   const V fn = keep(contact, total);
 #else
@@ -190,13 +211,14 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   V fx = -fn * g.nx, fy = -fn * g.ny;
   if constexpr (kFriction) {
     const V grown = s.xi + g.vt * c.dt;
-    const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g.delta) : fn);
+    const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g, s) : fn);
     const V magnitude = absOf(grown);
-    const M slide = c.kt * magnitude > cap;
-    const V kept = c.perTangentialStiffness(cap);  // |xi| after sliding
+    const V kt = Normal::tangentialStiffness(c, g);
+    const M slide = kt * magnitude > cap;
+    const V kept = Normal::perTangentialStiffness(c, g, cap);  // |xi| after sliding
     const V spring = select(slide, copySign(kept, grown), grown);
     r.xi = keep(contact, spring);  // a contact over has no history left
-    const V ft = -c.kt * spring;
+    const V ft = -kt * spring;
     fx = fx + -ft * g.ny;
     fy = fy + ft * g.nx;
     r.tangential = keep(contact, ft);

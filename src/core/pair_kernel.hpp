@@ -211,14 +211,14 @@ inline PairGroup<B> groupFromRecords(const BodyRecordWindow& window, const std::
 /// The law (contact_law.hpp) of pairs [k, k + B::kLanes) of a batch from their geometry:
 /// their history (xi, touching) updated and their results stored at [k, k + kLanes) of
 /// `out`. Returns how many touch.
-template <class B, bool kFriction>
+template <class B, bool kFriction, class Normal = LinearNormal>
 inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, const LawConstants<typename B::V>& c,
                                std::size_t k, PairBatch& out) {
   using V = typename B::V;
   const ContactGeometry<V>& g = group.g;
   const ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
                               .was = B::loadStates(q.touching + k)};
-  const ContactResult<V> r = contactLaw<B, kFriction>(c, g, state);
+  const ContactResult<V> r = contactLaw<B, kFriction, Normal>(c, g, state);
   B::storeStates(q.touching + k, r.state);
   B::store(out.normal + k, r.normal);
   B::store(out.normal_dissipation + k, r.normal_dissipation);
@@ -246,7 +246,7 @@ inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, c
 /// group before goes through the law (software pipelining; the same operations). The rest
 /// is gathered into arrays, taken a group at a time, and the last pairs one at a time by the
 /// scalar backend: the same law, so the same bits on every path.
-template <class B, bool kFriction>
+template <class B, bool kFriction, class Normal = LinearNormal>
 inline std::int64_t evaluatePairBatchWith(const BodyArrays& p, const PairArrays& all, std::size_t begin,
                                           std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
   constexpr std::size_t kLanes = B::kLanes;
@@ -261,7 +261,7 @@ inline std::int64_t evaluatePairBatchWith(const BodyArrays& p, const PairArrays&
       for (; k < groups_end; k += kLanes) {
         const PairGroup<B> now = next;
         if (k + 2 * kLanes <= groups_end) next = groupFromRecords<B, kFriction>(*p.window, q.i + k + kLanes, q.j + k + kLanes);
-        contacts += lawOfGroup<B, kFriction>(now, q, c, k, out);
+        contacts += lawOfGroup<B, kFriction, Normal>(now, q, c, k, out);
       }
     }
   }
@@ -270,20 +270,20 @@ inline std::int64_t evaluatePairBatchWith(const BodyArrays& p, const PairArrays&
   gatherPairInputs<kFriction>(p, q.i, q.j, k, count, in);
   if constexpr (kLanes > 1) {
     const LawConstants<typename B::V> c(law, dt, B::mask(true), B::mask(false));
-    for (; k + kLanes <= count; k += kLanes) contacts += lawOfGroup<B, kFriction>(groupFromInputs<B, kFriction>(in, k), q, c, k, out);
+    for (; k + kLanes <= count; k += kLanes) contacts += lawOfGroup<B, kFriction, Normal>(groupFromInputs<B, kFriction>(in, k), q, c, k, out);
   }
   const LawConstants<double> c(law, dt, true, false);
   for (; k < count; ++k) {
-    contacts += lawOfGroup<ScalarBackend, kFriction>(groupFromInputs<ScalarBackend, kFriction>(in, k), q, c, k, out);
+    contacts += lawOfGroup<ScalarBackend, kFriction, Normal>(groupFromInputs<ScalarBackend, kFriction>(in, k), q, c, k, out);
   }
   return contacts;
 }
 
 /// evaluatePairBatchWith the build's wide backend (wide.hpp): what the force loops call.
-template <bool kFriction>
+template <bool kFriction, class Normal = LinearNormal>
 inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                       std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
-  return evaluatePairBatchWith<WideBackend, kFriction>(p, q, begin, count, law, dt, out);
+  return evaluatePairBatchWith<WideBackend, kFriction, Normal>(p, q, begin, count, law, dt, out);
 }
 
 /// Whether some pair of a batch may have an overlap ratio above `worst` (never false when
