@@ -173,10 +173,7 @@ void addWallStats(const PairList& pairs, const ContactLaw& law, const std::vecto
 double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law) {
   double energy = 0.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::uint32_t a = pairs.i[k], b = pairs.j[k];
-    const double dx = p.x[b] - p.x[a];
-    const double dy = p.y[b] - p.y[a];
-    const double delta = p.radius[a] + p.radius[b] - std::sqrt(dx * dx + dy * dy);
+    const double delta = pairGeometry<false>(p, pairs.i[k], pairs.j[k]).delta;
     if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
   }
   return energy;
@@ -186,8 +183,7 @@ double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls&
                          const ContactLaw& law) {
   double energy = 0.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::uint32_t a = pairs.i[k];
-    const double delta = p.radius[a] - walls.distance(static_cast<int>(pairs.j[k]), p.x[a], p.y[a]);
+    const double delta = wallGeometry<false>(p, walls, pairs.i[k], static_cast<int>(pairs.j[k])).delta;
     if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
   }
   return energy;

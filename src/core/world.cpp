@@ -378,20 +378,11 @@ Snapshot World::snapshot(bool with_contacts) const {
   auto add_pairs = [&](const PairList& list, const ContactLaw& law, bool walls) {
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::uint32_t a = list.i[k], b = list.j[k];
-      double delta, vn;
-      if (walls) {
-        delta = p.radius[a] - w.distance(static_cast<int>(b), p.x[a], p.y[a]);
-        const auto [nx, ny] = Walls::normal(static_cast<int>(b));
-        vn = p.vx[a] * nx + p.vy[a] * ny;
-      } else {
-        const double dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
-        const double d = std::sqrt(dx * dx + dy * dy);
-        delta = p.radius[a] + p.radius[b] - d;
-        vn = d > 0 ? ((p.vx[a] - p.vx[b]) * dx + (p.vy[a] - p.vy[b]) * dy) / d : 0.0;
-      }
-      if (delta <= 0.0) continue;
+      const ContactGeometry<double> g =
+          walls ? wallGeometry<false>(p, w, a, static_cast<int>(b)) : pairGeometry<false>(p, a, b);
+      if (g.delta <= 0.0) continue;
       ContactForce f;
-      normalForce(law, list.gamma[k], delta, vn, dt_, 0.0, f);
+      normalForce(law, list.gamma[k], g.delta, g.approach, dt_, 0.0, f);
       SnapshotContact c;
       c.i = static_cast<std::int32_t>(a);
       c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);
