@@ -34,6 +34,8 @@ list(PREPEND all_layers crater_study)
 crater_test_family(unit ${all_layers})
 crater_test_family(validation ${all_layers})
 crater_test_family(regression ${all_layers})
+# Crater against Debian's LAMMPS (lmp): skipped where lmp is absent, except under CI=true.
+crater_test_family(lammps ${all_layers})
 if(TARGET crater_mpi)
   target_compile_definitions(regression_tests PRIVATE CRATER_HAVE_MPI=1)
 elseif(CMAKE_DISABLE_FIND_PACKAGE_MPI)  # on purpose: the MPI test skips even under CI=true
