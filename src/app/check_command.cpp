@@ -51,20 +51,31 @@ void addToGroup(std::vector<BodyGroup>& groups, const std::string& label, const 
 // one core on a 16k bed (bench/RESULTS.md has measured ones, which are higher).
 constexpr double kNominalParticleStepsPerSecond = 2.0e7;
 
-// The prepared bed's structure, where the bed is in the cache or `prepare` asks for it.
+// The bed's structure: a deposited bed's where it is in the cache or `prepare` asks for it;
+// a given bed's from its file (never from the cache, whose beds are deposited ones), where
+// it needs no relaxation or `prepare` asks for it.
 void printBedStructure(const SceneDef& scene, const WorldConfig& config, bool prepare) {
-  const std::filesystem::path cache = defaultBedCacheDir();
-  std::optional<PreparedBed> bed = cachedBed(scene.bed, config, scene.domain.width, cache);
-  if (!bed && prepare) bed = prepareBed(scene.bed, config, scene.domain.width, cache);
+  std::optional<PreparedBed> bed;
+  const bool given = !scene.bed.file.empty();
+  if (given) {
+    if (scene.bed.relax == 0.0 || prepare) {
+      bed = loadGivenBed(scene.bed, config, scene.domain.width, scene.domain.height);
+    }
+  } else {
+    const std::filesystem::path cache = defaultBedCacheDir();
+    bed = cachedBed(scene.bed, config, scene.domain.width, cache);
+    if (!bed && prepare) bed = prepareBed(scene.bed, config, scene.domain.width, cache);
+  }
   if (!bed) {
-    std::puts("  bed structure: the bed is not prepared yet (crater check --bed prepares it)");
+    std::puts(given ? "  bed structure: the given bed is not relaxed yet (crater check --bed relaxes it)"
+                    : "  bed structure: the bed is not prepared yet (crater check --bed prepares it)");
     return;
   }
   const double impact_x = scene.projectiles.empty() ? 0.5 * scene.domain.width
                                                     : scene.projectiles.front().x.value_or(0.5 * scene.domain.width);
   const BedStructure s = structureOfBed(*bed, scene, impact_x);
   std::printf("  bed structure (%s bed; bulk %lld grains, %.0f mean diameters from walls, floor and surface):\n",
-              bed->from_cache ? "cached" : "prepared", static_cast<long long>(s.bulk_grains), kBulkMargin);
+              given ? "given" : bed->from_cache ? "cached" : "prepared", static_cast<long long>(s.bulk_grains), kBulkMargin);
   std::printf("    packing fraction %.4f, coordination Z = %.3f (rattlers %.1f %% excluded)\n",
               s.packing_fraction, s.coordination, 100.0 * s.rattler_fraction);
   std::printf("    |psi6| = %.3f, crystalline fraction %.1f %% (%s), surface roughness %.3g mm\n", s.psi6,

@@ -1,8 +1,10 @@
 // crater check on a scene of many bodies: one line per group of like bodies (kind, size,
-// density, motion) with its count, not one line per body.
+// density, motion) with its count, not one line per body; a given bed's structure is its
+// file's, not a cached deposited bed's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 
 #include "support/test_support.hpp"
@@ -30,6 +32,25 @@ TEST(CheckSummary, LikeBodiesArePrintedAsOneLineWithTheirCount) {
   EXPECT_NE(check.output.find("  2 x body       r = 0.001 m, m = 3.676e-05 kg"), std::string::npos)
       << check.output;
   EXPECT_LT(std::count(check.output.begin(), check.output.end(), '\n'), 12) << check.output;
+}
+
+TEST(CheckSummary, GivenBedStructureIsMeasuredOnItsFile) {
+  const auto dir = test::freshDirectory("check-given-bed");
+  // The cache holds nothing: the structure must come from the file, 20 x 30 touching disks
+  // of r = 1 mm on a 2 mm square grid.
+  ::setenv("CRATER_CACHE_DIR", (dir / "cache").c_str(), 1);
+  std::string bed = "x,y,radius\n";
+  for (int k = 0; k < 600; ++k) {
+    bed += std::to_string(0.001 + 0.002 * (k % 30)) + ',' + std::to_string(0.001 + 0.002 * (k / 30)) + ",1e-3\n";
+  }
+  test::writeFile(dir / "bed.csv", bed);
+  test::writeFile(dir / "given.yaml", "name: given\ndomain: {width: 0.06, height: 0.1}\nbed: {file: bed.csv}\n");
+  const auto check = test::runCrater("check given.yaml", dir);
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("bed: 600 grains from"), std::string::npos) << check.output;
+  const auto at = check.output.find("bed structure (given bed; bulk ");
+  ASSERT_NE(at, std::string::npos) << check.output;
+  EXPECT_LT(std::stoi(check.output.substr(at + 31)), 600) << "the bulk is part of the file's 600 grains";
 }
 
 }  // namespace
