@@ -159,11 +159,17 @@ int checkCommand(int argc, char** argv) {
                 p.radius[k], p.mass[k], 0.5 * p.mass[k] * p.radius[k] * p.radius[k]);
   }
   const ContactDef& c = scene.contact;
-  std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
-              "formula would give %.5g and a measured e of %.4g)\n",
-              c.restitution, config.body_law.zeta,
-              c.restitution < 1 ? unclippedDampingRatio(c.restitution) : 0.0,
-              clippedCollision(c.restitution < 1 ? unclippedDampingRatio(c.restitution) : 0.0).restitution);
+  if (config.body_law.lammps) {
+    std::printf("  damping: lammps, gamma_n = %.6g 1/s (walls %.6g 1/s; lightest pair zeta %.5g), "
+                "gamma_t = %.6g 1/s, F_n unclipped, no onset correction\n",
+                config.body_law.gamma_n, config.wall_law.gamma_n, config.body_law.zeta, config.body_law.gamma_t);
+  } else {
+    std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
+                "formula would give %.5g and a measured e of %.4g)\n",
+                c.restitution, config.body_law.zeta,
+                c.restitution < 1 ? unclippedDampingRatio(c.restitution) : 0.0,
+                clippedCollision(c.restitution < 1 ? unclippedDampingRatio(c.restitution) : 0.0).restitution);
+  }
   std::printf("  contact time t_c = %.5g s (shortest pair, clipped model)\n", step.contact_time);
   std::printf("  time step dt = %.5g s (%s), stability limit %.5g s (%s)\n", step.dt,
               scene.time.dt ? "given" : "dt_fraction * t_c", step.limit, step.limiting_pair.c_str());

@@ -72,6 +72,8 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   for (const ContactLaw* law : {&c.body_law, &c.wall_law}) {
     k << " law " << law->kn << ' ' << law->kt << ' ' << law->mu << ' ' << law->zeta << ' '
       << static_cast<int>(law->cap) << ' ' << law->onset_correction;
+    // Only under lammps damping, so that every other bed keeps its key.
+    if (law->lammps) k << " lammps " << law->gamma_n << ' ' << law->gamma_t;
   }
   k << " walls";
   for (bool w : c.walls.present) k << ' ' << w;

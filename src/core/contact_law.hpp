@@ -51,13 +51,21 @@ struct ContactLaw {
   double zeta = 0.0;      ///< damping ratio from the restitution [-]
   FrictionCap cap = FrictionCap::kElastic;
   bool onset_correction = true;
+  /// LAMMPS's gran/hooke/history (contact.damping: lammps): the dashpot m* gamma_n acts on
+  /// the half-step velocity, F_n is not clipped at 0 (it may attract), the friction cap is
+  /// mu |F_n|, a tangential dashpot m* gamma_t adds to the spring; no contact-edge terms.
+  bool lammps = false;
+  double gamma_n = 0.0;   ///< [1/s], lammps only: normal dashpot per unit effective mass
+  double gamma_t = 0.0;   ///< [1/s], lammps only: tangential dashpot per unit effective mass
 
   /// Whether the law has a tangential force at all: the one test that decides the
   /// friction instance of the force loops, the lists' tangential history and the torques.
   bool frictional() const { return mu > 0.0; }
 
-  /// gamma = 2 zeta sqrt(m* k_n) [kg/s] for a pair of effective mass m* [kg].
+  /// The pair's dashpot [kg/s] for effective mass m* [kg]: 2 zeta sqrt(m* k_n), or
+  /// m* gamma_n under lammps.
   double dashpot(double effective_mass) const {
+    if (lammps) return effective_mass * gamma_n;
     return 2.0 * zeta * std::sqrt(effective_mass * kn);
   }
 };
@@ -82,13 +90,16 @@ struct LawConstants {
   V inv_kt;   ///< 1 / k_t (kReciprocal, with friction)
   MaskOf<V> correct;  ///< every lane: the contact-edge corrections are on
   bool elastic_cap;
+  bool lammps;        ///< ContactLaw::lammps
+  V tangential_ratio; ///< gamma_t / gamma_n (lammps): the pair's m* gamma_t from its m* gamma_n
 
   LawConstants(const ContactLaw& law, double step, MaskOf<V> all_lanes_on, MaskOf<V> all_lanes_off)
       : kn(law.kn), kt(law.kt), mu(law.mu), dt(step), half_dt(0.5 * step),
         edge_k(kQuotients == Quotients::kExact ? law.kn : law.kn / (2.0 * step)), two_dt(2.0 * step),
         inv_dt(1.0 / step), inv_kt(law.kt > 0.0 ? 1.0 / law.kt : 0.0),
-        correct(law.onset_correction ? all_lanes_on : all_lanes_off),
-        elastic_cap(law.cap == FrictionCap::kElastic) {
+        correct(law.onset_correction && !law.lammps ? all_lanes_on : all_lanes_off),
+        elastic_cap(law.cap == FrictionCap::kElastic), lammps(law.lammps),
+        tangential_ratio(law.lammps && law.gamma_n > 0.0 ? law.gamma_t / law.gamma_n : 0.0) {
 #if defined(CRATER_MUTATION_WRONG_MU)  // scripts/mutations.sh: mu 2 % too large
     mu = V(1.02 * law.mu);
 #endif
@@ -183,13 +194,16 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   ContactResult<V> r;
   r.edge = edge;
   V elastic = Normal::springForce(c, g, s);
-  V dashpot_speed = g.vn, edge_fx = zero, edge_fy = zero;
+  // The dashpot's velocity: the prediction v(t) + dt a(t) along n, or under lammps the
+  // half-step v(t + dt/2), the drift velocity, as velocity Verlet's force call sees it.
+  const V damped_speed = c.lammps ? g.approach : g.vn;
+  V dashpot_speed = damped_speed, edge_fx = zero, edge_fy = zero;
   if (!B::kSkipsQuietLanes || anyLane(onset | edge)) {
     const V speed = absOf(g.approach);
     const V since = minOf(absOf(g.delta) / maxOf(speed, V(1e-300)), c.dt);
     const V impulse = Normal::edgeForce(c, speed, since - c.half_dt);
     elastic = elastic + keep(onset, impulse);
-    dashpot_speed = select(onset, g.vn * (V(0.5) + c.perStep(since)), g.vn);
+    dashpot_speed = select(onset, g.vn * (V(0.5) + c.perStep(since)), damped_speed);
     const V fe = -impulse;  // repulsive, along -n
     edge_fx = keep(edge, fe * g.nx);
     edge_fy = keep(edge, fe * g.ny);
@@ -200,16 +214,41 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
 #if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
   const V fn = keep(contact, total);
 #else
-  const V fn = keep(contact, maxOf(zero, total));
+  const V fn = c.lammps ? keep(contact, total) : keep(contact, maxOf(zero, total));
 #endif
   // apart 0, loaded 1, clipped 2
   r.state = keep(contact, select(fn > zero, V(kPairLoaded), V(kPairClipped)));
-  r.normal = fn;
+  r.normal = c.lammps ? absOf(fn) : fn;
   // The dissipated power is (F_n - F_s) v_n: with the force clipped at zero it is the
   // elastic energy given up while the bodies part freely.
-  r.normal_dissipation = keep(contact, (fn - elastic) * g.vn * c.dt);
+  r.normal_dissipation = keep(contact, (fn - elastic) * damped_speed * c.dt);
   V fx = -fn * g.nx, fy = -fn * g.ny;
   if constexpr (kFriction) {
+    if (c.lammps) {
+      // gran/hooke/history: xi += v_t dt; the trial force -(k_t xi + m* gamma_t v_t); above
+      // mu |F_n| it is scaled down to the cap and xi set so that k_t xi + m* gamma_t v_t
+      // is the capped force (with xi = 0, no force and no history).
+      const V grown = s.xi + g.vt * c.dt;
+      const V kt = Normal::tangentialStiffness(c, g);
+      const V damp = c.tangential_ratio * Normal::dashpot(c, g, s) * g.vt;  // m* gamma_t v_t [N]
+      const V trial = kt * grown + damp;
+      const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g, s) : absOf(fn));
+      const V size = absOf(trial);
+      const M over = size > cap;
+      const M moving = !(grown == zero);
+      const V scale = cap / maxOf(size, V(1e-300));
+      const V lag = Normal::perTangentialStiffness(c, g, damp);  // m* gamma_t v_t / k_t [m]
+      const V spring = select(over & moving, scale * (grown + lag) - lag, grown);
+      const V ft = select(over, keep(moving, -trial * scale), -trial);
+      r.xi = keep(contact, spring);
+      fx = fx + -ft * g.ny;
+      fy = fy + ft * g.nx;
+      r.tangential = keep(contact, ft);
+      r.slip_dissipation = keep(contact, select(over & moving, cap * absOf(grown - spring), damp * g.vt * c.dt));
+      r.fx = select(contact, fx, edge_fx);
+      r.fy = select(contact, fy, edge_fy);
+      return r;
+    }
     const V grown = s.xi + g.vt * c.dt;
     const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g, s) : fn);
     const V magnitude = absOf(grown);

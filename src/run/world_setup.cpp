@@ -1,5 +1,9 @@
 #include "run/world_setup.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "core/restitution_model.hpp"
 
 namespace crater {
@@ -12,6 +16,63 @@ RotationMode rotationModeFor(RotationKind rotation) {
   }
   return RotationMode::kFree;
 }
+
+namespace {
+
+/// The lightest free body the scene defines [kg]: the bed's smallest grain (a deposited
+/// bed's), the bodies, the projectiles; 0 where there is none. A given bed's grains are
+/// not read here (scene_checks.cpp asks for contact.gamma_n with one).
+double lightestMass(const SceneDef& scene) {
+  double lightest = 0.0;
+  auto consider = [&](double radius, double density) {
+    const double m = density * std::numbers::pi * radius * radius * scene.thickness;
+    if (lightest == 0.0 || m < lightest) lightest = m;
+  };
+  if (scene.bed.present && scene.bed.file.empty()) {
+    const SizeDistributionDef& s = scene.bed.size;
+    const double d = s.kind == SizeKind::kMono       ? s.diameter
+                     : s.kind == SizeKind::kDiscrete ? *std::min_element(s.diameters.begin(), s.diameters.end())
+                                                     : s.min;
+    consider(0.5 * d, scene.bed.density);
+  }
+  for (const BodyDef& b : scene.bodies) {
+    if (!b.fixed) consider(b.radius, b.density);
+  }
+  for (const ProjectileDef& p : scene.projectiles) consider(0.5 * p.diameter, p.density);
+  return lightest;
+}
+
+/// gamma_n = 2 zeta(e) sqrt(k_n / m*) [1/s], zeta(e) the textbook (unclipped) relation, as
+/// a LAMMPS user derives it: the dashpot that gives restitution e to a pair of effective
+/// mass m* [kg] (0 where there is no such pair).
+double lammpsGammaN(double restitution, double kn, double effective_mass) {
+  if (!(effective_mass > 0.0)) return 0.0;
+  return 2.0 * unclippedDampingRatio(restitution) * std::sqrt(kn / effective_mass);
+}
+
+/// contact.damping: lammps on both laws: gamma_n given or from restitution for the lightest
+/// pair (two of the lightest bodies; a lightest body and a wall for walls.restitution),
+/// gamma_t, the friction cap on the whole normal force, no onset correction; zeta is the damping ratio of that pair, for the time step.
+void setLammpsDamping(const SceneDef& scene, WorldConfig& c) {
+  const ContactDef& contact = scene.contact;
+  const double light = lightestMass(scene);
+  c.body_law.gamma_n = contact.gamma_n.value_or(lammpsGammaN(contact.restitution, contact.kn, 0.5 * light));
+  c.wall_law.gamma_n = scene.walls.restitution ? lammpsGammaN(*scene.walls.restitution, c.wall_law.kn, light)
+                                               : c.body_law.gamma_n;
+  const double pair_mass[2] = {0.5 * light, light};
+  ContactLaw* laws[2] = {&c.body_law, &c.wall_law};
+  for (int k = 0; k < 2; ++k) {
+    ContactLaw& law = *laws[k];
+    law.lammps = true;
+    law.cap = FrictionCap::kTotal;  // LAMMPS's mu |F_n| (the reader refuses friction_cap: elastic)
+    law.gamma_t = contact.gamma_t;
+    law.onset_correction = false;
+    // c = m* gamma_n = 2 zeta sqrt(m* k_n)
+    law.zeta = pair_mass[k] > 0.0 ? law.gamma_n * std::sqrt(pair_mass[k] / law.kn) / 2.0 : 0.0;
+  }
+}
+
+}  // namespace
 
 WorldConfig worldConfigFor(const SceneDef& scene) {
   WorldConfig c;
@@ -30,6 +91,7 @@ WorldConfig worldConfigFor(const SceneDef& scene) {
   c.wall_law.kt = contact.kt_ratio * c.wall_law.kn;
   c.wall_law.mu = walls.friction.value_or(contact.friction);
   c.wall_law.zeta = dampingRatioForRestitution(walls.restitution.value_or(contact.restitution));
+  if (contact.damping == DampingKind::kLammps) setLammpsDamping(scene, c);
   if (scene.domain.present) {
     c.walls.width = scene.domain.width;
     c.walls.height = scene.domain.height;

@@ -211,6 +211,12 @@ void checkScene(const SceneDef& scene, const SceneNodes& nodes) {
     checkDroppedProjectilesFit(scene, nodes);
   }
   checkNoOverlaps(scene, nodes);
+  if (scene.contact.damping == DampingKind::kLammps && !scene.contact.gamma_n && nodes.bed &&
+      !scene.bed.file.empty()) {
+    nodes.bed->failHere("contact.damping: lammps takes gamma_n from contact.restitution for a pair of the "
+                        "lightest bodies, which a given bed's file decides: give contact.gamma_n [1/s] "
+                        "with bed.file");
+  }
 }
 
 }  // namespace crater

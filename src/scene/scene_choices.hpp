@@ -17,6 +17,12 @@ enum class FrictionCapKind {
   kTotal,    ///< F_cap = the whole damped, clipped normal force, as LAMMPS does
 };
 
+/// contact.damping: which dashpot, and with it which step semantics.
+enum class DampingKind {
+  kRestitution,  ///< gamma = 2 zeta(e) sqrt(m* k_n), clipped model; F_n >= 0
+  kLammps,       ///< gran/hooke/history: m* gamma_n, F_n may attract; half-step dashpot
+};
+
 /// bed.size.kind: the grain diameter distribution.
 enum class SizeKind { kMono, kUniform, kDiscrete, kNormal };
 
@@ -49,6 +55,12 @@ template <>
 struct ChoiceNames<FrictionCapKind> {
   static constexpr std::array<ChoiceName<FrictionCapKind>, 2> kNames{
       {{FrictionCapKind::kElastic, "elastic"}, {FrictionCapKind::kTotal, "total"}}};
+};
+
+template <>
+struct ChoiceNames<DampingKind> {
+  static constexpr std::array<ChoiceName<DampingKind>, 2> kNames{
+      {{DampingKind::kRestitution, "restitution"}, {DampingKind::kLammps, "lammps"}}};
 };
 
 template <>

@@ -26,6 +26,14 @@ struct ContactDef {
   /// contact.onset_correction: scale the dashpot on a contact's first step by the part of
   /// the step spent in contact, so restitution does not depend on where onset falls.
   bool onset_correction = true;
+  /// contact.damping: restitution (the dashpot of e, clipped model, never attractive) or
+  /// lammps (gran/hooke/history's F_n = k_n delta + m* gamma_n v_n, unclipped, with its step
+  /// semantics: the dashpot sees the half-step velocity, no onset correction).
+  DampingKind damping = DampingKind::kRestitution;
+  /// contact.gamma_n [1/s], lammps damping only; absent: from restitution by the unclipped
+  /// zeta(e) for a pair of the scene's lightest bodies.
+  std::optional<double> gamma_n;
+  double gamma_t = 0.0;           ///< contact.gamma_t [1/s], lammps damping only
 
   bool operator==(const ContactDef&) const = default;
 };

@@ -24,8 +24,8 @@ using Keys = std::vector<std::string_view>;
 
 const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "domain", "walls",
                     "bed",  "projectile", "bodies",  "time",    "output"};
-const Keys kContactKeys{"kn",       "kt_ratio",     "restitution",
-                        "friction", "friction_cap", "onset_correction"};
+const Keys kContactKeys{"kn",       "kt_ratio",     "restitution",      "friction",
+                        "friction_cap", "onset_correction", "damping", "gamma_n", "gamma_t"};
 const Keys kDomainKeys{"width", "height"};
 const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
@@ -100,6 +100,27 @@ ContactDef readContact(const NodeRef& ref) {
   map.number("friction", c.friction, Bound::nonNegative());
   enumChoice(map, "friction_cap", c.friction_cap);
   map.flag("onset_correction", c.onset_correction);
+  enumChoice(map, "damping", c.damping);
+  map.optionalNumber("gamma_n", c.gamma_n, Bound::nonNegative());
+  map.number("gamma_t", c.gamma_t, Bound::nonNegative());
+  if (c.damping != DampingKind::kLammps) {
+    for (const char* key : {"gamma_n", "gamma_t"}) {
+      if (const auto given = map.get(key)) {
+        given->fail("applies only with contact.damping: lammps (gran/hooke/history's dashpot per unit "
+                    "effective mass); contact.damping is restitution, whose dashpot comes from "
+                    "contact.restitution");
+      }
+    }
+  }
+  if (c.damping == DampingKind::kLammps && !map.has("friction_cap")) c.friction_cap = FrictionCapKind::kTotal;
+  if (c.damping == DampingKind::kLammps && c.friction_cap == FrictionCapKind::kElastic) {
+    map.get("friction_cap")->fail("must be total with contact.damping: lammps, whose friction is capped by "
+                                  "mu |F_n| as gran/hooke/history's (remove the key, or choose damping: restitution)");
+  }
+  if (c.gamma_t > 0.0 && c.gamma_n && *c.gamma_n == 0.0) {
+    map.get("gamma_t")->fail("needs contact.gamma_n > 0: the tangential dashpot is scaled from the "
+                             "normal one's (m* gamma_t = m* gamma_n gamma_t / gamma_n)");
+  }
   return c;
 }
 

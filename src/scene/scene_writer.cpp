@@ -58,6 +58,11 @@ void writeContact(YAML::Emitter& out, const ContactDef& c) {
   putNumber(out, "friction", c.friction);
   putChoice(out, "friction_cap", c.friction_cap);
   putFlag(out, "onset_correction", c.onset_correction);
+  if (c.damping == DampingKind::kLammps) {  // written where chosen: restitution scenes read as before
+    putChoice(out, "damping", c.damping);
+    putOptional(out, "gamma_n", c.gamma_n);
+    putNumber(out, "gamma_t", c.gamma_t);
+  }
   out << YAML::EndMap;
 }
 

@@ -45,6 +45,45 @@ double edgeSpringForce(double kn, double since, double speed, double dt) {
   return kn * speed * s * s / (2.0 * dt);
 }
 
+// A touching pair under contact.damping: lammps, as gran/hooke/history's compute() does it
+// in 2D: F_n = k_n delta + gamma v_n on the drift (half-step) velocity, unclipped; xi += v_t
+// dt; the trial force -(k_t xi + gamma_t v_t), gamma_t = gamma gamma_t / gamma_n; above
+// mu |F_n| it is scaled to it, and xi = s (xi + gamma_t v_t / k_t) - gamma_t v_t / k_t.
+Reference lammpsReferencePair(const Particles& p, std::uint32_t a, std::uint32_t b, double gamma, double xi,
+                              const ContactLaw& law, double dt, double nx, double ny, double delta,
+                              double approach, Reference out) {
+  const double elastic = law.kn * delta;
+  const double force = elastic + gamma * approach;
+  out.normal = std::abs(force);
+  out.normal_dissipation = (force - elastic) * approach * dt;
+  out.touching = force > 0.0 ? kPairLoaded : kPairClipped;
+  out.fx = -force * nx;
+  out.fy = -force * ny;
+  if (law.mu > 0.0) {
+    const double vt = -(p.vx[a] - p.vx[b]) * ny + (p.vy[a] - p.vy[b]) * nx +
+                      p.omega[a] * p.radius[a] + p.omega[b] * p.radius[b];
+    const double gamma_t = gamma * law.gamma_t / law.gamma_n;
+    out.xi = xi + vt * dt;
+    double fs = -(law.kt * out.xi + gamma_t * vt);
+    const double fn = law.mu * std::abs(force);
+    out.slip_dissipation = gamma_t * vt * vt * dt;
+    if (std::abs(fs) > fn) {
+      if (out.xi != 0.0) {
+        const double grown = out.xi;
+        out.xi = fn / std::abs(fs) * (out.xi + gamma_t * vt / law.kt) - gamma_t * vt / law.kt;
+        fs *= fn / std::abs(fs);
+        out.slip_dissipation = fn * std::abs(grown - out.xi);
+      } else {
+        fs = 0.0;
+      }
+    }
+    out.tangential = fs;
+    out.fx += -fs * ny;
+    out.fy += fs * nx;
+  }
+  return out;
+}
+
 // One pair, one branch per case, seed eqs. 1-3 with the edge corrections.
 Reference referencePair(const Particles& p, std::uint32_t a, std::uint32_t b, double gamma, double xi,
                         std::uint8_t touching, const ContactLaw& law, double dt) {
@@ -68,6 +107,7 @@ Reference referencePair(const Particles& p, std::uint32_t a, std::uint32_t b, do
   }
   out.contact = true;
   const double delta = reach - d;
+  if (law.lammps) return lammpsReferencePair(p, a, b, gamma, xi, law, dt, nx, ny, delta, approach, out);
   const double vn = (p.vx_pred[a] - p.vx_pred[b]) * nx + (p.vy_pred[a] - p.vy_pred[b]) * ny;
   double elastic = law.kn * delta, dashpot_speed = vn;
   const double since = touching == kPairApart ? sinceEdge(delta, approach, dt, law.onset_correction) : -1.0;
@@ -254,6 +294,19 @@ TEST(PairKernel, MatchesThePairAtATimeLawInEveryState) {
   no_edges.onset_correction = false;
   checkLaw(no_edges, 4);
   checkLaw(test::makeLaw(1.0, 0.5), 5);  // e = 1: loaded springs part, edge impulses
+}
+
+TEST(PairKernel, LammpsDampingMatchesGranHookeHistoryPairAtATime) {
+  // contact.damping: lammps (world_setup.cpp sets these): the pairs' random dashpots stand
+  // for m* gamma_n; gamma_t / gamma_n = 0.5.
+  ContactLaw law = test::makeLaw(0.5, 0.5, FrictionCap::kTotal);
+  law.lammps = true;
+  law.gamma_n = 2.0e5;
+  law.gamma_t = 1.0e5;
+  law.onset_correction = false;
+  checkLaw(law, 6);
+  law.mu = 0.0;  // the frictionless instance
+  checkLaw(law, 7);
 }
 
 TEST(PairKernel, FrictionlessWorldKeepsNoHistoryAndFormsNoTorque) {

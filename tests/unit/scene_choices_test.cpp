@@ -31,6 +31,7 @@ void expectNamesRoundTrip(std::size_t count) {
 
 TEST(SceneChoices, EveryValueHasOneNameThatReadsBack) {
   expectNamesRoundTrip<FrictionCapKind>(2);
+  expectNamesRoundTrip<DampingKind>(2);
   expectNamesRoundTrip<SizeKind>(4);
   expectNamesRoundTrip<PreparationKind>(1);
   expectNamesRoundTrip<RotationKind>(3);
@@ -41,6 +42,8 @@ TEST(SceneChoices, TheNamesAreTheSceneFileWords) {
   // The words of docs/scene-keys.md, typed here by hand rather than taken from the table.
   EXPECT_EQ(nameOf(FrictionCapKind::kElastic), "elastic");
   EXPECT_EQ(nameOf(FrictionCapKind::kTotal), "total");
+  EXPECT_EQ(nameOf(DampingKind::kRestitution), "restitution");
+  EXPECT_EQ(nameOf(DampingKind::kLammps), "lammps");
   EXPECT_EQ(nameOf(SizeKind::kMono), "mono");
   EXPECT_EQ(nameOf(SizeKind::kUniform), "uniform");
   EXPECT_EQ(nameOf(SizeKind::kDiscrete), "discrete");
@@ -55,7 +58,7 @@ TEST(SceneChoices, TheNamesAreTheSceneFileWords) {
 
 TEST(SceneChoices, AFileReadIsWrittenBackWithTheSameWords) {
   const SceneDef s = parseScene(R"(name: choices
-contact: {friction_cap: total}
+contact: {friction_cap: total, damping: lammps, gamma_n: 3.0e5, gamma_t: 1.0e5}
 domain: {width: 0.1, height: 0.1}
 bed: {count: 10, size: {kind: uniform, min: 1.0e-3, max: 2.0e-3}, preparation: ballistic}
 projectile: {rotation: driven}
@@ -65,16 +68,20 @@ time: {integrator: symplectic_euler}
 )",
                                 "choices.yaml");
   EXPECT_EQ(s.contact.friction_cap, FrictionCapKind::kTotal);
+  EXPECT_EQ(s.contact.damping, DampingKind::kLammps);
   EXPECT_EQ(s.bed.size.kind, SizeKind::kUniform);
   EXPECT_EQ(s.projectiles.at(0).rotation, RotationKind::kDriven);
   EXPECT_EQ(s.bodies.at(0).rotation, RotationKind::kLocked);
   EXPECT_EQ(s.time.integrator, IntegratorKind::kSymplecticEuler);
   const std::string text = writeScene(s);
-  for (const char* line : {"friction_cap: total", "kind: uniform", "preparation: ballistic",
+  for (const char* line : {"friction_cap: total", "damping: lammps", "gamma_n: 3.0e+05", "gamma_t: 1.0e+05",
+                           "kind: uniform", "preparation: ballistic",
                            "rotation: driven", "rotation: locked", "integrator: symplectic_euler"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
   }
-  EXPECT_EQ(parseScene(text, "written.yaml").time.integrator, IntegratorKind::kSymplecticEuler);
+  const SceneDef again = parseScene(text, "written.yaml");
+  EXPECT_EQ(again.time.integrator, IntegratorKind::kSymplecticEuler);
+  EXPECT_EQ(again.contact, s.contact);
 }
 
 }  // namespace
