@@ -13,9 +13,8 @@
 // With the keys Crater has, its law is gran/hooke/history's exactly where there is no
 // dashpot (restitution 1, gamma_n = 0) and no onset correction (contact.onset_correction:
 // false): the tangential spring, its Coulomb cap and the rotations then agree, with friction.
-// The damped cases need the LAMMPS-compatible law (contact.damping: lammps,
-// docs/interop.md "What the LAMMPS-compatible law must do"), and stay disabled until the
-// single contact law has it.
+// The damped cases run the LAMMPS-compatible law (contact.damping: lammps; docs/interop.md
+// "What the LAMMPS-compatible law does").
 //
 // Skips with a message where `lmp` is absent, except under CI=true, where it must run.
 #include <gtest/gtest.h>
@@ -173,10 +172,9 @@ TEST(LammpsCrossCheck, UndampedThreeDiskChainWithFriction) {
   expectWithin(r, 1e-6);
 }
 
-// The damped cases run the LAMMPS-compatible law (contact.damping: lammps), which the
-// single contact law does not have yet: disabled until it does (docs/interop.md, "What the
-// LAMMPS-compatible law must do").
-TEST(LammpsCrossCheck, DISABLED_DampedHeadOnCollision) {
+// The damped cases run the LAMMPS-compatible law (contact.damping: lammps, gamma_n and
+// gamma_t): the dashpot on the half-step velocity, F_n unclipped, the cap mu |F_n|.
+TEST(LammpsCrossCheck, DampedHeadOnCollision) {
   NEEDS_LAMMPS();
   const CaseResult r = runBoth({.name = "damped-head-on", .bodies = kHeadOn, .steps = 300, .gamma_n = kGammaN});
   ASSERT_EQ(r.crater.size(), 2u);
@@ -184,7 +182,7 @@ TEST(LammpsCrossCheck, DISABLED_DampedHeadOnCollision) {
   expectWithin(r, 1e-6);
 }
 
-TEST(LammpsCrossCheck, DISABLED_DampedObliqueCollisionWithTangentialDashpot) {
+TEST(LammpsCrossCheck, DampedObliqueCollisionWithTangentialDashpot) {
   NEEDS_LAMMPS();
   const CaseResult r = runBoth(
       {.name = "damped-oblique", .bodies = kOblique, .steps = 800, .mu = 0.5, .gamma_n = kGammaN, .gamma_t = kGammaT});
@@ -193,7 +191,7 @@ TEST(LammpsCrossCheck, DISABLED_DampedObliqueCollisionWithTangentialDashpot) {
   expectWithin(r, 1e-6);
 }
 
-TEST(LammpsCrossCheck, DISABLED_DampedThreeDiskChain) {
+TEST(LammpsCrossCheck, DampedThreeDiskChain) {
   NEEDS_LAMMPS();
   const CaseResult r =
       runBoth({.name = "damped-chain", .bodies = kChain, .steps = 1000, .mu = 0.3, .gamma_n = kGammaN});
