@@ -160,9 +160,9 @@ int checkCommand(int argc, char** argv) {
   }
   const ContactDef& c = scene.contact;
   if (config.body_law.lammps) {
-    std::printf("  damping: lammps, gamma_n = %.6g 1/s (walls %.6g 1/s; lightest pair zeta %.5g), "
-                "gamma_t = %.6g 1/s, F_n unclipped, no onset correction\n",
-                config.body_law.gamma_n, config.wall_law.gamma_n, config.body_law.zeta, config.body_law.gamma_t);
+    std::printf("  damping: lammps, gamma_n = %.6g 1/s (walls %.6g 1/s), gamma_t = %.6g 1/s, F_n "
+                "unclipped, no onset correction\n",
+                config.body_law.gamma_n, config.wall_law.gamma_n, config.body_law.gamma_t);
   } else {
     std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
                 "formula would give %.5g and a measured e of %.4g)\n",

@@ -11,8 +11,11 @@ namespace crater {
 PairTimescale pairTimescale(const ContactLaw& law, double effective_mass) {
   PairTimescale t;
   t.omega0 = std::sqrt(law.kn / effective_mass);
-  t.contact_time = clippedCollision(law.zeta).duration / t.omega0;
-  const double damped = 1.0 - law.zeta * law.zeta;
+  // The pair's damping ratio: the law's, or under lammps damping that of m* gamma_n,
+  // m* gamma_n = 2 zeta sqrt(m* k_n).
+  const double zeta = law.lammps ? 0.5 * law.gamma_n * std::sqrt(effective_mass / law.kn) : law.zeta;
+  t.contact_time = clippedCollision(zeta).duration / t.omega0;
+  const double damped = 1.0 - zeta * zeta;
   t.half_period = damped > 0.0 ? std::numbers::pi / (t.omega0 * std::sqrt(damped)) : 0.0;
   // Fastest modes of a hexagonal packing: normal w^2 = 3 w0^2 (time_step.hpp). The dashpots
   // act along the same normals as the springs, so that mode's damping ratio is raised by
@@ -26,7 +29,7 @@ PairTimescale pairTimescale(const ContactLaw& law, double effective_mass) {
   // e = 0.5 where the textbook bound with the pair's zeta allowed 0.33 t_c.
   const double packing = std::sqrt(3.0);
   const double w_normal = packing * t.omega0;
-  const double z2 = 2.0 * packing * law.zeta;
+  const double z2 = 2.0 * packing * zeta;
   const double normal_dt = 2.0 / w_normal * (std::sqrt(1.0 + z2 * z2) - z2);
   // The tangential springs have no dashpot: their mode (contact point 3x as mobile) is undamped.
   const double w_tangential = packing * t.omega0 * std::sqrt(3.0 * law.kt / law.kn);

@@ -52,23 +52,20 @@ double lammpsGammaN(double restitution, double kn, double effective_mass) {
 
 /// contact.damping: lammps on both laws: gamma_n given or from restitution for the lightest
 /// pair (two of the lightest bodies; a lightest body and a wall for walls.restitution),
-/// gamma_t, the friction cap on the whole normal force, no onset correction; zeta is the damping ratio of that pair, for the time step.
+/// gamma_t, the friction cap on the whole normal force, no onset correction. The time step
+/// takes each pair's damping ratio from its m* gamma_n (time_step.cpp).
 void setLammpsDamping(const SceneDef& scene, WorldConfig& c) {
   const ContactDef& contact = scene.contact;
   const double light = lightestMass(scene);
   c.body_law.gamma_n = contact.gamma_n.value_or(lammpsGammaN(contact.restitution, contact.kn, 0.5 * light));
   c.wall_law.gamma_n = scene.walls.restitution ? lammpsGammaN(*scene.walls.restitution, c.wall_law.kn, light)
                                                : c.body_law.gamma_n;
-  const double pair_mass[2] = {0.5 * light, light};
-  ContactLaw* laws[2] = {&c.body_law, &c.wall_law};
-  for (int k = 0; k < 2; ++k) {
-    ContactLaw& law = *laws[k];
-    law.lammps = true;
-    law.cap = FrictionCap::kTotal;  // LAMMPS's mu |F_n| (the reader refuses friction_cap: elastic)
-    law.gamma_t = contact.gamma_t;
-    law.onset_correction = false;
-    // c = m* gamma_n = 2 zeta sqrt(m* k_n)
-    law.zeta = pair_mass[k] > 0.0 ? law.gamma_n * std::sqrt(pair_mass[k] / law.kn) / 2.0 : 0.0;
+  for (ContactLaw* law : {&c.body_law, &c.wall_law}) {
+    law->lammps = true;
+    law->cap = FrictionCap::kTotal;  // LAMMPS's mu |F_n| (the reader refuses friction_cap: elastic)
+    law->gamma_t = contact.gamma_t;
+    law->onset_correction = false;
+    law->zeta = 0.0;  // unused: the dashpot is m* gamma_n
   }
 }
 

@@ -217,6 +217,12 @@ void checkScene(const SceneDef& scene, const SceneNodes& nodes) {
                         "lightest bodies, which a given bed's file decides: give contact.gamma_n [1/s] "
                         "with bed.file");
   }
+  if (scene.contact.damping == DampingKind::kLammps && scene.walls.restitution && nodes.walls &&
+      !scene.bed.file.empty()) {
+    nodes.walls->failHere("walls.restitution with contact.damping: lammps sets the walls' gamma_n for the "
+                          "lightest body, which a given bed's file decides: remove it (the walls then take "
+                          "contact.gamma_n)");
+  }
 }
 
 }  // namespace crater

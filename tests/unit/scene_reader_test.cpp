@@ -126,6 +126,9 @@ const std::vector<BadCase> kBadCases = {
      {"contact.gamma_n: must be >= 0, got -1"}},
     {"gamma_t with gamma_n 0", "contact: {damping: lammps, gamma_n: 0, gamma_t: 1.0e5}\n", {},
      {"contact.gamma_t: needs contact.gamma_n > 0"}},
+    {"lammps given bed with walls.restitution", kBox + "contact: {damping: lammps, gamma_n: 3.0e5}\n"
+     "walls: {restitution: 0.5}\nbed: {file: bed.csv}\n", {},
+     {"walls: walls.restitution with contact.damping: lammps", "remove it"}},
     {"lammps given bed without gamma_n", kBox + "contact: {damping: lammps}\nbed: {file: bed.csv}\n", {},
      {"bed: contact.damping: lammps takes gamma_n from contact.restitution", "give contact.gamma_n"}},
     {"colour", "output:\n  frames: {colour: red}\n", {},
@@ -545,7 +548,7 @@ SceneDef fullScene() {
   s.name = "full.round-trip_1";
   s.thickness = 2.0e-3;
   s.gravity = {0.1, -9.80665};
-  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false};
+  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false, DampingKind::kLammps, 2.5e5, 5.0e4};
   s.domain = {true, 0.3, 0.7};
   s.walls = {false, true, false, true, 0.2, 0.35, 1.0e7};
   s.bed.present = true;
