@@ -128,9 +128,9 @@ const std::vector<BadCase> kBadCases = {
      {"contact.gamma_t: needs contact.gamma_n > 0"}},
     {"lammps given bed with walls.restitution", kBox + "contact: {damping: lammps, gamma_n: 3.0e5}\n"
      "walls: {restitution: 0.5}\nbed: {file: bed.csv}\n", {},
-     {"walls: walls.restitution with contact.damping: lammps", "remove it"}},
+     {"walls.restitution with contact.damping: lammps sets the walls' gamma_n", "remove it"}},
     {"lammps given bed without gamma_n", kBox + "contact: {damping: lammps}\nbed: {file: bed.csv}\n", {},
-     {"bed: contact.damping: lammps takes gamma_n from contact.restitution", "give contact.gamma_n"}},
+     {"3:6: contact.damping: lammps takes gamma_n from contact.restitution", "give contact.gamma_n"}},
     {"colour", "output:\n  frames: {colour: red}\n", {},
      {"output.frames.colour: must be one of force | speed | size | photoelastic | order, got 'red'"}},
     {"preparation", kBox + "bed: {preparation: poured}\n", {},
