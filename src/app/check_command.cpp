@@ -13,16 +13,18 @@
 namespace crater {
 namespace {
 
-// The prepared bed's structure, where the bed is in the cache or `prepare` asks for it.
+// The bed's structure (checkBedStructure says when it is known).
 void printBedStructure(const SceneDef& scene, bool prepare) {
   const std::optional<CheckedBedStructure> bed = checkBedStructure(scene, prepare);
+  const bool given = !scene.bed.file.empty();
   if (!bed) {
-    std::puts("  bed structure: the bed is not prepared yet (crater check --bed prepares it)");
+    std::puts(given ? "  bed structure: the given bed is not relaxed yet (crater check --bed relaxes it)"
+                    : "  bed structure: the bed is not prepared yet (crater check --bed prepares it)");
     return;
   }
   const BedStructure& s = bed->structure;
   std::printf("  bed structure (%s bed; bulk %lld grains, %.0f mean diameters from walls, floor and surface):\n",
-              bed->from_cache ? "cached" : "prepared", static_cast<long long>(s.bulk_grains), kBulkMargin);
+              bed->given ? "given" : bed->from_cache ? "cached" : "prepared", static_cast<long long>(s.bulk_grains), kBulkMargin);
   std::printf("    packing fraction %.4f, coordination Z = %.3f (rattlers %.1f %% excluded)\n",
               s.packing_fraction, s.coordination, 100.0 * s.rattler_fraction);
   std::printf("    |psi6| = %.3f, crystalline fraction %.1f %% (%s), surface roughness %.3g mm\n", s.psi6,
@@ -59,10 +61,16 @@ int checkCommand(int argc, char** argv) {
     std::printf("  %-14s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n", label.c_str(), group.radius,
                 group.mass, group.inertia);
   }
-  std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
-              "formula would give %.5g and a measured e of %.4g)\n",
-              check.restitution, check.damping_ratio, check.textbook_damping_ratio,
-              check.textbook_restitution);
+  if (check.lammps_damping) {
+    std::printf("  damping: lammps, gamma_n = %.6g 1/s (walls %.6g 1/s), gamma_t = %.6g 1/s, F_n "
+                "unclipped, no onset correction\n",
+                check.gamma_n, check.wall_gamma_n, check.gamma_t);
+  } else {
+    std::printf("  restitution e = %.4g -> damping ratio %.5g (clipped model; the textbook "
+                "formula would give %.5g and a measured e of %.4g)\n",
+                check.restitution, check.damping_ratio, check.textbook_damping_ratio,
+                check.textbook_restitution);
+  }
   const StepChoice& step = check.step;
   std::printf("  contact time t_c = %.5g s (shortest pair, clipped model)\n", step.contact_time);
   std::printf("  time step dt = %.5g s (%s), stability limit %.5g s (%s)\n", step.dt,

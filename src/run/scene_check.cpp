@@ -98,6 +98,10 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
   check.damping_ratio = config.body_law.zeta;
   check.textbook_damping_ratio = c.restitution < 1 ? unclippedDampingRatio(c.restitution) : 0.0;
   check.textbook_restitution = clippedCollision(check.textbook_damping_ratio).restitution;
+  check.lammps_damping = config.body_law.lammps;
+  check.gamma_n = config.body_law.gamma_n;
+  check.wall_gamma_n = config.wall_law.gamma_n;
+  check.gamma_t = config.body_law.gamma_t;
   check.dt_given = scene.time.dt.has_value();
   check.end_time = scene.time.end;
   check.steps = std::ceil(scene.time.end / check.step.dt);
@@ -109,13 +113,21 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
 std::optional<CheckedBedStructure> checkBedStructure(const SceneDef& scene, bool prepare) {
   if (!scene.bed.present) return std::nullopt;
   const WorldConfig config = worldConfigFor(scene);
-  const std::filesystem::path cache = defaultBedCacheDir();
-  std::optional<PreparedBed> bed = cachedBed(scene.bed, config, scene.domain.width, cache);
-  if (!bed && prepare) bed = prepareBed(scene.bed, config, scene.domain.width, cache);
+  std::optional<PreparedBed> bed;
+  const bool given = !scene.bed.file.empty();
+  if (given) {
+    if (scene.bed.relax == 0.0 || prepare) {
+      bed = loadGivenBed(scene.bed, config, scene.domain.width, scene.domain.height);
+    }
+  } else {
+    const std::filesystem::path cache = defaultBedCacheDir();
+    bed = cachedBed(scene.bed, config, scene.domain.width, cache);
+    if (!bed && prepare) bed = prepareBed(scene.bed, config, scene.domain.width, cache);
+  }
   if (!bed) return std::nullopt;
   const double impact_x = scene.projectiles.empty() ? 0.5 * scene.domain.width
                                                     : scene.projectiles.front().x.value_or(0.5 * scene.domain.width);
-  return CheckedBedStructure{structureOfBed(*bed, scene, impact_x), bed->from_cache};
+  return CheckedBedStructure{structureOfBed(*bed, scene, impact_x), bed->from_cache, given};
 }
 
 }  // namespace crater

@@ -40,6 +40,8 @@ struct SceneCheck {
   double damping_ratio = 0.0;           ///< zeta of the clipped model that gives it [-]
   double textbook_damping_ratio = 0.0;  ///< the unclipped formula's zeta [-]
   double textbook_restitution = 0.0;    ///< what the clipped model measures with that zeta [-]
+  bool lammps_damping = false;          ///< contact.damping: lammps (the four above unused)
+  double gamma_n = 0.0, wall_gamma_n = 0.0, gamma_t = 0.0;  ///< lammps damping [1/s]
   StepChoice step;
   bool dt_given = false;                ///< time.dt given, else dt_fraction * t_c
   double end_time = 0.0;                ///< [s]
@@ -52,12 +54,14 @@ struct SceneCheck {
 /// rows). Does not refuse a step above its limit: the caller says so after reporting it.
 SceneCheck checkSceneFigures(const SceneDef& scene);
 
-/// The prepared bed's structure where the bed is in the cache, or, with `prepare`, after
-/// preparing it; nothing for a scene without a bed or an unprepared bed. `from_cache` says
-/// which.
+/// The bed's structure: a deposited bed's where it is in the cache or, with `prepare`, after
+/// preparing it; a given bed's from its file (never from the cache, whose beds are deposited
+/// ones), where it needs no relaxation or `prepare` asks for it. Nothing for a scene without
+/// a bed or a bed not ready. `from_cache` and `given` say which.
 struct CheckedBedStructure {
   BedStructure structure;
   bool from_cache = false;
+  bool given = false;
 };
 std::optional<CheckedBedStructure> checkBedStructure(const SceneDef& scene, bool prepare);
 

@@ -114,6 +114,23 @@ const std::vector<BadCase> kBadCases = {
      {"time.integrator: must be one of velocity_verlet | symplectic_euler, got 'verlet'"}},
     {"friction cap", "contact: {friction_cap: elastik}\n", {},
      {"elastic | total", "did you mean 'elastic'?"}},
+    {"damping", "contact: {damping: lamps}\n", {},
+     {"1:20:", "contact.damping: must be one of restitution | lammps", "did you mean 'lammps'?"}},
+    {"gamma_n without lammps", "contact: {gamma_n: 3.0e5}\n", {},
+     {"1:20:", "contact.gamma_n: applies only with contact.damping: lammps"}},
+    {"gamma_t without lammps", "contact: {damping: restitution, gamma_t: 1.0e5}\n", {},
+     {"contact.gamma_t: applies only with contact.damping: lammps"}},
+    {"elastic cap with lammps", "contact: {damping: lammps, friction_cap: elastic}\n", {},
+     {"contact.friction_cap: must be total with contact.damping: lammps"}},
+    {"negative gamma_n", "contact: {damping: lammps, gamma_n: -1}\n", {},
+     {"contact.gamma_n: must be >= 0, got -1"}},
+    {"gamma_t with gamma_n 0", "contact: {damping: lammps, gamma_n: 0, gamma_t: 1.0e5}\n", {},
+     {"contact.gamma_t: needs contact.gamma_n > 0"}},
+    {"lammps given bed with walls.restitution", kBox + "contact: {damping: lammps, gamma_n: 3.0e5}\n"
+     "walls: {restitution: 0.5}\nbed: {file: bed.csv}\n", {},
+     {"walls.restitution with contact.damping: lammps sets the walls' gamma_n", "remove it"}},
+    {"lammps given bed without gamma_n", kBox + "contact: {damping: lammps}\nbed: {file: bed.csv}\n", {},
+     {"3:6: contact.damping: lammps takes gamma_n from contact.restitution", "give contact.gamma_n"}},
     {"colour", "output:\n  frames: {colour: red}\n", {},
      {"output.frames.colour: must be one of force | speed | size | photoelastic | order, got 'red'"}},
     {"preparation", kBox + "bed: {preparation: poured}\n", {},
@@ -562,7 +579,7 @@ SceneDef fullScene() {
   s.name = "full.round-trip_1";
   s.thickness = 2.0e-3;
   s.gravity = {0.1, -9.80665};
-  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false};
+  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false, DampingKind::kLammps, 2.5e5, 5.0e4};
   s.domain = {true, 0.3, 0.7};
   s.walls = {false, true, false, true, 0.2, 0.35, 1.0e7};
   s.bed.present = true;
