@@ -8,7 +8,7 @@ name: penetration-mono
 thickness: 1.5e-3                 # m (one grain diameter)
 gravity: [0, -9.81]               # m/s^2
 contact:
-  kn: 4.0e6                       # N/m: x4 the former 1e6, which the convergence sweep did not
+  kn: 4.0e6                       # N/m: x4 the 1e6 that the convergence sweep did not
                                   # show converged (docs/reproduction.md#convergence-of-the-set-up);
                                   # overlaps 0.12-0.15 of a grain radius at 65 m/s (9 mm disk)
   kt_ratio: 0.2857                # k_t / k_n
@@ -30,7 +30,7 @@ projectile:
   stop_depth_window: 5.0e-3       # s ... for 5 ms (the stop time is the window's start): a 6 mm
                                   # disk at 5 m/s sinks 0.06 D in the 5 ms to 35 ms, then stays
                                   # within 0.011 D; at 65 m/s it sinks >= 0.047 D per 5 ms to 60 ms
-                                  # (both at the former k_n = 1e6, t_c/10)
+                                  # (both at k_n = 1e6, t_c/10)
   end_at_stop: true               # the run ends there, or 2 ms after the speed falls below 5 cm/s,
 time:
   end: 0.06                       # s, or here (the 6 mm disk at 65 m/s still moves at 60 ms)

@@ -1,6 +1,6 @@
 # Convergence of the spin set-up in bed depth and width: the 8 mm disk at 30 m/s spinning at
-# -1000 and +1000 rad/s (the largest drifts) on the former study's bed (10 D wide, about 5 D
-# deep; every row failed, so spin.yaml now uses the largest, 15 D x 7.5 D)
+# -1000 and +1000 rad/s (the largest drifts) on a bed 10 D wide and about 5 D deep (every
+# row failed, so spin.yaml uses the largest, 15 D x 7.5 D)
 # and on beds 1.5x deeper, 1.5x wider and both, on the same three bed seeds. The report gives
 # the paired relative differences of the depths and of the final x offset; pass: within +-5 %.
 #   crater sweep scenes/reproduction/convergence/spin_bed_sweep.yaml --out runs/convergence-spin-bed

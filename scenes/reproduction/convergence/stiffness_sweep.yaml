@@ -1,5 +1,5 @@
-# Convergence of the penetration set-up in the contact stiffness: k_n = 1e6 N/m (the study's
-# until this sweep failed; the study now uses 4e6 and t_c/50) against 4e6 N/m at 65 m/s,
+# Convergence of the penetration set-up in the contact stiffness: k_n = 1e6 N/m (this sweep
+# failed, so the study uses 4e6 and t_c/50) against 4e6 N/m at 65 m/s,
 # where overlaps reach a third of a grain radius, on the same three bed seeds, both at
 # t_c/10 (the beds are settled at each stiffness). Pass: the 95 % interval of the paired
 # relative difference in depth within +-5 %.

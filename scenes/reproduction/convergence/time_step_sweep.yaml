@@ -1,5 +1,5 @@
-# Convergence of the penetration set-up in the time step: dt = t_c/10 (the study's until this
-# sweep failed; the study now uses t_c/50 and k_n = 4e6) against t_c/50 at 65 m/s, where
+# Convergence of the penetration set-up in the time step: dt = t_c/10 (this sweep failed, so
+# the study uses t_c/50 and k_n = 4e6) against t_c/50 at 65 m/s, where
 # overlaps and contact rates are largest, on the same three bed seeds, both at k_n = 1e6.
 # The beds are deposited alike (same seed) but settled at each run's own step, so the paired
 # difference is that of the whole set-up. Pass: the 95 % interval of the paired relative
