@@ -1,5 +1,11 @@
 #include "run/world_setup.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "core/errors.hpp"
 #include "core/restitution_model.hpp"
 
 namespace crater {
@@ -13,7 +19,25 @@ RotationMode rotationModeFor(RotationKind rotation) {
   return RotationMode::kFree;
 }
 
+double expectedImpactSpeed(const SceneDef& scene) {
+  if (scene.time.impact_speed) return *scene.time.impact_speed;
+  std::vector<double> speeds{0.0, 0.0};
+  for (const ProjectileDef& p : scene.projectiles) speeds.push_back(std::hypot(p.velocity[0], p.velocity[1]));
+  for (const BodyDef& b : scene.bodies) speeds.push_back(std::hypot(b.vx, b.vy));
+  std::partial_sort(speeds.begin(), speeds.begin() + 2, speeds.end(), std::greater<>());
+  const double head_on = speeds[0] + speeds[1];
+  const double fall = scene.domain.present ? scene.domain.height : 0.0;
+  const double g = std::hypot(scene.gravity[0], scene.gravity[1]);
+  return std::sqrt(head_on * head_on + 2.0 * g * fall);
+}
+
 WorldConfig worldConfigFor(const SceneDef& scene) {
+  if (scene.contact.model == ContactModelKind::kHertz) {
+    // The scene reader reads and checks the Hertz law's keys; the force loops take it once
+    // the contact law is written once for every path (scalar, wide, threaded).
+    throw InputError(scene.source_path + ": contact.model: hertz needs the single contact law of the "
+                     "force loops, which this build does not have yet; allowed here: linear");
+  }
   WorldConfig c;
   c.thickness = scene.thickness;
   c.gravity = Vec2(scene.gravity[0], scene.gravity[1]);

@@ -11,6 +11,12 @@
 
 namespace crater {
 
+/// contact.model: the normal law of every contact.
+enum class ContactModelKind {
+  kLinear,  ///< F_n = k_n delta, constant k_t (seed eqs. 1-3)
+  kHertz,   ///< F_n = (4/3) E* sqrt(R*) delta^(3/2), Mindlin k_t (core/hertz_model.hpp)
+};
+
 /// contact.friction_cap: what caps |F_t| <= mu F_cap.
 enum class FrictionCapKind {
   kElastic,  ///< F_cap = k_n delta (seed eq. 3)
@@ -44,6 +50,12 @@ struct ChoiceName {
 /// ChoiceNames<E>::kNames: every value of E with its scene-file name.
 template <class E>
 struct ChoiceNames;
+
+template <>
+struct ChoiceNames<ContactModelKind> {
+  static constexpr std::array<ChoiceName<ContactModelKind>, 2> kNames{
+      {{ContactModelKind::kLinear, "linear"}, {ContactModelKind::kHertz, "hertz"}}};
+};
 
 template <>
 struct ChoiceNames<FrictionCapKind> {

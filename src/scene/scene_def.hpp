@@ -26,6 +26,12 @@ struct ContactDef {
   /// contact.onset_correction: scale the dashpot on a contact's first step by the part of
   /// the step spent in contact, so restitution does not depend on where onset falls.
   bool onset_correction = true;
+  /// contact.youngs_modulus: E of every body (and wall), hertz only [Pa]; default glass
+  double youngs_modulus = 6.3e10;
+  double poisson = 0.24;          ///< contact.poisson: nu in (-1, 0.5], hertz only [-]
+  /// contact.model: linear (kn, kt_ratio) or hertz (youngs_modulus, poisson: the sphere law
+  /// F_n = (4/3) E* sqrt(R*) delta^(3/2) on the disks, Mindlin k_t = 8 G* sqrt(R* delta))
+  ContactModelKind model = ContactModelKind::kLinear;
 
   bool operator==(const ContactDef&) const = default;
 };
@@ -139,6 +145,10 @@ struct TimeDef {
   /// time.max_overlap: a run stops (exit 3) when an overlap exceeds this fraction of the
   /// smaller radius of the pair [-]
   double max_overlap = 0.5;
+  /// time.impact_speed: the fastest approach speed a contact is expected to see, which sets
+  /// a Hertz contact's t_c ~ v^(-1/5) [m/s], hertz only; absent: the projectiles' fastest
+  /// speed, twice the bodies' fastest, or the free fall across the domain, whichever is largest
+  std::optional<double> impact_speed;
 
   bool operator==(const TimeDef&) const = default;
 };

@@ -24,8 +24,9 @@ using Keys = std::vector<std::string_view>;
 
 const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "domain", "walls",
                     "bed",  "projectile", "bodies",  "time",    "output"};
-const Keys kContactKeys{"kn",       "kt_ratio",     "restitution",
-                        "friction", "friction_cap", "onset_correction"};
+const Keys kContactKeys{"model",          "kn",       "kt_ratio",     "restitution",
+                        "friction",       "friction_cap", "onset_correction",
+                        "youngs_modulus", "poisson"};
 const Keys kDomainKeys{"width", "height"};
 const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
@@ -37,7 +38,7 @@ const Keys kProjectileKeys{"diameter",          "density",           "velocity",
                            "stop_speed",        "stop_hold",         "stop_depth_change",
                            "stop_depth_window", "end_at_stop"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
-const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap"};
+const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap", "impact_speed"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
 const Keys kSheetKeys{"title"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};
@@ -91,15 +92,34 @@ void readName(const MapReader& map, std::string& out) {
   out = name;
 }
 
+/// A key that only one contact model reads is refused under the other, rather than
+/// ignored (and dropped when the scene is written back).
+void refuseUnusedModelKeys(const MapReader& map, ContactModelKind model) {
+  const bool hertz = model == ContactModelKind::kHertz;
+  const std::vector<std::string_view> unused =
+      hertz ? std::vector<std::string_view>{"kn", "kt_ratio"} : std::vector<std::string_view>{"youngs_modulus", "poisson"};
+  for (const std::string_view key : unused) {
+    if (!map.has(key)) continue;
+    map.get(key)->fail(hertz ? "applies only to contact.model: linear; the Hertz law takes its stiffness from "
+                               "contact.youngs_modulus and contact.poisson"
+                             : "applies only to contact.model: hertz; add contact.model: hertz or remove contact." +
+                                   std::string(key));
+  }
+}
+
 ContactDef readContact(const NodeRef& ref) {
   ContactDef c;
   const MapReader map(ref, kContactKeys);
+  enumChoice(map, "model", c.model);
+  refuseUnusedModelKeys(map, c.model);
   map.number("kn", c.kn, Bound::positive());
   map.number("kt_ratio", c.kt_ratio, Bound::positive());
   map.number("restitution", c.restitution, Bound::unitOpenClosed());
   map.number("friction", c.friction, Bound::nonNegative());
   enumChoice(map, "friction_cap", c.friction_cap);
   map.flag("onset_correction", c.onset_correction);
+  map.number("youngs_modulus", c.youngs_modulus, Bound::positive());
+  map.number("poisson", c.poisson, Bound{-1.0, 0.5, true, false});
   return c;
 }
 
@@ -270,6 +290,7 @@ TimeDef readTime(const NodeRef& ref) {
   map.number("dt_fraction", t.dt_fraction, Bound::unitOpenClosed());
   enumChoice(map, "integrator", t.integrator);
   map.number("max_overlap", t.max_overlap, Bound::unitOpenClosed());
+  map.optionalNumber("impact_speed", t.impact_speed, Bound::positive());
   return t;
 }
 
@@ -364,6 +385,24 @@ OutputDef readOutput(const NodeRef& ref) {
   return o;
 }
 
+/// The keys outside `contact` that one contact model reads: walls.kn (linear), and
+/// time.impact_speed (hertz, whose contact time depends on the speed).
+void refuseKeysOfTheOtherModel(const SceneDef& scene, const MapReader& top) {
+  const bool hertz = scene.contact.model == ContactModelKind::kHertz;
+  if (hertz && scene.walls.kn) {
+    MapReader(*top.get("walls"), kWallsKeys)
+        .get("kn")
+        ->fail("applies only to contact.model: linear; under hertz the walls take contact.youngs_modulus "
+               "and contact.poisson");
+  }
+  if (!hertz && scene.time.impact_speed) {
+    MapReader(*top.get("time"), kTimeKeys)
+        .get("impact_speed")
+        ->fail("applies only to contact.model: hertz (a linear contact's time does not depend on the "
+               "speed); add contact.model: hertz or remove time.impact_speed");
+  }
+}
+
 SceneDef readSceneTree(const NodeRef& root) {
   SceneDef scene;
   SceneNodes nodes;
@@ -387,6 +426,7 @@ SceneDef readSceneTree(const NodeRef& root) {
   }
   if (const auto ref = map.get("time")) scene.time = readTime(*ref);
   if (const auto ref = map.get("output")) scene.output = readOutput(*ref);
+  refuseKeysOfTheOtherModel(scene, map);
   checkScene(scene, nodes);
   return scene;
 }

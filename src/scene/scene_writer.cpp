@@ -52,12 +52,21 @@ void beginSection(YAML::Emitter& out, std::string_view key) {
 
 void writeContact(YAML::Emitter& out, const ContactDef& c) {
   beginSection(out, "contact");
-  putNumber(out, "kn", c.kn);
-  putNumber(out, "kt_ratio", c.kt_ratio);
+  putChoice(out, "model", c.model);
+  // Each model's own keys only: the reader refuses the other model's.
+  const bool hertz = c.model == ContactModelKind::kHertz;
+  if (!hertz) {
+    putNumber(out, "kn", c.kn);
+    putNumber(out, "kt_ratio", c.kt_ratio);
+  }
   putNumber(out, "restitution", c.restitution);
   putNumber(out, "friction", c.friction);
   putChoice(out, "friction_cap", c.friction_cap);
   putFlag(out, "onset_correction", c.onset_correction);
+  if (hertz) {
+    putNumber(out, "youngs_modulus", c.youngs_modulus);
+    putNumber(out, "poisson", c.poisson);
+  }
   out << YAML::EndMap;
 }
 
@@ -170,6 +179,7 @@ void writeTime(YAML::Emitter& out, const TimeDef& t) {
   putNumber(out, "dt_fraction", t.dt_fraction);
   putChoice(out, "integrator", t.integrator);
   putNumber(out, "max_overlap", t.max_overlap);
+  putOptional(out, "impact_speed", t.impact_speed);
   out << YAML::EndMap;
 }
 

@@ -55,7 +55,7 @@ const std::vector<BadCase> kBadCases = {
      "thickness, gravity, contact"}},
     {"unknown nested key", "contact:\n  restitusion: 0.5\n", {},
      {"scenes/a.yaml:2:3:", "unknown key 'contact.restitusion'",
-     "did you mean 'contact.restitution'?", "allowed in contact: kn, kt_ratio"}},
+     "did you mean 'contact.restitution'?", "allowed in contact: model, kn, kt_ratio"}},
     {"unknown key, no near match", "zebra: 1\n", {}, {"1:1:", "unknown key 'zebra'; allowed:"}},
     {"negative depth rest band", "projectile: {stop_depth_change: -0.01}\n", {},
      {"scenes/a.yaml:1:33: projectile.stop_depth_change: must be >= 0, got -0.01"}},
@@ -114,6 +114,25 @@ const std::vector<BadCase> kBadCases = {
      {"time.integrator: must be one of velocity_verlet | symplectic_euler, got 'verlet'"}},
     {"friction cap", "contact: {friction_cap: elastik}\n", {},
      {"elastic | total", "did you mean 'elastic'?"}},
+    {"contact model", "contact: {model: herts}\n", {},
+     {"1:18: contact.model: must be one of linear | hertz, got 'herts' (did you mean 'hertz'?)"}},
+    {"zero Young's modulus", "contact: {model: hertz, youngs_modulus: 0}\n", {},
+     {"1:41: contact.youngs_modulus: must be > 0, got 0"}},
+    {"Poisson's ratio above 1/2", "contact: {model: hertz, poisson: 0.6}\n", {},
+     {"contact.poisson: must be in (-1, 0.5], got 0.6"}},
+    {"Poisson's ratio of -1", "contact: {model: hertz, poisson: -1}\n", {},
+     {"contact.poisson: must be in (-1, 0.5], got -1"}},
+    {"Hertz key under linear", "contact: {youngs_modulus: 1e9}\n", {},
+     {"1:27: contact.youngs_modulus: applies only to contact.model: hertz; add contact.model: hertz "
+      "or remove contact.youngs_modulus"}},
+    {"linear key under hertz", "contact: {kt_ratio: 0.3}\n", {"contact.model=hertz"},
+     {"contact.kt_ratio: applies only to contact.model: linear", "contact.youngs_modulus and contact.poisson"}},
+    {"wall stiffness under hertz", kBox + "contact: {model: hertz}\nwalls: {kn: 1e7}\n", {},
+     {"3:13: walls.kn: applies only to contact.model: linear"}},
+    {"impact speed under linear", "time: {impact_speed: 30}\n", {},
+     {"1:22: time.impact_speed: applies only to contact.model: hertz"}},
+    {"zero impact speed", "contact: {model: hertz}\ntime: {impact_speed: 0}\n", {},
+     {"2:22: time.impact_speed: must be > 0, got 0"}},
     {"colour", "output:\n  frames: {colour: red}\n", {},
      {"output.frames.colour: must be one of force | speed | size | photoelastic | order, got 'red'"}},
     {"preparation", kBox + "bed: {preparation: poured}\n", {},
@@ -531,7 +550,9 @@ SceneDef fullScene() {
   s.name = "full.round-trip_1";
   s.thickness = 2.0e-3;
   s.gravity = {0.1, -9.80665};
-  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false};
+  // The Hertz law's keys are not written under linear: their defaults (hertz_scene_test.cpp
+  // round-trips them).
+  s.contact = {3.3e6, 0.3, 0.9, 0.45, FrictionCapKind::kTotal, false, 6.3e10, 0.24, ContactModelKind::kLinear};
   s.domain = {true, 0.3, 0.7};
   s.walls = {false, true, false, true, 0.2, 0.35, 1.0e7};
   s.bed.present = true;
@@ -561,7 +582,7 @@ SceneDef fullScene() {
   s.projectiles = {p};
   s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, RotationKind::kLocked},
               {0.1 / 3.0, 0.02, 2.0e-3, 1000.0, 0.0, 0.0, 0.0, false, RotationKind::kFree}};
-  s.time = {0.03, 1.0e-7, 0.05, IntegratorKind::kSymplecticEuler, 0.25};
+  s.time = {0.03, 1.0e-7, 0.05, IntegratorKind::kSymplecticEuler, 0.25, std::nullopt};  // impact_speed: hertz only
   s.output.interval = 2.0e-4;
   s.output.states = false;
   s.output.frames = {true, 1.0e-3, 640,  480, "photoelastic", "inferno", "log",

@@ -4,7 +4,7 @@
 name: every-key
 thickness: 1.5e-3
 gravity: [0, -9.81]
-contact: {kn: 2.5e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5, friction_cap: total, onset_correction: false}
+contact: {model: linear, kn: 2.5e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5, friction_cap: total, onset_correction: false}
 domain: {width: 0.24, height: 0.5}
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.4, restitution: 0.6, kn: 1e7}
 bed:
