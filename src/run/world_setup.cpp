@@ -88,10 +88,10 @@ double expectedImpactSpeed(const SceneDef& scene) {
 
 WorldConfig worldConfigFor(const SceneDef& scene) {
   if (scene.contact.model == ContactModelKind::kHertz) {
-    // The scene reader reads and checks the Hertz law's keys; the force loops take it once
-    // the contact law is written once for every path (scalar, wide, threaded).
-    throw InputError(scene.source_path + ": contact.model: hertz needs the single contact law of the "
-                     "force loops, which this build does not have yet; allowed here: linear");
+    // The scene reader reads and checks the Hertz law's keys, and the step and `crater check`
+    // have its closed forms (core/hertz_model.hpp); the force loops take the linear law only.
+    throw InputError(scene.source_path + ": contact.model: hertz is not available yet: the force loops "
+                     "take the linear law only; allowed here: linear");
   }
   WorldConfig c;
   c.thickness = scene.thickness;

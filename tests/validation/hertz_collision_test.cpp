@@ -61,7 +61,7 @@ std::unique_ptr<World> hertzWorld(const std::string& text, int threads = 1) {
   try {
     worldConfigFor(scene);
   } catch (const InputError& e) {
-    if (std::string(e.what()).find("needs the single contact law") != std::string::npos) return nullptr;
+    if (std::string(e.what()).find("the force loops take the linear law only") != std::string::npos) return nullptr;
     throw;
   }
   std::unique_ptr<World> world = buildSceneWorld(scene, {}, true, {}, threads).world;
