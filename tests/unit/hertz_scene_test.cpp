@@ -78,7 +78,7 @@ TEST(HertzScene, TheWorldConfigurationRefusesItForNow) {
     worldConfigFor(s);
     FAIL() << "a Hertz scene was configured with the linear law";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("hertz.yaml: contact.model: hertz needs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hertz.yaml: contact.model: hertz is not available yet"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("allowed here: linear"), std::string::npos) << e.what();
   }
 }
