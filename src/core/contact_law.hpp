@@ -90,7 +90,6 @@ struct LawConstants {
   V inv_kt;   ///< 1 / k_t (kReciprocal, with friction)
   MaskOf<V> correct;  ///< every lane: the contact-edge corrections are on
   bool elastic_cap;
-  bool lammps;        ///< ContactLaw::lammps
   V tangential_ratio; ///< gamma_t / gamma_n (lammps): the pair's m* gamma_t from its m* gamma_n
 
   LawConstants(const ContactLaw& law, double step, MaskOf<V> all_lanes_on, MaskOf<V> all_lanes_off)
@@ -98,7 +97,7 @@ struct LawConstants {
         edge_k(kQuotients == Quotients::kExact ? law.kn : law.kn / (2.0 * step)), two_dt(2.0 * step),
         inv_dt(1.0 / step), inv_kt(law.kt > 0.0 ? 1.0 / law.kt : 0.0),
         correct(law.onset_correction && !law.lammps ? all_lanes_on : all_lanes_off),
-        elastic_cap(law.cap == FrictionCap::kElastic), lammps(law.lammps),
+        elastic_cap(law.cap == FrictionCap::kElastic),
         tangential_ratio(law.lammps && law.gamma_n > 0.0 ? law.gamma_t / law.gamma_n : 0.0) {
 #if defined(CRATER_MUTATION_WRONG_MU)  // scripts/mutations.sh: mu 2 % too large
     mu = V(1.02 * law.mu);
@@ -139,6 +138,8 @@ struct ContactState {
 /// law's policy of contactLaw. Another normal law is a struct with the same five functions
 /// (and its own energy), each given the law's constants, the contact's geometry and state.
 struct LinearNormal {
+  /// Whether this is LAMMPS's gran/hooke/history form (LammpsNormal below).
+  static constexpr bool kLammps = false;
   /// F_s = k_n delta [N]: the spring force, and the elastic cap of the friction.
   template <class V, Quotients Q>
   static V springForce(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>&) {
@@ -164,6 +165,13 @@ struct LinearNormal {
   static double energy(const ContactLaw& law, double delta, double xi) {
     return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
   }
+};
+
+/// The linear spring with LAMMPS's gran/hooke/history damping (contact.damping: lammps): the
+/// dashpot on the half-step velocity, F_n not clipped at 0, the tangential dashpot m* gamma_t.
+/// A type of its own so that the restitution law's instances carry none of its terms.
+struct LammpsNormal : LinearNormal {
+  static constexpr bool kLammps = true;
 };
 
 /// What one step of the law gives a contact.
@@ -196,7 +204,7 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   V elastic = Normal::springForce(c, g, s);
   // The dashpot's velocity: the prediction v(t) + dt a(t) along n, or under lammps the
   // half-step v(t + dt/2), the drift velocity, as velocity Verlet's force call sees it.
-  const V damped_speed = c.lammps ? g.approach : g.vn;
+  const V damped_speed = Normal::kLammps ? g.approach : g.vn;
   V dashpot_speed = damped_speed, edge_fx = zero, edge_fy = zero;
   if (!B::kSkipsQuietLanes || anyLane(onset | edge)) {
     const V speed = absOf(g.approach);
@@ -214,17 +222,17 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
 #if defined(CRATER_MUTATION_NO_CLIP)  // scripts/mutations.sh: the force may attract
   const V fn = keep(contact, total);
 #else
-  const V fn = c.lammps ? keep(contact, total) : keep(contact, maxOf(zero, total));
+  const V fn = Normal::kLammps ? keep(contact, total) : keep(contact, maxOf(zero, total));
 #endif
   // apart 0, loaded 1, clipped 2
   r.state = keep(contact, select(fn > zero, V(kPairLoaded), V(kPairClipped)));
-  r.normal = c.lammps ? absOf(fn) : fn;
+  r.normal = Normal::kLammps ? absOf(fn) : fn;
   // The dissipated power is (F_n - F_s) v_n: with the force clipped at zero it is the
   // elastic energy given up while the bodies part freely.
   r.normal_dissipation = keep(contact, (fn - elastic) * damped_speed * c.dt);
   V fx = -fn * g.nx, fy = -fn * g.ny;
   if constexpr (kFriction) {
-    if (c.lammps) {
+    if constexpr (Normal::kLammps) {
       // gran/hooke/history: xi += v_t dt; the trial force -(k_t xi + m* gamma_t v_t); above
       // mu |F_n| it is scaled down to the cap and xi set so that k_t xi + m* gamma_t v_t
       // is the capped force (with xi = 0, no force and no history).
@@ -284,8 +292,9 @@ inline void normalForce(const ContactLaw& law, double gamma, double delta, doubl
   const ContactGeometry<double> g{.nx = 1.0, .ny = 0.0, .delta = delta, .approach = onset_speed,
                                   .vn = vn, .vt = 0.0, .contact = delta > 0.0};
   const LawConstants<double, Quotients::kExact> c(law, dt, true, false);
-  const ContactResult<double> r =
-      contactLaw<ScalarBackend, false>(c, g, {.gamma = gamma, .xi = 0.0, .was = kPairApart});
+  const ContactState<double> state{.gamma = gamma, .xi = 0.0, .was = kPairApart};
+  const ContactResult<double> r = law.lammps ? contactLaw<ScalarBackend, false, LammpsNormal>(c, g, state)
+                                             : contactLaw<ScalarBackend, false, LinearNormal>(c, g, state);
   out.normal = r.normal;
   out.normal_dissipation = r.normal_dissipation;
 }

@@ -57,7 +57,8 @@ void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, 
     const ContactGeometry<double> g = wallGeometry<kFriction>(p, walls, a, static_cast<int>(pairs.j[k]));
     const ContactState<double> state{.gamma = pairs.gamma[k], .xi = kFriction ? pairs.xi[k] : 0.0,
                                      .was = static_cast<double>(pairs.touching[k])};
-    const ContactResult<double> f = contactLaw<ScalarBackend, kFriction>(c, g, state);
+    const ContactResult<double> f = law.lammps ? contactLaw<ScalarBackend, kFriction, LammpsNormal>(c, g, state)
+                                               : contactLaw<ScalarBackend, kFriction, LinearNormal>(c, g, state);
     pairs.touching[k] = static_cast<std::uint8_t>(f.state);
     if constexpr (kFriction) pairs.xi[k] = f.xi;
     r.kind = g.contact ? WallPairResult::kContact : f.edge ? WallPairResult::kEdge : WallPairResult::kNone;

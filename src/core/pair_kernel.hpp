@@ -279,11 +279,22 @@ inline std::int64_t evaluatePairBatchWith(const BodyArrays& p, const PairArrays&
   return contacts;
 }
 
-/// evaluatePairBatchWith the build's wide backend (wide.hpp): what the force loops call.
-template <bool kFriction, class Normal = LinearNormal>
+/// A batch under contact.damping: lammps, out of line: its instance stays out of the
+/// restitution law's loop, whose inlining it would otherwise change.
+template <bool kFriction>
+[[gnu::noinline]] std::int64_t evaluateLammpsPairBatch(const BodyArrays& p, const PairArrays& q,
+                                                       std::size_t begin, std::size_t count,
+                                                       const ContactLaw& law, double dt, PairBatch& out) {
+  return evaluatePairBatchWith<WideBackend, kFriction, LammpsNormal>(p, q, begin, count, law, dt, out);
+}
+
+/// evaluatePairBatchWith the build's wide backend (wide.hpp) and the law's damping: what the
+/// force loops call.
+template <bool kFriction>
 inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                       std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
-  return evaluatePairBatchWith<WideBackend, kFriction, Normal>(p, q, begin, count, law, dt, out);
+  if (law.lammps) [[unlikely]] return evaluateLammpsPairBatch<kFriction>(p, q, begin, count, law, dt, out);
+  return evaluatePairBatchWith<WideBackend, kFriction, LinearNormal>(p, q, begin, count, law, dt, out);
 }
 
 /// Whether some pair of a batch may have an overlap ratio above `worst` (never false when

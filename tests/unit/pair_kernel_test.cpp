@@ -146,6 +146,15 @@ struct Outcome {
   PairList list;
 };
 
+// One batch through backend B with the law's friction instance and damping type, as
+// evaluatePairBatch chooses them for the build's own backend.
+template <class B, bool kFriction>
+std::int64_t batchOf(const BodyArrays& bodies, const PairArrays& q, std::size_t begin, std::size_t count,
+                     const ContactLaw& law, double dt, PairBatch& out) {
+  return law.lammps ? evaluatePairBatchWith<B, kFriction, LammpsNormal>(bodies, q, begin, count, law, dt, out)
+                    : evaluatePairBatchWith<B, kFriction, LinearNormal>(bodies, q, begin, count, law, dt, out);
+}
+
 template <class B>
 Outcome runBackend(Particles& p, const PairList& pairs, const ContactLaw& law, double dt, bool window) {
   Outcome o;
@@ -156,8 +165,8 @@ Outcome runBackend(Particles& p, const PairList& pairs, const ContactLaw& law, d
   for (std::size_t begin = 0; begin < o.list.size(); begin += kPairBatch) {
     const std::size_t count = std::min(kPairBatch, o.list.size() - begin);
     o.batches.emplace_back();
-    o.contacts.push_back(law.mu > 0 ? evaluatePairBatchWith<B, true>(bodies, q, begin, count, law, dt, o.batches.back())
-                                    : evaluatePairBatchWith<B, false>(bodies, q, begin, count, law, dt, o.batches.back()));
+    o.contacts.push_back(law.mu > 0 ? batchOf<B, true>(bodies, q, begin, count, law, dt, o.batches.back())
+                                    : batchOf<B, false>(bodies, q, begin, count, law, dt, o.batches.back()));
   }
   return o;
 }
