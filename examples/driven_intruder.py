@@ -4,7 +4,7 @@ velocity set again between every chunk of steps, and the contact force the grain
 it read from the world's arrays (numpy views of the engine's own, no copies). It comes
 down to the surface at --approach, then goes in at --speed for two of its diameters.
 
-    PYTHONPATH=build/python python3 examples/driven_intruder.py [--tiny] [--out DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/driven_intruder.py [--tiny] [--out DIR]
 
 Prints depth and vertical force as the intruder goes down and writes DIR/intruder.csv
 (default runs/driven_intruder). --tiny uses a 150-grain bed and 0.5 mm (seconds).

@@ -2,7 +2,7 @@
 """Penetration depth against impact speed: one run a speed through crater.run, the depth
 from each run's summary.json, a matplotlib plot of the two.
 
-    PYTHONPATH=build/python python3 examples/penetration_sweep.py [--tiny] [--out DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/penetration_sweep.py [--tiny] [--out DIR]
 
 By default an 8 mm steel disk strikes at 10, 20, 30 and 40 m/s the 2,000-grain bed of
 scenes/default.yaml (the bed is prepared once and cached; minutes on a 2-core machine).
