@@ -1,13 +1,16 @@
 // crater check SCENE.yaml [--set KEY=VALUE]...: validates a scene and prints what it
 // implies, before any time is spent on it.
 #include <cstdio>
+#include <numbers>
 #include <optional>
 #include <string>
 
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/hertz_model.hpp"
 #include "run/scene_check.hpp"
+#include "run/world_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 namespace crater {
@@ -29,6 +32,40 @@ void printBedStructure(const SceneDef& scene, bool prepare) {
               s.packing_fraction, s.coordination, 100.0 * s.rattler_fraction);
   std::printf("    |psi6| = %.3f, crystalline fraction %.1f %% (%s), surface roughness %.3g mm\n", s.psi6,
               100.0 * s.crystalline_fraction, s.neighbour_rule.c_str(), 1e3 * s.surface_roughness);
+}
+
+/// The Hertz law's constants, and its lightest pair's undamped collision at the impact speed
+/// (a Hertz scene has no bed: the lightest of its free bodies and projectiles).
+void printHertz(const SceneDef& scene) {
+  const ContactDef& c = scene.contact;
+  const WorldConfig config = worldConfigFor(scene);
+  const double e_star = hertzEffectiveModulus(c.youngs_modulus, c.poisson, c.youngs_modulus, c.poisson);
+  const double g_star = mindlinEffectiveShear(c.youngs_modulus, c.poisson, c.youngs_modulus, c.poisson);
+  std::printf("  Hertz law (sphere law on disks; the force does not scale with thickness): E* = %.5g Pa, "
+              "G* = %.5g Pa, Mindlin k_t/k_n = %.4f\n",
+              e_star, g_star, mindlinStiffnessRatio(e_star, g_star));
+  std::printf("  restitution e = %.4g -> Tsuji alpha %.5g (clipped collision; damping ratio %.4g)\n",
+              c.restitution, config.body_law.alpha, hertzDampingRatio(config.body_law.alpha));
+  std::printf("  impact speed v = %.5g m/s (%s)\n", config.impact_speed,
+              scene.time.impact_speed ? "time.impact_speed" : "the scene's fastest start speeds and fall");
+  double m = 0.0, r = 0.0;
+  auto consider = [&](double radius, double density) {
+    const double mass = density * std::numbers::pi * radius * radius * scene.thickness;
+    if (m == 0.0 || mass < m) {
+      m = mass;
+      r = radius;
+    }
+  };
+  for (const BodyDef& b : scene.bodies) {
+    if (!b.fixed) consider(b.radius, b.density);
+  }
+  for (const ProjectileDef& p : scene.projectiles) consider(0.5 * p.diameter, p.density);
+  if (m > 0.0) {
+    const double v = config.impact_speed;
+    const double delta_max = hertzMaxOverlap(0.5 * m, 0.5 * r, e_star, v);
+    std::printf("  lightest pair head on at v: undamped Hertz t_c = %.5g s, delta_max = %.4g m (%.3g of r)\n",
+                hertzContactTime(0.5 * m, 0.5 * r, e_star, v), delta_max, delta_max / r);
+  }
 }
 
 }  // namespace
@@ -61,7 +98,10 @@ int checkCommand(int argc, char** argv) {
     std::printf("  %-14s r = %.4g m, m = %.4g kg, I = %.4g kg m^2\n", label.c_str(), group.radius,
                 group.mass, group.inertia);
   }
-  if (check.lammps_damping) {
+  const bool hertz = scene.contact.model == ContactModelKind::kHertz;
+  if (hertz) {
+    printHertz(scene);
+  } else if (check.lammps_damping) {
     std::printf("  damping: lammps, gamma_n = %.6g 1/s (walls %.6g 1/s), gamma_t = %.6g 1/s, F_n "
                 "unclipped, no onset correction\n",
                 check.gamma_n, check.wall_gamma_n, check.gamma_t);
@@ -72,7 +112,8 @@ int checkCommand(int argc, char** argv) {
                 check.textbook_restitution);
   }
   const StepChoice& step = check.step;
-  std::printf("  contact time t_c = %.5g s (shortest pair, clipped model)\n", step.contact_time);
+  std::printf("  contact time t_c = %.5g s (shortest pair, clipped model%s)\n", step.contact_time,
+              hertz ? ", at the impact speed" : "");
   std::printf("  time step dt = %.5g s (%s), stability limit %.5g s (%s)\n", step.dt,
               check.dt_given ? "given" : "dt_fraction * t_c", step.limit, step.limiting_pair.c_str());
   if (step.dt > step.limit) {

@@ -5,7 +5,8 @@
 //
 // Normal:     F_n = max(0, F_s(delta) + gamma v_n)       (damped spring, never attractive)
 //             F_s = k_n delta (LinearNormal); gamma = 2 zeta sqrt(m* k_n), zeta from the
-//             clipped model (restitution_model.hpp)
+//             clipped model (restitution_model.hpp); or Hertz's F_s = (4/3) E* a delta,
+//             a = sqrt(R* delta) (HertzNormal)
 // Tangential: xi += v_t dt;  F_t = -k_t xi, capped |F_t| <= mu F_cap, F_cap = F_s ("elastic",
 //             seed eq. 3) or F_n ("total"); when sliding, xi is cut back to the cap.
 // delta > 0 is the overlap [m], v_n > 0 the approach speed [m/s], v_t the tangential slip
@@ -57,15 +58,24 @@ struct ContactLaw {
   bool lammps = false;
   double gamma_n = 0.0;   ///< [1/s], lammps only: normal dashpot per unit effective mass
   double gamma_t = 0.0;   ///< [1/s], lammps only: tangential dashpot per unit effective mass
+  /// contact.model: hertz (HertzNormal, core/hertz_model.hpp): F_s = (4/3) E* sqrt(R* delta)
+  /// delta, k_t = 8 G* sqrt(R* delta), gamma = alpha sqrt(m* (4/3) E*) (R* delta)^(1/4).
+  /// kn and kt are then unused by the law.
+  bool hertz = false;
+  double hertz_modulus = 0.0;  ///< (4/3) E* [Pa], hertz only
+  double mindlin = 0.0;        ///< 8 G* [Pa], hertz only
+  double alpha = 0.0;          ///< Tsuji's damping coefficient for the restitution [-], hertz only
 
   /// Whether the law has a tangential force at all: the one test that decides the
   /// friction instance of the force loops, the lists' tangential history and the torques.
   bool frictional() const { return mu > 0.0; }
 
   /// The pair's dashpot [kg/s] for effective mass m* [kg]: 2 zeta sqrt(m* k_n), or
-  /// m* gamma_n under lammps.
+  /// m* gamma_n under lammps; under hertz the factor alpha sqrt(m* (4/3) E*) [kg/(s m^(1/4))]
+  /// of the overlap's (R* delta)^(1/4).
   double dashpot(double effective_mass) const {
     if (lammps) return effective_mass * gamma_n;
+    if (hertz) return alpha * std::sqrt(effective_mass * hertz_modulus);
     return 2.0 * zeta * std::sqrt(effective_mass * kn);
   }
 };
@@ -84,6 +94,7 @@ enum class Quotients { kExact, kReciprocal };
 template <class V, Quotients kQuotients = Quotients::kReciprocal>
 struct LawConstants {
   V kn, kt, mu, dt, half_dt;
+  V hertz_modulus, mindlin;  ///< (4/3) E* and 8 G* [Pa] (HertzNormal)
   V edge_k;   ///< k_n (kExact) or k_n / (2 dt) (kReciprocal)
   V two_dt;   ///< 2 dt, the edge impulse's divisor (kExact)
   V inv_dt;   ///< 1 / dt (kReciprocal)
@@ -94,6 +105,7 @@ struct LawConstants {
 
   LawConstants(const ContactLaw& law, double step, MaskOf<V> all_lanes_on, MaskOf<V> all_lanes_off)
       : kn(law.kn), kt(law.kt), mu(law.mu), dt(step), half_dt(0.5 * step),
+        hertz_modulus(law.hertz_modulus), mindlin(law.mindlin),
         edge_k(kQuotients == Quotients::kExact ? law.kn : law.kn / (2.0 * step)), two_dt(2.0 * step),
         inv_dt(1.0 / step), inv_kt(law.kt > 0.0 ? 1.0 / law.kt : 0.0),
         correct(law.onset_correction && !law.lammps ? all_lanes_on : all_lanes_off),
@@ -132,6 +144,7 @@ struct ContactState {
   V gamma;  ///< dashpot [kg/s]
   V xi;     ///< tangential displacement [m] (read with friction only)
   V was;    ///< the state before the step: kPairApart, kPairLoaded or kPairClipped
+  V r_star = V(0.0);  ///< R* = r_a r_b / (r_a + r_b) (R on a wall) [m] (HertzNormal only)
 };
 
 /// The linear spring of seed eq. 1, one k_n and k_t for every pair of the law: the normal
@@ -156,13 +169,21 @@ struct LinearNormal {
   static V edgeForce(const LawConstants<V, Q>& c, V speed, V s) { return c.edgeForce(speed, s); }
   /// The tangential stiffness k_t [N/m], and x / k_t.
   template <class V, Quotients Q>
-  static V tangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&) { return c.kt; }
+  static V tangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&, const ContactState<V>&) {
+    return c.kt;
+  }
   template <class V, Quotients Q>
-  static V perTangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&, V x) {
+  static V perTangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>&, const ContactState<V>&,
+                                  V x) {
     return c.perTangentialStiffness(x);
   }
+  /// The tangential displacement the step starts from [m]: the stored one.
+  template <class V, Quotients Q>
+  static V history(const LawConstants<V, Q>&, const ContactGeometry<V>&, const ContactState<V>& s) {
+    return s.xi;
+  }
   /// Elastic energy stored in one contact [J].
-  static double energy(const ContactLaw& law, double delta, double xi) {
+  static double energy(const ContactLaw& law, double delta, double xi, double /*r_star*/) {
     return 0.5 * law.kn * delta * delta + 0.5 * law.kt * xi * xi;
   }
 };
@@ -172,6 +193,55 @@ struct LinearNormal {
 /// A type of its own so that the restitution law's instances carry none of its terms.
 struct LammpsNormal : LinearNormal {
   static constexpr bool kLammps = true;
+};
+
+/// The Hertz sphere law applied to the disks (contact.model: hertz; constants and closed
+/// forms in hertz_model.hpp): with a = sqrt(R* delta) (the contact's half-width),
+///   F_s = (4/3) E* a delta = K delta^(3/2),  gamma = gamma_pair sqrt(a),
+///   k_t = 8 G* a (Mindlin),  gamma_pair = alpha sqrt(m* (4/3) E*) (ContactLaw::dashpot),
+/// so the Tsuji dashpot alpha sqrt(m* K) delta^(1/4) gives a restitution independent of the
+/// speed. The force rises smoothly from zero at contact, so the edge impulse of the linear
+/// spring is not given (edgeForce is 0). Mindlin's history is rescaled as the contact
+/// shrinks: xi *= a_new / a_old = sqrt(delta / delta_old) while unloading, delta_old =
+/// delta - approach dt the overlap of the step before (the drift that moved the bodies).
+/// A type of its own, evaluated out of line (pair_kernel.hpp), so that the linear law's
+/// instances carry none of its terms.
+struct HertzNormal {
+  static constexpr bool kLammps = false;
+  template <class V>
+  static V halfWidth(const ContactGeometry<V>& g, const ContactState<V>& s) {
+    return sqrtOf(s.r_star * maxOf(g.delta, V(0.0)));
+  }
+  template <class V, Quotients Q>
+  static V springForce(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>& s) {
+    return c.hertz_modulus * halfWidth(g, s) * g.delta;
+  }
+  template <class V, Quotients Q>
+  static V dashpot(const LawConstants<V, Q>&, const ContactGeometry<V>& g, const ContactState<V>& s) {
+    return s.gamma * sqrtOf(halfWidth(g, s));
+  }
+  template <class V, Quotients Q>
+  static V edgeForce(const LawConstants<V, Q>&, V, V) { return V(0.0); }
+  template <class V, Quotients Q>
+  static V tangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>& s) {
+    return c.mindlin * halfWidth(g, s);
+  }
+  template <class V, Quotients Q>
+  static V perTangentialStiffness(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>& s,
+                                  V x) {
+    return x / maxOf(tangentialStiffness(c, g, s), V(1e-300));
+  }
+  template <class V, Quotients Q>
+  static V history(const LawConstants<V, Q>& c, const ContactGeometry<V>& g, const ContactState<V>& s) {
+    const V before = g.delta - g.approach * c.dt;
+    const auto shrinking = (g.approach < V(0.0)) & (g.delta > V(0.0)) & (before > V(0.0));
+    return select(shrinking, s.xi * sqrtOf(maxOf(g.delta, V(0.0)) / maxOf(before, V(1e-300))), s.xi);
+  }
+  /// (2/5) K delta^(5/2) + k_t xi^2 / 2 [J], K = (4/3) E* sqrt(R*).
+  static double energy(const ContactLaw& law, double delta, double xi, double r_star) {
+    const double a = std::sqrt(r_star * delta);
+    return 0.4 * law.hertz_modulus * a * delta * delta + 0.5 * law.mindlin * a * xi * xi;
+  }
 };
 
 /// What one step of the law gives a contact.
@@ -237,7 +307,7 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
       // mu |F_n| it is scaled down to the cap and xi set so that k_t xi + m* gamma_t v_t
       // is the capped force (with xi = 0, no force and no history).
       const V grown = s.xi + g.vt * c.dt;
-      const V kt = Normal::tangentialStiffness(c, g);
+      const V kt = Normal::tangentialStiffness(c, g, s);
       const V damp = c.tangential_ratio * Normal::dashpot(c, g, s) * g.vt;  // m* gamma_t v_t [N]
       const V trial = kt * grown + damp;
       const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g, s) : absOf(fn));
@@ -245,7 +315,7 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
       const M over = size > cap;
       const M moving = !(grown == zero);
       const V scale = cap / maxOf(size, V(1e-300));
-      const V lag = Normal::perTangentialStiffness(c, g, damp);  // m* gamma_t v_t / k_t [m]
+      const V lag = Normal::perTangentialStiffness(c, g, s, damp);  // m* gamma_t v_t / k_t [m]
       const V spring = select(over & moving, scale * (grown + lag) - lag, grown);
       const V ft = select(over, keep(moving, -trial * scale), -trial);
       r.xi = keep(contact, spring);
@@ -257,12 +327,12 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
       r.fy = select(contact, fy, edge_fy);
       return r;
     }
-    const V grown = s.xi + g.vt * c.dt;
+    const V grown = Normal::history(c, g, s) + g.vt * c.dt;
     const V cap = c.mu * (c.elastic_cap ? Normal::springForce(c, g, s) : fn);
     const V magnitude = absOf(grown);
-    const V kt = Normal::tangentialStiffness(c, g);
+    const V kt = Normal::tangentialStiffness(c, g, s);
     const M slide = kt * magnitude > cap;
-    const V kept = Normal::perTangentialStiffness(c, g, cap);  // |xi| after sliding
+    const V kept = Normal::perTangentialStiffness(c, g, s, cap);  // |xi| after sliding
     const V spring = select(slide, copySign(kept, grown), grown);
     r.xi = keep(contact, spring);  // a contact over has no history left
     const V ft = -kt * spring;
@@ -287,21 +357,24 @@ struct ContactForce {
   double normal = 0.0;             ///< F_n >= 0, repulsive [N]
   double normal_dissipation = 0.0; ///< energy lost in the dashpot this step [J]
 };
+/// r_star: the pair's R* [m] (R on a wall), read by the Hertz law only.
 inline void normalForce(const ContactLaw& law, double gamma, double delta, double vn, double dt,
-                        double onset_speed, ContactForce& out) {
+                        double onset_speed, ContactForce& out, double r_star = 0.0) {
   const ContactGeometry<double> g{.nx = 1.0, .ny = 0.0, .delta = delta, .approach = onset_speed,
                                   .vn = vn, .vt = 0.0, .contact = delta > 0.0};
   const LawConstants<double, Quotients::kExact> c(law, dt, true, false);
-  const ContactState<double> state{.gamma = gamma, .xi = 0.0, .was = kPairApart};
-  const ContactResult<double> r = law.lammps ? contactLaw<ScalarBackend, false, LammpsNormal>(c, g, state)
-                                             : contactLaw<ScalarBackend, false, LinearNormal>(c, g, state);
+  const ContactState<double> state{.gamma = gamma, .xi = 0.0, .was = kPairApart, .r_star = r_star};
+  const ContactResult<double> r = law.hertz    ? contactLaw<ScalarBackend, false, HertzNormal>(c, g, state)
+                                  : law.lammps ? contactLaw<ScalarBackend, false, LammpsNormal>(c, g, state)
+                                               : contactLaw<ScalarBackend, false, LinearNormal>(c, g, state);
   out.normal = r.normal;
   out.normal_dissipation = r.normal_dissipation;
 }
 
-/// Elastic energy stored in one contact [J].
-inline double contactElasticEnergy(const ContactLaw& law, double delta, double xi) {
-  return LinearNormal::energy(law, delta, xi);
+/// Elastic energy stored in one contact [J]; r_star: the pair's R* [m] (R on a wall), read
+/// by the Hertz law only.
+inline double contactElasticEnergy(const ContactLaw& law, double delta, double xi, double r_star = 0.0) {
+  return law.hertz ? HertzNormal::energy(law, delta, xi, r_star) : LinearNormal::energy(law, delta, xi, r_star);
 }
 
 }  // namespace crater

@@ -56,9 +56,10 @@ void evaluateWallPairs(const Particles& p, PairList& pairs, const Walls& walls, 
     const std::uint32_t a = pairs.i[k];
     const ContactGeometry<double> g = wallGeometry<kFriction>(p, walls, a, static_cast<int>(pairs.j[k]));
     const ContactState<double> state{.gamma = pairs.gamma[k], .xi = kFriction ? pairs.xi[k] : 0.0,
-                                     .was = static_cast<double>(pairs.touching[k])};
-    const ContactResult<double> f = law.lammps ? contactLaw<ScalarBackend, kFriction, LammpsNormal>(c, g, state)
-                                               : contactLaw<ScalarBackend, kFriction, LinearNormal>(c, g, state);
+                                     .was = static_cast<double>(pairs.touching[k]), .r_star = p.radius[a]};
+    const ContactResult<double> f = law.hertz    ? contactLaw<ScalarBackend, kFriction, HertzNormal>(c, g, state)
+                                    : law.lammps ? contactLaw<ScalarBackend, kFriction, LammpsNormal>(c, g, state)
+                                                 : contactLaw<ScalarBackend, kFriction, LinearNormal>(c, g, state);
     pairs.touching[k] = static_cast<std::uint8_t>(f.state);
     if constexpr (kFriction) pairs.xi[k] = f.xi;
     r.kind = g.contact ? WallPairResult::kContact : f.edge ? WallPairResult::kEdge : WallPairResult::kNone;
@@ -174,8 +175,10 @@ void addWallStats(const PairList& pairs, const ContactLaw& law, const std::vecto
 double pairElasticEnergy(const Particles& p, const PairList& pairs, const ContactLaw& law) {
   double energy = 0.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const double delta = pairGeometry<false>(p, pairs.i[k], pairs.j[k]).delta;
-    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
+    const std::uint32_t a = pairs.i[k], b = pairs.j[k];
+    const double delta = pairGeometry<false>(p, a, b).delta;
+    const double r_star = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k), r_star);
   }
   return energy;
 }
@@ -185,7 +188,7 @@ double wallElasticEnergy(const Particles& p, const PairList& pairs, const Walls&
   double energy = 0.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const double delta = wallGeometry<false>(p, walls, pairs.i[k], static_cast<int>(pairs.j[k])).delta;
-    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k));
+    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k), p.radius[pairs.i[k]]);
   }
   return energy;
 }

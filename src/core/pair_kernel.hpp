@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "core/body_record_window.hpp"
 #include "core/contact_law.hpp"
@@ -216,8 +217,10 @@ inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, c
                                std::size_t k, PairBatch& out) {
   using V = typename B::V;
   const ContactGeometry<V>& g = group.g;
-  const ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
-                              .was = B::loadStates(q.touching + k)};
+  ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
+                        .was = B::loadStates(q.touching + k)};
+  // The Hertz law's R* from the radii the group already holds; the linear law reads none.
+  if constexpr (std::is_same_v<Normal, HertzNormal>) state.r_star = group.ra * group.rb / (group.ra + group.rb);
   const ContactResult<V> r = contactLaw<B, kFriction, Normal>(c, g, state);
   B::storeStates(q.touching + k, r.state);
   B::store(out.normal + k, r.normal);
@@ -288,12 +291,21 @@ template <bool kFriction>
   return evaluatePairBatchWith<WideBackend, kFriction, LammpsNormal>(p, q, begin, count, law, dt, out);
 }
 
-/// evaluatePairBatchWith the build's wide backend (wide.hpp) and the law's damping: what the
-/// force loops call.
+/// A batch under contact.model: hertz, out of line for the same reason.
+template <bool kFriction>
+[[gnu::noinline]] std::int64_t evaluateHertzPairBatch(const BodyArrays& p, const PairArrays& q,
+                                                      std::size_t begin, std::size_t count,
+                                                      const ContactLaw& law, double dt, PairBatch& out) {
+  return evaluatePairBatchWith<WideBackend, kFriction, HertzNormal>(p, q, begin, count, law, dt, out);
+}
+
+/// evaluatePairBatchWith the build's wide backend (wide.hpp) and the law's normal spring and
+/// damping: what the force loops call.
 template <bool kFriction>
 inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                       std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
   if (law.lammps) [[unlikely]] return evaluateLammpsPairBatch<kFriction>(p, q, begin, count, law, dt, out);
+  if (law.hertz) [[unlikely]] return evaluateHertzPairBatch<kFriction>(p, q, begin, count, law, dt, out);
   return evaluatePairBatchWith<WideBackend, kFriction, LinearNormal>(p, q, begin, count, law, dt, out);
 }
 

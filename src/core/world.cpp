@@ -75,6 +75,7 @@ StepChoice World::timeStep() const {
   const Particles& p = particles_;
   // The lightest mobile bodies make the fastest contacts.
   double m1 = std::numeric_limits<double>::infinity(), m2 = m1;
+  double r1 = 0.0, r2 = 0.0;  // their radii [m] (the Hertz law's R*)
   bool any_fixed = false;
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p.inv_mass[k] == 0.0) {
@@ -84,25 +85,34 @@ StepChoice World::timeStep() const {
     const double m = p.mass[k];
     if (m < m1) {
       m2 = m1;
+      r2 = r1;
       m1 = m;
+      r1 = p.radius[k];
     } else if (m < m2) {
       m2 = m;
+      r2 = p.radius[k];
     }
   }
   StepChoice choice;
   choice.contact_time = std::numeric_limits<double>::infinity();
   choice.limit = std::numeric_limits<double>::infinity();
-  auto consider = [&](const ContactLaw& law, double effective_mass, const char* what) {
-    const PairTimescale t = pairTimescale(law, effective_mass);
+  // The Hertz contact time depends on the speed: taken at the fastest impact expected.
+  auto consider = [&](const ContactLaw& law, double effective_mass, double effective_radius, const char* what) {
+    const double e_star = 0.75 * law.hertz_modulus;
+    const PairTimescale t =
+        law.hertz ? hertzPairTimescale({effective_mass, effective_radius, e_star, law.mindlin / (2.0 * e_star),
+                                        law.alpha, config_.impact_speed})
+                  : pairTimescale(law, effective_mass);
     choice.contact_time = std::min(choice.contact_time, t.contact_time);
     if (t.critical_dt < choice.limit) {
       choice.limit = t.critical_dt;
       choice.limiting_pair = what;
     }
   };
-  if (std::isfinite(m2)) consider(config_.body_law, m1 * m2 / (m1 + m2), "lightest body pair");
-  if (std::isfinite(m1) && any_fixed) consider(config_.body_law, m1, "lightest body on a fixed body");
-  if (std::isfinite(m1) && config_.walls.any()) consider(config_.wall_law, m1, "lightest body on a wall");
+  // On a fixed body or a wall R* is taken as the body's R, the shortest contact it can have.
+  if (std::isfinite(m2)) consider(config_.body_law, m1 * m2 / (m1 + m2), r1 * r2 / (r1 + r2), "lightest body pair");
+  if (std::isfinite(m1) && any_fixed) consider(config_.body_law, m1, r1, "lightest body on a fixed body");
+  if (std::isfinite(m1) && config_.walls.any()) consider(config_.wall_law, m1, r1, "lightest body on a wall");
   if (!std::isfinite(choice.contact_time)) {
     // Nothing can collide: any step integrates free flight exactly.
     choice.contact_time = 0.0;
@@ -314,6 +324,8 @@ void World::scaleStiffness(double factor) {
   for (ContactLaw* law : {&config_.body_law, &config_.wall_law}) {
     law->kn *= factor;
     law->kt *= factor;
+    law->hertz_modulus *= factor;
+    law->mindlin *= factor;
   }
   if (config_.dt > 0) {
     config_.dt /= std::sqrt(factor);
@@ -438,13 +450,15 @@ Snapshot World::snapshot(bool with_contacts) const {
       const ContactGeometry<double> g =
           walls ? wallGeometry<false>(p, w, a, static_cast<int>(b)) : pairGeometry<false>(p, a, b);
       if (g.delta <= 0.0) continue;
+      const double r_star = walls ? p.radius[a] : p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
       ContactForce f;
-      normalForce(law, list.gamma[k], g.delta, g.approach, dt_, 0.0, f);
+      normalForce(law, list.gamma[k], g.delta, g.approach, dt_, 0.0, f, r_star);
+      const double kt = law.hertz ? law.mindlin * std::sqrt(r_star * g.delta) : law.kt;
       SnapshotContact c;
       c.i = static_cast<std::int32_t>(a);
       c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);
       c.normal_force = static_cast<float>(f.normal);
-      c.tangential_force = static_cast<float>(-law.kt * list.history(k));
+      c.tangential_force = static_cast<float>(-kt * list.history(k));
       s.contacts.push_back(c);
     }
   };

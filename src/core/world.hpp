@@ -31,6 +31,9 @@ struct WorldConfig {
   double dt = 0.0;                    ///< [s]; 0 = dt_fraction * smallest contact time
   double dt_fraction = 0.02;          ///< [-]
   double max_overlap = 0.5;           ///< stop when delta exceeds this fraction of min(r_i, r_j)
+  /// The fastest approach speed expected [m/s]: the Hertz law's contact time, ~ v^(-1/5),
+  /// is taken at it (the linear law's does not depend on the speed).
+  double impact_speed = 0.0;
   /// Let start() take a step above the stability limit (the stability study maps what
   /// happens there); otherwise an explicit or automatic dt above it is refused.
   bool allow_unstable_dt = false;

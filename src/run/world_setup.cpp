@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/hertz_model.hpp"
 #include "core/restitution_model.hpp"
 
 namespace crater {
@@ -72,6 +73,25 @@ void setLammpsDamping(const SceneDef& scene, WorldConfig& c) {
   }
 }
 
+/// contact.model: hertz: one material (contact.youngs_modulus, contact.poisson) for every
+/// body and wall, the dashpot's alpha for each law's restitution (hertz_model.hpp).
+void setHertzLaws(const SceneDef& scene, WorldConfig& c) {
+  const ContactDef& contact = scene.contact;
+  const double e = contact.youngs_modulus, nu = contact.poisson;
+  for (ContactLaw* law : {&c.body_law, &c.wall_law}) {
+    law->hertz = true;
+    law->hertz_modulus = 4.0 / 3.0 * hertzEffectiveModulus(e, nu, e, nu);
+    law->mindlin = 8.0 * mindlinEffectiveShear(e, nu, e, nu);
+  }
+  c.body_law.alpha = hertzDampingForRestitution(contact.restitution);
+  c.wall_law.alpha = hertzDampingForRestitution(scene.walls.restitution.value_or(contact.restitution));
+  c.impact_speed = expectedImpactSpeed(scene);
+  if (!(c.impact_speed > 0.0)) {
+    throw InputError(scene.source_path + ": contact.model: hertz: nothing in the scene moves or can fall, so "
+                     "no impact speed sets the contact time; give time.impact_speed [m/s]");
+  }
+}
+
 }  // namespace
 
 double expectedImpactSpeed(const SceneDef& scene) {
@@ -87,11 +107,12 @@ double expectedImpactSpeed(const SceneDef& scene) {
 }
 
 WorldConfig worldConfigFor(const SceneDef& scene) {
-  if (scene.contact.model == ContactModelKind::kHertz) {
-    // The scene reader reads and checks the Hertz law's keys, and the step and `crater check`
-    // have its closed forms (core/hertz_model.hpp); the force loops take the linear law only.
-    throw InputError(scene.source_path + ": contact.model: hertz is not available yet: the force loops "
-                     "take the linear law only; allowed here: linear");
+  const bool hertz = scene.contact.model == ContactModelKind::kHertz;
+  if (hertz && scene.bed.present) {
+    // Bed preparation softens and stiffens k_n (bed_preparation.cpp); it has no Hertz form yet.
+    throw InputError(scene.source_path + ": contact.model: hertz with a bed: the bed preparation has "
+                     "only the linear law; allowed with a bed: contact.model: linear (hertz takes bodies and "
+                     "projectiles)");
   }
   WorldConfig c;
   c.thickness = scene.thickness;
@@ -120,6 +141,7 @@ WorldConfig worldConfigFor(const SceneDef& scene) {
   c.dt = scene.time.dt.value_or(0.0);
   c.dt_fraction = scene.time.dt_fraction;
   c.max_overlap = scene.time.max_overlap;
+  if (hertz) setHertzLaws(scene, c);
   return c;
 }
 

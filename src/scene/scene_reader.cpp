@@ -131,6 +131,10 @@ ContactDef readContact(const NodeRef& ref) {
       }
     }
   }
+  if (c.damping == DampingKind::kLammps && c.model == ContactModelKind::kHertz) {
+    map.get("damping")->fail("lammps is gran/hooke/history's linear spring and cannot go with contact.model: "
+                             "hertz; allowed with hertz: restitution (the Tsuji dashpot from contact.restitution)");
+  }
   if (c.damping == DampingKind::kLammps && !map.has("friction_cap")) c.friction_cap = FrictionCapKind::kTotal;
   if (c.damping == DampingKind::kLammps && c.friction_cap == FrictionCapKind::kElastic) {
     map.get("friction_cap")->fail("must be total with contact.damping: lammps, whose friction is capped by "

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/hertz_model.hpp"
 #include "run/world_setup.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -70,17 +71,35 @@ TEST(HertzScene, ExpectedImpactSpeed) {
   EXPECT_EQ(expectedImpactSpeed(parseScene("contact: {model: hertz}\ngravity: [0, 0]\n", "still.yaml")), 0.0);
 }
 
-// Until the force loops take the Hertz law, a scene that asks for it is refused where the
-// world is configured (check, run, bed preparation), not run with the linear law.
-TEST(HertzScene, TheWorldConfigurationRefusesItForNow) {
-  const SceneDef s = parseScene(kHertz, "hertz.yaml");
-  try {
-    worldConfigFor(s);
-    FAIL() << "a Hertz scene was configured with the linear law";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("hertz.yaml: contact.model: hertz is not available yet"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("allowed here: linear"), std::string::npos) << e.what();
+// The laws a Hertz scene gives the world: one material's (4/3) E* and 8 G* for pairs and
+// walls, Tsuji's alpha for each restitution, the expected impact speed; refused with a bed
+// (the bed preparation has the linear law only) and where nothing sets an impact speed.
+TEST(HertzScene, TheWorldConfigurationTakesTheHertzLaw) {
+  const SceneDef s = parseScene(kHertz, "hertz.yaml", {"walls.restitution=0.4"});
+  const WorldConfig c = worldConfigFor(s);
+  const double e_star = 2.0e11 / (2.0 * (1.0 - 0.09));
+  const double g_star = 2.0e11 / (2.0 * 1.3) / (2.0 * 1.7);
+  for (const ContactLaw* law : {&c.body_law, &c.wall_law}) {
+    EXPECT_TRUE(law->hertz);
+    EXPECT_NEAR(law->hertz_modulus, 4.0 / 3.0 * e_star, 1e-6 * e_star);
+    EXPECT_NEAR(law->mindlin, 8.0 * g_star, 1e-6 * g_star);
   }
+  EXPECT_EQ(c.body_law.alpha, hertzDampingForRestitution(0.7));
+  EXPECT_EQ(c.wall_law.alpha, hertzDampingForRestitution(0.4));
+  EXPECT_EQ(c.impact_speed, 12.5);
+  EXPECT_FALSE(worldConfigFor(parseScene("name: a\n", "a.yaml")).body_law.hertz);
+  auto message = [](const std::string& text) {
+    try {
+      worldConfigFor(parseScene(text, "bad.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_NE(message("contact: {model: hertz}\ngravity: [0, 0]\n").find("give time.impact_speed"), std::string::npos);
+  EXPECT_NE(message("contact: {model: hertz}\ndomain: {width: 0.05, height: 0.1}\nbed: {count: 10}\n")
+                .find("bad.yaml: contact.model: hertz with a bed"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -151,6 +151,7 @@ struct Outcome {
 template <class B, bool kFriction>
 std::int64_t batchOf(const BodyArrays& bodies, const PairArrays& q, std::size_t begin, std::size_t count,
                      const ContactLaw& law, double dt, PairBatch& out) {
+  if (law.hertz) return evaluatePairBatchWith<B, kFriction, HertzNormal>(bodies, q, begin, count, law, dt, out);
   return law.lammps ? evaluatePairBatchWith<B, kFriction, LammpsNormal>(bodies, q, begin, count, law, dt, out)
                     : evaluatePairBatchWith<B, kFriction, LinearNormal>(bodies, q, begin, count, law, dt, out);
 }
@@ -204,6 +205,31 @@ void expectClose(double got, double want, double scale, const char* what, std::s
   EXPECT_NEAR(got, want, 1e-12 * scale + 1e-300) << what << " of pair " << k;
 }
 
+// The Hertz law's normal force of every touching pair that was touching before (no edge
+// terms), written here from the formula: max(0, (4/3) E* sqrt(R*) delta^(3/2) + gamma
+// (R* delta)^(1/4) v_n), v_n the predicted approach speed.
+void checkHertzForces(const Particles& p, const PairList& list, const std::vector<std::uint8_t>& state0,
+                      const ContactLaw& law, const Outcome& scalar) {
+  int checked = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::uint32_t a = list.i[k], b = list.j[k];
+    const double dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a], d = std::hypot(dx, dy);
+    const double delta = p.radius[a] + p.radius[b] - d;
+    if (delta <= 0.0 || state0[k] == kPairApart) continue;
+    const double vn = ((p.vx_pred[a] - p.vx_pred[b]) * dx + (p.vy_pred[a] - p.vy_pred[b]) * dy) / d;
+    const double r_star = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
+    const double spring = law.hertz_modulus * std::sqrt(r_star) * std::pow(delta, 1.5);
+    const double dashpot = list.gamma[k] * std::pow(r_star * delta, 0.25) * vn;
+    const double want = std::max(0.0, spring + dashpot);
+    const double got = scalar.batches[k / kPairBatch].normal[k % kPairBatch];
+    // delta = r_a + r_b - d of bodies up to 40 m from the origin carries ~1e-11 of its own
+    // size in rounding, which the force inherits: 1e-9 of the terms' size allows for it.
+    EXPECT_NEAR(got, want, 1e-9 * (spring + std::abs(dashpot)) + 1e-300) << "pair " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
 void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -254,6 +280,10 @@ void checkLaw(const ContactLaw& law, std::uint32_t seed) {
   expectSameBits(runBackend<Avx512Backend>(p, list, law, dt, true), scalar, "AVX-512 through the window");
 #endif
   expectSameBits(runBackend<WideBackend>(p, list, law, dt, true), scalar, "the build's backend");
+  if (law.hertz) {
+    checkHertzForces(p, list, state0, law, scalar);
+    return;
+  }
   std::int64_t contacts = 0, want_contacts = 0;
   int onsets = 0, edges = 0, edges_within_step = 0, slides = 0, clipped = 0;
   for (std::size_t begin = 0; begin < list.size(); begin += kPairBatch) {
@@ -316,6 +346,19 @@ TEST(PairKernel, LammpsDampingMatchesGranHookeHistoryPairAtATime) {
   checkLaw(law, 6);
   law.mu = 0.0;  // the frictionless instance
   checkLaw(law, 7);
+}
+
+// The Hertz law (contact.model: hertz) on every backend gives the scalar backend's bits,
+// with and without friction, and its normal force is the formula's.
+TEST(PairKernel, HertzBackendsGiveTheScalarBits) {
+  for (const double mu : {0.5, 0.0}) {
+    ContactLaw law = test::makeLaw(0.5, mu);
+    law.hertz = true;
+    law.hertz_modulus = 4.0 / 3.0 * 3.4e10;
+    law.mindlin = 8.0 * 1.47e10;
+    law.alpha = 0.57;
+    checkLaw(law, mu > 0 ? 11 : 12);
+  }
 }
 
 TEST(PairKernel, FrictionlessWorldKeepsNoHistoryAndFormsNoTorque) {

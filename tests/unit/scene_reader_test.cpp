@@ -131,6 +131,9 @@ const std::vector<BadCase> kBadCases = {
      {"walls.restitution with contact.damping: lammps sets the walls' gamma_n", "remove it"}},
     {"lammps given bed without gamma_n", kBox + "contact: {damping: lammps}\nbed: {file: bed.csv}\n", {},
      {"3:6: contact.damping: lammps takes gamma_n from contact.restitution", "give contact.gamma_n"}},
+    {"lammps damping under hertz", "contact: {model: hertz, damping: lammps}\n", {},
+     {"1:34: contact.damping: lammps is gran/hooke/history's linear spring and cannot go with "
+      "contact.model: hertz"}},
     {"contact model", "contact: {model: herts}\n", {},
      {"1:18: contact.model: must be one of linear | hertz, got 'herts' (did you mean 'hertz'?)"}},
     {"zero Young's modulus", "contact: {model: hertz, youngs_modulus: 0}\n", {},
