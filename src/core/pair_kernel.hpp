@@ -291,13 +291,16 @@ template <bool kFriction>
   return evaluatePairBatchWith<WideBackend, kFriction, LammpsNormal>(p, q, begin, count, law, dt, out);
 }
 
-/// A batch under contact.model: hertz, out of line for the same reason.
+/// A batch under contact.model: hertz, compiled in its own translation unit
+/// (hertz_pair_batch.cpp): a third instance of the batch in the force loops' units changes
+/// GCC's inlining of the linear one (groupFromRecords, coverBatch, LawConstants go out of line).
 template <bool kFriction>
-[[gnu::noinline]] std::int64_t evaluateHertzPairBatch(const BodyArrays& p, const PairArrays& q,
-                                                      std::size_t begin, std::size_t count,
-                                                      const ContactLaw& law, double dt, PairBatch& out) {
-  return evaluatePairBatchWith<WideBackend, kFriction, HertzNormal>(p, q, begin, count, law, dt, out);
-}
+std::int64_t evaluateHertzPairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
+                                    std::size_t count, const ContactLaw& law, double dt, PairBatch& out);
+extern template std::int64_t evaluateHertzPairBatch<true>(const BodyArrays&, const PairArrays&, std::size_t,
+                                                          std::size_t, const ContactLaw&, double, PairBatch&);
+extern template std::int64_t evaluateHertzPairBatch<false>(const BodyArrays&, const PairArrays&, std::size_t,
+                                                           std::size_t, const ContactLaw&, double, PairBatch&);
 
 /// evaluatePairBatchWith the build's wide backend (wide.hpp) and the law's normal spring and
 /// damping: what the force loops call.
