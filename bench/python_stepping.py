@@ -2,7 +2,7 @@
 """Stepping from Python against the CLI on the performance reference problem
 (scenes/bench/reference.yaml: 16,000 grains, a 12 mm disk at 35 m/s).
 
-    PYTHONPATH=build/python python3 bench/python_stepping.py [--rounds R] [--steps S]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_stepping.py [--rounds R] [--steps S]
         [--threads T] [--chunk C] [--crater build/crater] [--cpu N]
         [--scene SCENE.yaml] [--set KEY=VALUE]...
 
