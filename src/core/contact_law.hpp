@@ -36,6 +36,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include "core/pair_geometry.hpp"
 #include "core/wide_scalar.hpp"
@@ -43,6 +44,8 @@
 namespace crater {
 
 enum class FrictionCap { kElastic, kTotal };
+
+struct MaterialTable;  // core/material_table.hpp: the constants of each pair of materials
 
 /// The law of one kind of pair (grain-grain, or body-wall).
 struct ContactLaw {
@@ -65,6 +68,12 @@ struct ContactLaw {
   double hertz_modulus = 0.0;  ///< (4/3) E* [Pa], hertz only
   double mindlin = 0.0;        ///< 8 G* [Pa], hertz only
   double alpha = 0.0;          ///< Tsuji's damping coefficient for the restitution [-], hertz only
+  /// A scene with two or more materials (core/material_table.hpp): each pair of materials
+  /// has its own mu, dashpot and Hertz moduli, which the pair loop reads per pair; this
+  /// law's own mu, zeta, alpha and moduli are then the largest of the pairs' (the time step
+  /// and the friction instance take them), and a list's dashpot is the unit one of
+  /// dashpot() below. Null with one material: the law above is every pair's.
+  std::shared_ptr<const MaterialTable> materials;
 
   /// Whether the law has a tangential force at all: the one test that decides the
   /// friction instance of the force loops, the lists' tangential history and the torques.
@@ -73,8 +82,11 @@ struct ContactLaw {
   /// The pair's dashpot [kg/s] for effective mass m* [kg]: 2 zeta sqrt(m* k_n), or
   /// m* gamma_n under lammps; under hertz the factor alpha sqrt(m* (4/3) E*) [kg/(s m^(1/4))]
   /// of the overlap's (R* delta)^(1/4).
+  /// With a material table (non-lammps), the unit dashpot sqrt(m* k_n) (linear) or
+  /// sqrt(m*) (hertz), which the pair's MaterialTable::dashpot_scale turns into its own.
   double dashpot(double effective_mass) const {
     if (lammps) return effective_mass * gamma_n;
+    if (materials) [[unlikely]] return hertz ? std::sqrt(effective_mass) : std::sqrt(effective_mass * kn);
     if (hertz) return alpha * std::sqrt(effective_mass * hertz_modulus);
     return 2.0 * zeta * std::sqrt(effective_mass * kn);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/material_table.hpp"
 #include "core/pair_kernel.hpp"
 #include "core/pair_scatter.hpp"
 
@@ -178,7 +179,9 @@ double pairElasticEnergy(const Particles& p, const PairList& pairs, const Contac
     const std::uint32_t a = pairs.i[k], b = pairs.j[k];
     const double delta = pairGeometry<false>(p, a, b).delta;
     const double r_star = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
-    if (delta > 0.0) energy += contactElasticEnergy(law, delta, pairs.history(k), r_star);
+    if (!(delta > 0.0)) continue;
+    energy += law.materials ? contactElasticEnergy(pairLaw(law, p.material[a], p.material[b]), delta, pairs.history(k), r_star)
+                            : contactElasticEnergy(law, delta, pairs.history(k), r_star);
   }
   return energy;
 }

@@ -51,13 +51,15 @@ struct BodyArrays {
   const double* __restrict omega;
   const double* __restrict radius;
   ContactSums* __restrict sums;
+  /// The bodies' material indices, read by the pair loop of a law with a material table only.
+  const std::uint8_t* __restrict material;
   /// Where the gather may copy the bodies' records (null: it reads the arrays).
   BodyRecordWindow* window = nullptr;
 
   explicit BodyArrays(Particles& p, BodyRecordWindow* records = nullptr)
       : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
         vx_pred(p.vx_pred.data()), vy_pred(p.vy_pred.data()), omega(p.omega.data()),
-        radius(p.radius.data()), sums(p.sums.data()), window(records) {}
+        radius(p.radius.data()), sums(p.sums.data()), material(p.material.data()), window(records) {}
   RecordSources sources() const { return {x, y, vx, vy, vx_pred, vy_pred, radius, omega}; }
 };
 
@@ -211,14 +213,16 @@ inline PairGroup<B> groupFromRecords(const BodyRecordWindow& window, const std::
 
 /// The law (contact_law.hpp) of pairs [k, k + B::kLanes) of a batch from their geometry:
 /// their history (xi, touching) updated and their results stored at [k, k + kLanes) of
-/// `out`. Returns how many touch.
-template <class B, bool kFriction, class Normal = LinearNormal>
+/// `out`. Returns how many touch. kScaledDashpot (a law with a material table): each pair's
+/// dashpot is its list entry times dashpot_scale[k] (material_table.hpp).
+template <class B, bool kFriction, class Normal = LinearNormal, bool kScaledDashpot = false>
 inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, const LawConstants<typename B::V>& c,
-                               std::size_t k, PairBatch& out) {
+                               std::size_t k, PairBatch& out, const double* dashpot_scale = nullptr) {
   using V = typename B::V;
   const ContactGeometry<V>& g = group.g;
   ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
                         .was = B::loadStates(q.touching + k)};
+  if constexpr (kScaledDashpot) state.gamma = state.gamma * B::load(dashpot_scale + k);
   // The Hertz law's R* from the radii the group already holds; the linear law reads none.
   if constexpr (std::is_same_v<Normal, HertzNormal>) state.r_star = group.ra * group.rb / (group.ra + group.rb);
   const ContactResult<V> r = contactLaw<B, kFriction, Normal>(c, g, state);
@@ -302,11 +306,24 @@ extern template std::int64_t evaluateHertzPairBatch<true>(const BodyArrays&, con
 extern template std::int64_t evaluateHertzPairBatch<false>(const BodyArrays&, const PairArrays&, std::size_t,
                                                            std::size_t, const ContactLaw&, double, PairBatch&);
 
+/// A batch under a law with a material table (two or more materials), compiled in its own
+/// translation unit (material_pair_batch.cpp) for the reason the Hertz batch is: each pair
+/// takes its materials' mu, dashpot and Hertz moduli (core/material_table.hpp).
+template <bool kFriction>
+std::int64_t evaluateMaterialPairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
+                                       std::size_t count, const ContactLaw& law, double dt, PairBatch& out);
+extern template std::int64_t evaluateMaterialPairBatch<true>(const BodyArrays&, const PairArrays&, std::size_t,
+                                                             std::size_t, const ContactLaw&, double, PairBatch&);
+extern template std::int64_t evaluateMaterialPairBatch<false>(const BodyArrays&, const PairArrays&, std::size_t,
+                                                              std::size_t, const ContactLaw&, double, PairBatch&);
+
 /// evaluatePairBatchWith the build's wide backend (wide.hpp) and the law's normal spring and
-/// damping: what the force loops call.
+/// damping: what the force loops call. The one test a batch of a law without materials pays
+/// for them is the first line's.
 template <bool kFriction>
 inline std::int64_t evaluatePairBatch(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                       std::size_t count, const ContactLaw& law, double dt, PairBatch& out) {
+  if (law.materials) [[unlikely]] return evaluateMaterialPairBatch<kFriction>(p, q, begin, count, law, dt, out);
   if (law.lammps) [[unlikely]] return evaluateLammpsPairBatch<kFriction>(p, q, begin, count, law, dt, out);
   if (law.hertz) [[unlikely]] return evaluateHertzPairBatch<kFriction>(p, q, begin, count, law, dt, out);
   return evaluatePairBatchWith<WideBackend, kFriction, LinearNormal>(p, q, begin, count, law, dt, out);

@@ -26,6 +26,7 @@ std::uint32_t Particles::add(const BodySpec& spec, double thickness) {
   const bool spins = !spec.fixed && spec.rotation == RotationMode::kFree;
   inv_inertia.push_back(spins ? 1.0 / inertia : 0.0);
   gravity_scale.push_back(spec.fixed ? 0.0 : 1.0);
+  material.push_back(spec.material);
   return index;
 }
 
@@ -56,6 +57,7 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   permuteArray(inv_mass, order);
   permuteArray(inv_inertia, order);
   permuteArray(gravity_scale, order);
+  permuteArray(material, order);
 }
 
 std::vector<double> Particles::sumColumn(double ContactSums::*field) const {
@@ -81,6 +83,7 @@ BodySpec Particles::spec(std::size_t k, double thickness) const {
   s.kind = kind[k];
   s.rotation = rotation[k];
   s.fixed = inv_mass[k] == 0.0;
+  s.material = material[k];
   return s;
 }
 

@@ -26,6 +26,9 @@ struct BodySpec {
   BodyKind kind = BodyKind::kGrain;
   RotationMode rotation = RotationMode::kFree;
   bool fixed = false;           ///< moves at constant velocity, feels no force or gravity
+  /// Index of its material in the world's MaterialTable (core/material_table.hpp); 0 where
+  /// the scene has one material or none.
+  std::uint8_t material = 0;
 };
 
 /// What a body's contacts add up to in a step, side by side: a pair adds its contribution
@@ -57,6 +60,7 @@ struct Particles {
   std::vector<double> inv_mass;         ///< 1/m, 0 for fixed bodies [1/kg]
   std::vector<double> inv_inertia;      ///< 1/I, I = m r^2 / 2; 0 unless rotation is free [1/(kg m^2)]
   std::vector<double> gravity_scale;    ///< 1 for mobile bodies, 0 for fixed ones [-]
+  std::vector<std::uint8_t> material;   ///< material index (BodySpec::material)
 
   std::size_t size() const { return x.size(); }
 

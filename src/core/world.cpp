@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "core/material_table.hpp"
 
 namespace crater {
 World::World(const WorldConfig& config) : config_(config) {}
@@ -365,7 +366,7 @@ void World::restore(WorldState s) {
       q.vy_pred.size() == n && q.omega.size() == n && q.angle.size() == n && q.sums.size() == n &&
       q.radius.size() == n && q.mass.size() == n &&
       q.inv_mass.size() == n && q.inv_inertia.size() == n && q.gravity_scale.size() == n &&
-      q.y.size() == n;
+      q.material.size() == n && q.y.size() == n;
   bool indices_fit = sizes_agree;
   for (std::size_t k = 0; indices_fit && k < n; ++k) {
     indices_fit = s.index_of_id[k] < n && q.id[s.index_of_id[k]] == k;
@@ -452,8 +453,10 @@ Snapshot World::snapshot(bool with_contacts) const {
       if (g.delta <= 0.0) continue;
       const double r_star = walls ? p.radius[a] : p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
       ContactForce f;
-      normalForce(law, list.gamma[k], g.delta, g.approach, dt_, 0.0, f, r_star);
-      const double kt = law.hertz ? law.mindlin * std::sqrt(r_star * g.delta) : law.kt;
+      const ContactLaw pair_law = walls ? law : lawOfBodies(law, p, a, b);
+      const double gamma = walls ? list.gamma[k] : dashpotOfBodies(law, p, a, b, list.gamma[k]);
+      normalForce(pair_law, gamma, g.delta, g.approach, dt_, 0.0, f, r_star);
+      const double kt = pair_law.hertz ? pair_law.mindlin * std::sqrt(r_star * g.delta) : pair_law.kt;
       SnapshotContact c;
       c.i = static_cast<std::int32_t>(a);
       c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);

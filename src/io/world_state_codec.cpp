@@ -43,6 +43,7 @@ void eachParticleArray(P& p, Visit&& visit, VisitSum&& sum) {
   }
   for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.gravity_scale}) visit(*v);
   sum(&ContactSums::contact_force);
+  visit(p.material);
 }
 
 }  // namespace
