@@ -10,6 +10,7 @@
 #include "bed/given_bed.hpp"
 #include "core/errors.hpp"
 #include "run/bed_structure_report.hpp"
+#include "run/material_laws.hpp"
 #include "run/progress.hpp"
 #include "run/world_setup.hpp"
 
@@ -51,6 +52,7 @@ BodySpec projectileSpec(const ProjectileDef& def, const SceneDef& scene,
   s.omega = def.omega;
   s.rotation = rotationModeFor(def.rotation);
   s.kind = BodyKind::kProjectile;
+  s.material = materialIndexOf(scene, def.material);
   s.x = def.x.value_or(scene.domain.present ? 0.5 * scene.domain.width : 0.0);
   surface_y = std::numeric_limits<double>::quiet_NaN();
   if (!grains.empty()) {
@@ -108,19 +110,21 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     };
     // A given bed (bed.file) enters the world by the same path as a deposited one.
     bed = scene.bed.file.empty()
-              ? prepareBed(scene.bed, config, scene.domain.width,
+              ? prepareBed(scene.bed, bedConfigFor(scene, config), scene.domain.width,
                            bed_cache_dir.empty() ? defaultBedCacheDir() : bed_cache_dir, note)
-              : loadGivenBed(scene.bed, config, scene.domain.width, scene.domain.height, note);
+              : loadGivenBed(scene.bed, bedConfigFor(scene, config), scene.domain.width, scene.domain.height, note);
     progress.done();
   }
   out.world = std::make_unique<World>(config);
   World& world = *out.world;
+  const std::uint8_t bed_material = materialIndexOf(scene, scene.bed.material);
   for (const BedGrain& g : bed.grains) {
     world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
-               .density = bed.density, .kind = BodyKind::kGrain});
+               .density = bed.density, .kind = BodyKind::kGrain, .material = bed_material});
   }
   for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
-    const BodySpec spec = bodySpecFor(scene.bodies[k]);
+    BodySpec spec = bodySpecFor(scene.bodies[k]);
+    spec.material = materialIndexOf(scene, scene.bodies[k].material);
     // A body inside the prepared bed would start with an overlap of a grain's size: say
     // so now (exit 2) rather than stop at step 0 with advice about stiffness.
     for (const BedGrain& g : bed.grains) {

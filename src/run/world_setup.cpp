@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/hertz_model.hpp"
 #include "core/restitution_model.hpp"
+#include "run/material_laws.hpp"
 
 namespace crater {
 
@@ -142,6 +143,7 @@ WorldConfig worldConfigFor(const SceneDef& scene) {
   c.dt_fraction = scene.time.dt_fraction;
   c.max_overlap = scene.time.max_overlap;
   if (hertz) setHertzLaws(scene, c);
+  applyMaterials(scene, c);
   return c;
 }
 

@@ -44,6 +44,30 @@ struct ContactDef {
   bool operator==(const ContactDef&) const = default;
 };
 
+/// materials[i]: a named material; each key it gives overrides contact's (and the body's
+/// density) for the bodies that name it (bed.material, projectile.material,
+/// bodies[i].material). Pairs of materials take their restitution and friction from a
+/// `contacts:` entry, else from the mixing rules of docs/interop.md ("Materials").
+struct MaterialDef {
+  std::string name;                      ///< materials[i].name: what bodies and pairs call it
+  std::optional<double> density;         ///< materials[i].density [kg/m^3]
+  std::optional<double> youngs_modulus;  ///< materials[i].youngs_modulus E [Pa], hertz only
+  std::optional<double> poisson;         ///< materials[i].poisson nu, hertz only [-]
+  std::optional<double> restitution;     ///< materials[i].restitution e of a like pair [-]
+  std::optional<double> friction;        ///< materials[i].friction mu of a like pair [-]
+
+  bool operator==(const MaterialDef&) const = default;
+};
+
+/// contacts[i]: one pair of materials' own restitution and friction, instead of the mixing rules.
+struct ContactPairDef {
+  std::array<std::string, 2> pair;       ///< contacts[i].pair: [material, material]
+  std::optional<double> restitution;     ///< contacts[i].restitution [-]
+  std::optional<double> friction;        ///< contacts[i].friction [-]
+
+  bool operator==(const ContactPairDef&) const = default;
+};
+
 /// domain: the box [0, width] x [0, height]; absent means free space (no walls allowed).
 struct DomainDef {
   bool present = false;
@@ -104,6 +128,7 @@ struct BedDef {
   /// its smallest radius [-] (a settled packing's overlaps are ~1e-6 of a radius)
   double overlap_tolerance = 1.0e-3;
   double relax = 0.0;                ///< bed.relax: settling of a given packing under gravity [s]
+  std::string material;              ///< bed.material: a materials[i].name; empty: contact's
 
   bool operator==(const BedDef&) const = default;
 };
@@ -127,6 +152,7 @@ struct ProjectileDef {
   double stop_depth_change = 0.0;
   double stop_depth_window = 5.0e-3;  ///< projectile.stop_depth_window: for this long [s]
   bool end_at_stop = true;    ///< projectile.end_at_stop: end the run at the stop time
+  std::string material;       ///< projectile.material: a materials[i].name; empty: contact's
 
   bool operator==(const ProjectileDef&) const = default;
 };
@@ -140,6 +166,7 @@ struct BodyDef {
   double omega = 0.0;          ///< bodies[i].omega [rad/s]
   bool fixed = false;          ///< bodies[i].fixed: moves at its given velocity, feels nothing
   RotationKind rotation = RotationKind::kFree;  ///< bodies[i].rotation: free | locked | driven
+  std::string material;        ///< bodies[i].material: a materials[i].name; empty: contact's
 
   bool operator==(const BodyDef&) const = default;
 };
@@ -248,6 +275,8 @@ struct SceneDef {
   double thickness = 1.5e-3;           ///< thickness: 2D disk thickness [m]
   std::array<double, 2> gravity{0.0, -9.81};  ///< gravity [m/s^2]
   ContactDef contact;
+  std::vector<MaterialDef> materials;      ///< materials: empty = every body is contact's
+  std::vector<ContactPairDef> contacts;    ///< contacts: pair entries
   DomainDef domain;
   WallsDef walls;
   BedDef bed;

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "scene/did_you_mean.hpp"
+#include "scene/material_reader.hpp"
 #include "scene/number_text.hpp"
 #include "scene/scene_checks.hpp"
 #include "scene/scene_overrides.hpp"
@@ -22,8 +23,8 @@ namespace {
 
 using Keys = std::vector<std::string_view>;
 
-const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "domain", "walls",
-                    "bed",  "projectile", "bodies",  "time",    "output"};
+const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "materials", "contacts", "domain",
+                    "walls", "bed",  "projectile", "bodies",  "time",    "output"};
 const Keys kContactKeys{"model",          "kn",       "kt_ratio",     "restitution",
                         "friction",       "friction_cap", "onset_correction",
                         "damping",        "gamma_n",  "gamma_t",
@@ -32,13 +33,14 @@ const Keys kDomainKeys{"width", "height"};
 const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
                     "preparation", "settle_energy", "settle_max_time", "cache",
-                    "file",        "format",        "overlap_tolerance", "relax"};
+                    "file",        "format",        "overlap_tolerance", "relax",
+                    "material"};
 const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
 const Keys kProjectileKeys{"diameter",          "density",           "velocity", "omega",
                            "rotation",          "x",                 "y",        "gap",
                            "stop_speed",        "stop_hold",         "stop_depth_change",
-                           "stop_depth_window", "end_at_stop"};
-const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation"};
+                           "stop_depth_window", "end_at_stop",       "material"};
+const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation", "material"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap", "impact_speed"};
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
 const Keys kSheetKeys{"title"};
@@ -221,10 +223,11 @@ SizeDistributionDef readSize(const NodeRef& ref) {
   return s;
 }
 
-BedDef readBed(const NodeRef& ref) {
+BedDef readBed(const NodeRef& ref, MaterialUse& use) {
   BedDef b;
   const MapReader map(ref, kBedKeys);
   b.present = true;
+  use = readMaterialUse(map, b.material);
   if (const auto size = map.get("size")) b.size = readSize(*size);
   map.number("density", b.density, Bound::positive());
   map.integer("count", b.count, 1, kMaxGrains);
@@ -250,9 +253,10 @@ BedDef readBed(const NodeRef& ref) {
   return b;
 }
 
-ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
+ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes, std::vector<MaterialUse>& uses) {
   ProjectileDef p;
   const MapReader map(ref, kProjectileKeys);
+  uses.push_back(readMaterialUse(map, p.material));
   map.number("diameter", p.diameter, Bound::positive());
   map.number("density", p.density, Bound::positive());
   map.vector2("velocity", p.velocity);
@@ -271,18 +275,20 @@ ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes) 
 }
 
 /// `projectile` is one map or a list of maps.
-std::vector<ProjectileDef> readProjectiles(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
-  if (!ref.node().IsSequence()) return {readProjectile(ref, nodes)};
+std::vector<ProjectileDef> readProjectiles(const NodeRef& ref, std::vector<DiskNodes>& nodes,
+                                           std::vector<MaterialUse>& uses) {
+  if (!ref.node().IsSequence()) return {readProjectile(ref, nodes, uses)};
   std::vector<ProjectileDef> projectiles;
   for (const NodeRef& entry : readList(ref, "projectile maps")) {
-    projectiles.push_back(readProjectile(entry, nodes));
+    projectiles.push_back(readProjectile(entry, nodes, uses));
   }
   return projectiles;
 }
 
-BodyDef readBody(const NodeRef& ref, std::vector<DiskNodes>& nodes) {
+BodyDef readBody(const NodeRef& ref, std::vector<DiskNodes>& nodes, std::vector<MaterialUse>& uses) {
   BodyDef b;
   const MapReader map(ref, kBodyKeys);
+  uses.push_back(readMaterialUse(map, b.material));
   for (const char* required : {"x", "y"}) {
     if (!map.has(required)) {
       ref.fail(std::string("missing key '") + required + "': a body needs its centre x and y [m]");
@@ -432,27 +438,31 @@ void refuseKeysOfTheOtherModel(const SceneDef& scene, const MapReader& top) {
 SceneDef readSceneTree(const NodeRef& root) {
   SceneDef scene;
   SceneNodes nodes;
+  MaterialNodes material_nodes;
   const MapReader map(root, kTopKeys);
   readName(map, scene.name);
   map.number("thickness", scene.thickness, Bound::positive());
   map.vector2("gravity", scene.gravity);
   if (const auto ref = map.get("contact")) scene.contact = readContact(*ref);
+  if (const auto ref = map.get("materials")) scene.materials = readMaterials(*ref, scene.contact);
+  if (const auto ref = map.get("contacts")) scene.contacts = readContacts(*ref, scene.contact, scene.materials);
   if (const auto ref = map.get("domain")) scene.domain = readDomain(*ref);
   if (const auto ref = map.get("walls")) scene.walls = readWalls(*ref);
   nodes.walls = map.get("walls");
-  if (const auto ref = map.get("bed")) scene.bed = readBed(*ref);
+  if (const auto ref = map.get("bed")) scene.bed = readBed(*ref, material_nodes.bed);
   nodes.bed = map.get("bed");
   if (const auto ref = map.get("projectile")) {
-    scene.projectiles = readProjectiles(*ref, nodes.projectiles);
+    scene.projectiles = readProjectiles(*ref, nodes.projectiles, material_nodes.projectiles);
   }
   if (const auto ref = map.get("bodies")) {
     for (const NodeRef& entry : readList(*ref, "body maps {x: .., y: .., radius: ..}")) {
-      scene.bodies.push_back(readBody(entry, nodes.bodies));
+      scene.bodies.push_back(readBody(entry, nodes.bodies, material_nodes.bodies));
     }
   }
   if (const auto ref = map.get("time")) scene.time = readTime(*ref);
   if (const auto ref = map.get("output")) scene.output = readOutput(*ref);
   refuseKeysOfTheOtherModel(scene, map);
+  resolveMaterialUses(scene, material_nodes);
   checkScene(scene, nodes);
   return scene;
 }

@@ -75,6 +75,36 @@ void writeContact(YAML::Emitter& out, const ContactDef& c) {
   out << YAML::EndMap;
 }
 
+/// materials and contacts, each entry on one line with the keys it gives.
+void writeMaterials(YAML::Emitter& out, const std::vector<MaterialDef>& materials,
+                    const std::vector<ContactPairDef>& contacts) {
+  if (!materials.empty()) {
+    out << YAML::Key << "materials" << YAML::Value << YAML::BeginSeq;
+    for (const MaterialDef& m : materials) {
+      out << YAML::Flow << YAML::BeginMap;
+      putText(out, "name", m.name);
+      putOptional(out, "density", m.density);
+      putOptional(out, "youngs_modulus", m.youngs_modulus);
+      putOptional(out, "poisson", m.poisson);
+      putOptional(out, "restitution", m.restitution);
+      putOptional(out, "friction", m.friction);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (contacts.empty()) return;
+  out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
+  for (const ContactPairDef& c : contacts) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "pair" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.pair[0] << c.pair[1]
+        << YAML::EndSeq;
+    putOptional(out, "restitution", c.restitution);
+    putOptional(out, "friction", c.friction);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 void writeDomainAndWalls(YAML::Emitter& out, const DomainDef& d, const WallsDef& w) {
   // Walls are the sides of the box: without a domain there are none to write (and the
   // reader would reject them).
@@ -120,6 +150,7 @@ void writeBed(YAML::Emitter& out, const BedDef& b) {
     putNumber(out, "overlap_tolerance", b.overlap_tolerance);
     putNumber(out, "relax", b.relax);
   }
+  if (!b.material.empty()) putText(out, "material", b.material);
   out << YAML::EndMap;
 }
 
@@ -138,6 +169,7 @@ void writeProjectile(YAML::Emitter& out, const ProjectileDef& p) {
   putNumber(out, "stop_depth_change", p.stop_depth_change);
   putNumber(out, "stop_depth_window", p.stop_depth_window);
   putFlag(out, "end_at_stop", p.end_at_stop);
+  if (!p.material.empty()) putText(out, "material", p.material);
   out << YAML::EndMap;
 }
 
@@ -168,6 +200,7 @@ void writeBodies(YAML::Emitter& out, const std::vector<BodyDef>& bodies) {
     putNumber(out, "omega", b.omega);
     putFlag(out, "fixed", b.fixed);
     putChoice(out, "rotation", b.rotation);
+    if (!b.material.empty()) putText(out, "material", b.material);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -253,6 +286,7 @@ std::string writeScene(const SceneDef& scene) {
   putNumber(out, "thickness", scene.thickness);
   putVector(out, "gravity", scene.gravity);
   writeContact(out, scene.contact);
+  writeMaterials(out, scene.materials, scene.contacts);
   writeDomainAndWalls(out, scene.domain, scene.walls);
   writeBed(out, scene.bed);
   writeProjectiles(out, scene.projectiles);

@@ -292,6 +292,42 @@ const std::vector<BadCase> kBadCases = {
     {"tab indentation", "time:\n\tend: 1\n", {}, {"scenes/a.yaml:2:", "YAML syntax error"}},
     {"deep nesting", "gravity: " + std::string(3000, '[') + std::string(3000, ']') + "\n", {},
      {"scenes/a.yaml:1:", "YAML syntax error: nested more than"}},
+    {"materials: not a list", "materials: glass\n", {}, {"1:12:", "materials: must be a list of material maps"}},
+    {"materials: a material without a name", "materials: [{density: 2500}]\n", {},
+     {"materials[0]: missing key 'name'"}},
+    {"materials: a name twice", "materials: [{name: glass}, {name: glass}]\n", {},
+     {"1:35:", "materials[1].name: material 'glass' is defined twice"}},
+    {"materials: youngs_modulus under the linear law", "materials: [{name: glass, youngs_modulus: 6.3e10}]\n", {},
+     {"materials[0].youngs_modulus: applies only to contact.model: hertz"}},
+    {"materials: restitution under lammps damping",
+     "contact: {damping: lammps, gamma_n: 10}\nmaterials: [{name: glass, restitution: 0.5}]\n", {},
+     {"materials[0].restitution: does not apply under contact.damping: lammps", "allowed per material and pair: friction"}},
+    {"materials: restitution out of range", "materials: [{name: glass, restitution: 1.5}]\n", {},
+     {"materials[0].restitution: must be in (0, 1], got 1.5"}},
+    {"materials: negative friction", "materials: [{name: glass, friction: -0.1}]\n", {},
+     {"materials[0].friction: must be >= 0"}},
+    {"materials: negative density", "materials: [{name: glass, density: -1}]\n", {},
+     {"materials[0].density: must be > 0"}},
+    {"materials: unknown key", "materials: [{name: glass, frction: 0.1}]\n", {},
+     {"unknown key 'materials[0].frction'", "did you mean 'materials[0].friction'?"}},
+    {"materials: a body names an unknown one", "materials: [{name: glass}, {name: steel}]\nbodies: [{x: 0, y: 0, material: steal}]\n",
+     {}, {"2:33:", "bodies[0].material: unknown material 'steal' (did you mean 'steel'?); known: glass, steel"}},
+    {"materials: the bed names one without a table", "domain: {}\nbed: {material: glass}\n", {},
+     {"bed.material: names material 'glass', but the scene has no materials: list"}},
+    {"materials: a density that disagrees", "materials: [{name: steel, density: 7800}]\nprojectile: {density: 7000, material: steel}\n",
+     {}, {"projectile.density: is 7000 but material 'steel' has density 7800"}},
+    {"contacts: a pair names an unknown material",
+     "materials: [{name: glass}, {name: steel}]\ncontacts: [{pair: [glass, iron], friction: 0.1}]\n", {},
+     {"2:27:", "contacts[0].pair[1]: unknown material 'iron'; known: glass, steel"}},
+    {"contacts: a pair twice",
+     "materials: [{name: glass}, {name: steel}]\ncontacts: [{pair: [glass, steel], friction: 0.1}, {pair: [steel, glass], friction: 0.2}]\n",
+     {}, {"contacts[1].pair: the pair [steel, glass] has an entry already"}},
+    {"contacts: a pair of three", "materials: [{name: glass}]\ncontacts: [{pair: [glass, glass, glass], friction: 0.1}]\n", {},
+     {"contacts[0].pair: must name two materials [a, b]"}},
+    {"contacts: an entry that sets nothing", "materials: [{name: glass}]\ncontacts: [{pair: [glass, glass]}]\n", {},
+     {"contacts[0]: gives neither restitution nor friction"}},
+    {"contacts: restitution out of range", "materials: [{name: glass}]\ncontacts: [{pair: [glass, glass], restitution: 0}]\n", {},
+     {"contacts[0].restitution: must be in (0, 1], got 0"}},
     // Found by tests/fuzz (scripts/fuzz.sh); the inputs are in tests/fuzz/regressions/.
     {"fuzz: stray comma (yaml-cpp LoadAll looped forever)", ",Up\n", {},
      {"scenes/a.yaml:1:1: YAML syntax error: unexpected ','"}},
@@ -632,8 +668,8 @@ SceneDef fullScene() {
   p.stop_depth_window = 4.0e-3;
   p.end_at_stop = false;
   s.projectiles = {p};
-  s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, RotationKind::kLocked},
-              {0.1 / 3.0, 0.02, 2.0e-3, 1000.0, 0.0, 0.0, 0.0, false, RotationKind::kFree}};
+  s.bodies = {{0.01, 0.02, 1.0e-3, 2400.0, 0.5, -0.25, 3.0, true, RotationKind::kLocked, ""},
+              {0.1 / 3.0, 0.02, 2.0e-3, 1000.0, 0.0, 0.0, 0.0, false, RotationKind::kFree, ""}};
   s.time = {0.03, 1.0e-7, 0.05, IntegratorKind::kSymplecticEuler, 0.25, std::nullopt};  // impact_speed: hertz only
   s.output.interval = 2.0e-4;
   s.output.states = false;
