@@ -6,9 +6,11 @@
 
 #include "bed/bed_preparation.hpp"
 #include "bed/given_bed.hpp"
+#include "core/hertz_model.hpp"
 #include "core/restitution_model.hpp"
 #include "core/world.hpp"
 #include "run/bed_structure_report.hpp"
+#include "run/material_laws.hpp"
 #include "run/world_setup.hpp"
 
 namespace crater {
@@ -24,19 +26,41 @@ double smallestDiameter(const SizeDistributionDef& s) {
 /// One group and a body that stands for it.
 struct BodyGroup {
   std::string label;
+  std::string material;
   BodySpec spec;  ///< its position is not used
   std::int64_t count = 0;
 };
 
-void addToGroup(std::vector<BodyGroup>& groups, const std::string& label, const BodySpec& spec) {
+void addToGroup(std::vector<BodyGroup>& groups, const std::string& label, const std::string& material,
+                BodySpec spec, const SceneDef& scene) {
+  spec.material = materialIndexOf(scene, material);
   for (BodyGroup& g : groups) {
-    if (g.label == label && g.spec.radius == spec.radius && g.spec.density == spec.density &&
-        g.spec.fixed == spec.fixed && g.spec.rotation == spec.rotation) {
+    if (g.label == label && g.material == material && g.spec.radius == spec.radius &&
+        g.spec.density == spec.density && g.spec.fixed == spec.fixed && g.spec.rotation == spec.rotation) {
       ++g.count;
       return;
     }
   }
-  groups.push_back({label, spec, 1});
+  groups.push_back({label, material, spec, 1});
+}
+
+/// Every pair of the materials the bodies use, each once.
+std::vector<CheckedMaterialPair> materialPairs(const SceneDef& scene) {
+  std::vector<CheckedMaterialPair> out;
+  const std::vector<MaterialValues> used = usedMaterials(scene);
+  const bool hertz = scene.contact.model == ContactModelKind::kHertz;
+  const bool lammps = scene.contact.damping == DampingKind::kLammps;
+  for (std::size_t a = 0; a < used.size(); ++a) {
+    for (std::size_t b = a; b < used.size(); ++b) {
+      const PairValues v = pairValues(scene, used[a], used[b]);
+      const double damping = lammps  ? 0.0
+                             : hertz ? hertzDampingForRestitution(v.restitution)
+                                     : dampingRatioForRestitution(v.restitution);
+      out.push_back({v.a, v.b, v.restitution, v.friction, v.from_entry_restitution, v.from_entry_friction, damping,
+                     hertz ? v.effective_modulus : 0.0});
+    }
+  }
+  return out;
 }
 
 // The throughput the run-time estimate assumes [particle-steps/s]: a cautious figure for
@@ -58,7 +82,7 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
       // A given bed is read and checked (bad rows are InputError here too), not relaxed.
       BedDef given = scene.bed;
       given.relax = 0.0;
-      const PreparedBed bed = loadGivenBed(given, config, scene.domain.width, scene.domain.height);
+      const PreparedBed bed = loadGivenBed(given, bedConfigFor(scene, config), scene.domain.width, scene.domain.height);
       count = static_cast<std::int64_t>(bed.grains.size());
       const auto [small, large] = std::minmax_element(
           bed.grains.begin(), bed.grains.end(),
@@ -66,11 +90,14 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
       d = 2.0 * small->radius;
       check.given_bed = CheckedGivenBed{scene.bed.file, count, small->radius, large->radius};
     }
-    groups.push_back({"lightest grain", {.radius = 0.5 * d, .density = scene.bed.density}, count});
+    groups.push_back({"lightest grain", scene.bed.material,
+                      {.radius = 0.5 * d, .density = scene.bed.density,
+                       .material = materialIndexOf(scene, scene.bed.material)},
+                      count});
   }
-  for (const BodyDef& b : scene.bodies) addToGroup(groups, "body", bodySpecFor(b));
+  for (const BodyDef& b : scene.bodies) addToGroup(groups, "body", b.material, bodySpecFor(b), scene);
   for (const ProjectileDef& p : scene.projectiles) {
-    addToGroup(groups, "projectile", {.radius = 0.5 * p.diameter, .density = p.density});
+    addToGroup(groups, "projectile", p.material, {.radius = 0.5 * p.diameter, .density = p.density}, scene);
   }
   // The lightest and heaviest bodies set the contact times: two of each group (where it has
   // two, so that their pair counts too), far apart.
@@ -91,8 +118,9 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
     Particles one;
     one.add(group.spec, thickness);
     const double m = one.mass[0], r = one.radius[0];
-    check.groups.push_back({group.label, group.count, r, m, 0.5 * m * r * r});
+    check.groups.push_back({group.label, group.count, r, m, 0.5 * m * r * r, group.material});
   }
+  check.material_pairs = materialPairs(scene);
   const ContactDef& c = scene.contact;
   check.restitution = c.restitution;
   check.damping_ratio = config.body_law.zeta;
@@ -112,7 +140,7 @@ SceneCheck checkSceneFigures(const SceneDef& scene) {
 
 std::optional<CheckedBedStructure> checkBedStructure(const SceneDef& scene, bool prepare) {
   if (!scene.bed.present) return std::nullopt;
-  const WorldConfig config = worldConfigFor(scene);
+  const WorldConfig config = bedConfigFor(scene, worldConfigFor(scene));
   std::optional<PreparedBed> bed;
   const bool given = !scene.bed.file.empty();
   if (given) {

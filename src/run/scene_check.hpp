@@ -22,6 +22,16 @@ struct CheckedBodyGroup {
   double radius = 0.0;     ///< [m]
   double mass = 0.0;       ///< [kg]
   double inertia = 0.0;    ///< I = m r^2 / 2 [kg m^2]
+  std::string material;    ///< its materials[i].name; empty: contact's
+};
+
+/// One pair of the materials the bodies use (docs/interop.md, "Materials").
+struct CheckedMaterialPair {
+  std::string a, b;
+  double restitution = 0.0, friction = 0.0;  ///< [-]
+  bool restitution_from_entry = false, friction_from_entry = false;  ///< else the mixing rule
+  double damping = 0.0;            ///< zeta (linear) or alpha (hertz) that gives e; 0 under lammps
+  double effective_modulus = 0.0;  ///< E* [Pa], hertz only
 };
 
 /// A bed read from a file (bed.file): checked, not relaxed.
@@ -36,6 +46,7 @@ struct SceneCheck {
   std::int64_t bodies = 0;
   std::optional<CheckedGivenBed> given_bed;
   std::vector<CheckedBodyGroup> groups;
+  std::vector<CheckedMaterialPair> material_pairs;  ///< every pair of used materials; empty without
   double restitution = 0.0;             ///< asked for [-]
   double damping_ratio = 0.0;           ///< zeta of the clipped model that gives it [-]
   double textbook_damping_ratio = 0.0;  ///< the unclipped formula's zeta [-]

@@ -4,6 +4,7 @@
 
 #include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
+#include "run/material_laws.hpp"
 #include "run/world_setup.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -64,7 +65,7 @@ RunPlan buildRunPlan(const SweepDef& def) {
     }
     run.scene_yaml = writeScene(run.scene);
     if (run.scene.bed.present && run.scene.bed.cache) {
-      run.bed_key = bedCacheKey(run.scene.bed, worldConfigFor(run.scene), run.scene.domain.width);
+      run.bed_key = bedCacheKey(run.scene.bed, bedConfigFor(run.scene, worldConfigFor(run.scene)), run.scene.domain.width);
     }
     plan.runs.push_back(std::move(run));
     for (std::size_t a = def.axes.size(); a-- > 0;) {

@@ -9,6 +9,7 @@
 #include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "run/material_laws.hpp"
 #include "run/simulation.hpp"
 #include "run/world_setup.hpp"
 #include "sweep/run_record.hpp"
@@ -43,7 +44,7 @@ void prepareBeds(const RunPlan& plan, const std::vector<std::size_t>& first_runs
   std::atomic<std::size_t> ready{0};
   runWorkPool(first_runs.size(), options.jobs, [&](std::size_t i) {
     const SceneDef& scene = plan.runs[first_runs[i]].scene;
-    const PreparedBed bed = prepareBed(scene.bed, worldConfigFor(scene), scene.domain.width,
+    const PreparedBed bed = prepareBed(scene.bed, bedConfigFor(scene, worldConfigFor(scene)), scene.domain.width,
                                        cacheDir(options), [&](double, double) {
                                          if (options.interrupted && options.interrupted()) {
                                            throw Interrupted("interrupted while preparing a bed");
