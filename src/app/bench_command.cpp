@@ -54,8 +54,11 @@ round by round (a round runs a size's thread counts back to back), their median 
 
 --features measures what a scene saves by not using a feature: the same prepared bed
 stepped on one thread as it is and without friction (contact.friction = walls.friction = 0:
-no tangential history is kept and no torques are formed), the cases interleaved over R
-rounds and the best round of each reported, with the ratio to the first.
+no tangential history is kept and no torques are formed), with one material (every body
+glass, contact's own values: the law without a table, as given) and with two (a steel
+projectile with its own restitution, friction and glass-steel entry: every pair through
+the material table), the cases interleaved over R rounds and the best round of each
+reported, with the ratio to the first.
 )";
 
 /// The scene without friction on grains and walls: what a frictionless scene runs.
@@ -65,20 +68,53 @@ SceneDef frictionless(SceneDef scene) {
   return scene;
 }
 
+/// The scene with materials: the bed and projectiles glass (contact's values), or with
+/// `steel` the projectiles steel, whose pair with glass has an entry of its own.
+SceneDef withMaterials(SceneDef scene, bool steel) {
+  MaterialDef glass, metal;
+  glass.name = "glass";
+  scene.materials = {glass};
+  if (steel) {
+    metal.name = "steel";
+    metal.restitution = 0.8;
+    metal.friction = 0.3;
+    scene.materials.push_back(metal);
+    ContactPairDef pair;
+    pair.pair = {"steel", "glass"};
+    pair.restitution = 0.6;
+    pair.friction = 0.4;
+    scene.contacts = {pair};
+  }
+  scene.bed.material = "glass";
+  for (ProjectileDef& p : scene.projectiles) p.material = steel ? "steel" : "glass";
+  return scene;
+}
+
+/// `bed` with the bodies other than grains of material 1 (steel in withMaterials).
+BenchBed withSteelOthers(BenchBed bed) {
+  for (BodySpec& b : bed.others) b.material = 1;
+  return bed;
+}
+
 int featuresBench(const SceneDef& scene, const std::filesystem::path& file, long long steps,
                   long long rounds) {
   const BenchBed bed = benchBedOf(scene);
+  const BenchBed steel_bed = withSteelOthers(bed);
   struct Case {
     const char* name;
     SceneDef scene;
+    const BenchBed* bodies;
     BenchFigures best;
   };
-  std::vector<Case> cases = {{"as given", scene, {}}, {"frictionless", frictionless(scene), {}}};
+  std::vector<Case> cases = {{"as given", scene, &bed, {}},
+                             {"frictionless", frictionless(scene), &bed, {}},
+                             {"one material", withMaterials(scene, false), &bed, {}},
+                             {"two materials", withMaterials(scene, true), &steel_bed, {}}};
   std::printf("crater bench --features: %s, %zu bodies, 1 thread, %lld timed steps per case, best of %lld rounds\n",
               file.c_str(), bed.grains.size() + bed.others.size(), steps, rounds);
   for (long long r = 0; r < rounds; ++r) {
     for (Case& c : cases) {
-      const BenchFigures f = runBenchCase(c.scene, bed, 1, steps, 200);
+      const BenchFigures f = runBenchCase(c.scene, *c.bodies, 1, steps, 200);
       if (f.particle_steps_per_s > c.best.particle_steps_per_s) c.best = f;
     }
   }

@@ -42,7 +42,11 @@ std::vector<MaterialValues> usedMaterials(const SceneDef& scene) {
   for (const MaterialDef& m : scene.materials) {
     if (anyBodyNames(scene, m.name)) used.push_back(valuesOf(m, scene.contact));
   }
-  if (anyBodyNames(scene, "")) used.push_back(valuesOf(MaterialDef{.name = kContactMaterial}, scene.contact));
+  if (anyBodyNames(scene, "")) {
+    MaterialDef own;
+    own.name = kContactMaterial;
+    used.push_back(valuesOf(own, scene.contact));
+  }
   return used;
 }
 
