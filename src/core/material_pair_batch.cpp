@@ -5,8 +5,8 @@
 // The same law (contact_law.hpp) as every other batch: each pair's constants (mu, dashpot
 // scale, and under hertz (4/3) E* and 8 G*) are gathered from the table by the pair's
 // materials into lanes, and put in that group's LawConstants, whose fields are per lane.
-// The bodies are gathered into arrays (no record window): the materials path is not the
-// reference benchmark's.
+// The bodies come from the record window where it covers the batch, else from arrays, as
+// in evaluatePairBatchWith.
 #include "core/material_table.hpp"
 #include "core/pair_kernel.hpp"
 
@@ -55,10 +55,23 @@ std::int64_t materialBatchWith(const BodyArrays& p, const PairArrays& all, std::
   const PairArrays q = all.from(begin);
   PairMaterialLanes lanes;
   gatherMaterials(p, q, count, *law.materials, law.hertz, lanes);
-  PairInputs in;
-  gatherPairInputs<kFriction>(p, q.i, q.j, 0, count, in);
   std::int64_t contacts = 0;
   std::size_t k = 0;
+  if constexpr (B::kRecordGather) {
+    // Whole groups from the bodies' records where the window covers the batch, as
+    // evaluatePairBatchWith takes them (the same numbers as the arrays' path).
+    if (coverBatch(p, q.i, q.j, count)) {
+      const LawConstants<typename B::V> base(law, dt, B::mask(true), B::mask(false));
+      for (; k + kLanes <= count; k += kLanes) {
+        contacts += lawOfGroup<B, kFriction, Normal, true>(groupFromRecords<B, kFriction>(*p.window, q.i + k, q.j + k),
+                                                           q, constantsOfGroup<B, Normal>(base, lanes, k), k, out,
+                                                           lanes.dashpot_scale);
+      }
+    }
+  }
+  if (k == count) return contacts;
+  PairInputs in;
+  gatherPairInputs<kFriction>(p, q.i, q.j, k, count, in);
   if constexpr (kLanes > 1) {
     const LawConstants<typename B::V> base(law, dt, B::mask(true), B::mask(false));
     for (; k + kLanes <= count; k += kLanes) {
