@@ -87,6 +87,9 @@ std::vector<MaterialDef> readMaterials(const NodeRef& ref, const ContactDef& con
     if (!name) entry.fail("missing key 'name': a material needs a name that bodies and contacts[].pair use");
     MaterialDef m;
     m.name = readMaterialName(*name);
+    if (m.name == "contact") {
+      name->fail("'contact' is the name of contact's own values (bodies that name no material); choose another");
+    }
     for (const MaterialDef& before : materials) {
       if (before.name == m.name) name->fail("material '" + m.name + "' is defined twice; each name once");
     }

@@ -1,6 +1,7 @@
 // crater check on a scene of many bodies: one line per group of like bodies (kind, size,
-// density, motion) with its count, not one line per body; a given bed's structure is its
-// file's, not a cached deposited bed's.
+// density, motion, material) with its count, not one line per body, and past 12 groups one
+// line a kind and material; a given bed's structure is its file's, not a cached deposited
+// bed's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +33,31 @@ TEST(CheckSummary, LikeBodiesArePrintedAsOneLineWithTheirCount) {
   EXPECT_NE(check.output.find("  2 x body       r = 0.001 m, m = 3.676e-05 kg"), std::string::npos)
       << check.output;
   EXPECT_LT(std::count(check.output.begin(), check.output.end(), '\n'), 12) << check.output;
+}
+
+TEST(CheckSummary, ManySizesAreSummarisedByKindAndMaterial) {
+  const auto dir = test::freshDirectory("check-materials");
+  // 40 disks of 40 radii, every fourth steel, and the table of the two materials' pairs.
+  std::string scene =
+      "name: mixed\ndomain: {width: 0.2, height: 0.05}\n"
+      "materials: [{name: glass, density: 2500}, {name: steel, density: 7800, restitution: 0.9, friction: 0.2}]\n"
+      "contacts: [{pair: [steel, glass], restitution: 0.6}]\nbodies:\n";
+  for (int k = 0; k < 40; ++k) {
+    scene += "  - {x: " + std::to_string(0.003 + 0.004 * k) + ", y: 0.01, radius: " +
+             std::to_string(1.0e-3 + 1.0e-5 * k) + ", material: " + (k % 4 == 0 ? "steel" : "glass") + "}\n";
+  }
+  test::writeFile(dir / "mixed.yaml", scene);
+  const auto check = test::runCrater("check mixed.yaml", dir);
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("  10 x body [steel] in 10 sizes: r = 0.001 to 0.00136 m"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("  30 x body [glass] in 30 sizes: r = 0.00101 to 0.00139 m"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("glass - steel            0.6 (entry)      0.2 (mixed)"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("steel - steel            0.9 (own)        0.2 (own)"), std::string::npos)
+      << check.output;
+  EXPECT_LT(std::count(check.output.begin(), check.output.end(), '\n'), 14) << check.output;
 }
 
 TEST(CheckSummary, GivenBedStructureIsMeasuredOnItsFile) {

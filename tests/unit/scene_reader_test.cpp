@@ -295,6 +295,8 @@ const std::vector<BadCase> kBadCases = {
     {"materials: not a list", "materials: glass\n", {}, {"1:12:", "materials: must be a list of material maps"}},
     {"materials: a material without a name", "materials: [{density: 2500}]\n", {},
      {"materials[0]: missing key 'name'"}},
+    {"materials: the reserved name contact", "materials: [{name: contact}]\n", {},
+     {"materials[0].name: 'contact' is the name of contact's own values"}},
     {"materials: a name twice", "materials: [{name: glass}, {name: glass}]\n", {},
      {"1:35:", "materials[1].name: material 'glass' is defined twice"}},
     {"materials: youngs_modulus under the linear law", "materials: [{name: glass, youngs_modulus: 6.3e10}]\n", {},
