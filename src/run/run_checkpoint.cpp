@@ -9,7 +9,7 @@ namespace crater {
 namespace {
 
 constexpr FileFormat kCheckpointFormat{
-    "CRCHKPT1", 3, "checkpoint",
+    "CRCHKPT1", 4, "checkpoint",
     "; it cannot be resumed: start the run again (crater run RUN_DIR/scene.yaml)"};
 
 constexpr std::uint64_t kMaxText = std::uint64_t{1} << 30;
