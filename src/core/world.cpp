@@ -21,15 +21,19 @@ std::uint32_t World::add(const BodySpec& spec) {
 }
 
 std::uint32_t World::addBody(const BodySpec& spec) {
-  if (!started_) return add(spec);
-  settle();
-  const Particles& p = particles_;
   auto refuse = [&](const std::string& why) {
     std::ostringstream msg;
     msg << "the body added at (" << spec.x << ", " << spec.y << ") m with radius " << spec.radius
         << " m " << why;
     throw InputError(msg.str());
   };
+  for (const double value : {spec.x, spec.y, spec.vx, spec.vy, spec.omega, spec.radius, spec.density}) {
+    if (!std::isfinite(value)) refuse("is refused: position, velocity, omega, radius and density must be finite");
+  }
+  if (!(spec.radius > 0.0) || !(spec.density > 0.0)) refuse("is refused: give radius and density > 0");
+  if (!started_) return add(spec);
+  settle();
+  const Particles& p = particles_;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double dx = p.x[k] - spec.x, dy = p.y[k] - spec.y, reach = p.radius[k] + spec.radius;
     if (!(dx * dx + dy * dy >= reach * reach)) refuse("overlaps body " + std::to_string(p.id[k]));
@@ -65,6 +69,8 @@ std::uint32_t World::addBody(const BodySpec& spec) {
 }
 
 void World::setVelocity(std::uint32_t id, double vx, double vy) {
+  if (id >= index_of_id_.size()) throw InputError("setVelocity: no body with id " + std::to_string(id));
+  if (!std::isfinite(vx) || !std::isfinite(vy)) throw InputError("setVelocity: the velocity must be finite");
   settle();
   const std::uint32_t k = index_of_id_.at(id);
   particles_.vx[k] = particles_.vx_pred[k] = vx;

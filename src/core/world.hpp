@@ -101,13 +101,16 @@ class World {
 
   /// Adds a body to a started world between steps (a script dropping a second projectile);
   /// returns its id. The step stays as it is: InputError if the body's contacts would need
-  /// a shorter one (the stability limit with it is below dt), or if it overlaps a body or a
-  /// wall. The neighbour lists are built again with it (contact history kept), and the
-  /// energy balance's reference takes in its energy. Before start(), add() does.
+  /// a shorter one (the stability limit with it is below dt), if it overlaps a body or a
+  /// wall, or if a number of the spec is not finite or its radius or density is not > 0.
+  /// Its id is the next add() would give. The neighbour lists are built again with it
+  /// (contact history kept), and the energy balance's reference takes in its energy. Before
+  /// start(), add() does (after the same checks of the spec's numbers).
   std::uint32_t addBody(const BodySpec& spec);
   /// Gives the body with this id the velocity (vx, vy) [m/s] between steps (a script driving
-  /// a projectile). Does the pending half-kick first, so the new velocity replaces a
-  /// full-step one; the next step kicks from it.
+  /// a projectile); InputError for an unknown id or a velocity that is not finite. Does the
+  /// pending half-kick first, so the new velocity replaces a full-step one; the next step
+  /// kicks from it.
   void setVelocity(std::uint32_t id, double vx, double vy);
 
   double time() const { return time_; }
