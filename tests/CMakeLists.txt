@@ -94,7 +94,8 @@ set_tests_properties(python.sweep_stats PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 
 if(TARGET crater_python)
   add_test(NAME python.module
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh
-                   test_crater_scene.py test_crater_world.py test_crater_runs.py)
+                   test_crater_scene.py test_crater_world.py test_crater_bed_preparation.py
+                   test_crater_runs.py)
   set_tests_properties(python.module PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
                        ENVIRONMENT "CRATER_PYTHON=${CRATER_PYTHON};CRATER_PYTHON_DIR=${CMAKE_BINARY_DIR}/python;CRATER_BINARY=$<TARGET_FILE:crater>;OMP_WAIT_POLICY=passive")
 elseif(NOT CRATER_WITH_PYTHON)

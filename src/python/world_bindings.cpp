@@ -2,11 +2,16 @@
 // are numpy views of the World's own arrays (no copies), read-only, in the engine's order
 // (it sorts bodies in space; `ids` gives each row's body id). Every call that steps ends
 // with the closing half-kick done (World::step), so the views hold full-step velocities.
+// Building it prepares the bed where the cache has none: with the CLI's progress line, and
+// Python's signal handlers run while it works, so Ctrl-C stops it with KeyboardInterrupt.
 #include <pybind11/stl.h>
 
 #include <Python.h>
 
+#include <chrono>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "python/bindings.hpp"
@@ -43,6 +48,46 @@ py::object viewOwner(py::object self) {
   py::object owner = py::cast(ViewOwner{self});
   w.view_owner = py::module_::import("weakref").attr("ref")(owner);
   return owner;
+}
+
+/// Whether building stays silent: `quiet` as given, or for None silent unless sys.stderr is
+/// a terminal (a notebook's is not), as crater.run decides.
+bool quietFor(const py::object& quiet) {
+  if (!quiet.is_none()) return quiet.cast<bool>();
+  const py::object err = py::module_::import("sys").attr("stderr");
+  return err.is_none() || !py::hasattr(err, "isatty") || !err.attr("isatty")().cast<bool>();
+}
+
+// Seconds between looks at Python's signals while the bed is prepared without the GIL.
+constexpr double kSignalCheckSeconds = 0.05;
+
+/// The scene's world, built (the bed prepared where the cache has none) and started, with
+/// the GIL released. At its looks (every 100 settling steps), at most every
+/// kSignalCheckSeconds, the preparation runs Python's signal handlers (on the main thread,
+/// with the GIL); when one raises, it stops (Interrupted: the cache is written only
+/// at the end, so nothing is). KeyboardInterrupt (Ctrl-C) comes out as the CLI's message
+/// ("interrupted while preparing the bed; nothing was written"), another exception as raised.
+SceneWorld buildWorld(const SceneDef& scene, const std::string& bed_cache, bool quiet, int threads) {
+  std::optional<py::error_already_set> raised;
+  auto last = std::chrono::steady_clock::now();
+  const std::function<bool()> interrupted = [&] {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last).count() < kSignalCheckSeconds) return false;
+    last = now;
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() == 0) return false;
+    raised.emplace();  // takes the handler's exception
+    return true;
+  };
+  try {
+    py::gil_scoped_release release;
+    SceneWorld built = buildSceneWorld(scene, bed_cache, quiet, interrupted, threads);
+    built.world->start();
+    return built;
+  } catch (const Interrupted&) {
+    if (raised && !raised->matches(PyExc_KeyboardInterrupt)) throw py::error_already_set(*raised);
+    throw;
+  }
 }
 
 // Steps between looks at Ctrl-C while stepping without the GIL.
@@ -142,18 +187,18 @@ void bindWorld(py::module_& m) {
   PYBIND11_NUMPY_DTYPE(ContactRow, i, j, normal_force, tangential_force);
   py::class_<ViewOwner>(m, "_ViewOwner");
   py::class_<PyWorld>(m, "World", "The world a scene describes, started, to step from Python")
-      .def(py::init([](const PyScene& scene, int threads, const std::string& bed_cache) {
+      .def(py::init([](const PyScene& scene, int threads, const std::string& bed_cache,
+                       const py::object& quiet) {
              if (threads < 1 || threads > 1024) throw py::value_error("threads: give 1 to 1024");
              auto w = std::make_unique<PyWorld>();
-             {
-               py::gil_scoped_release release;
-               w->built = buildSceneWorld(scene.def, bed_cache, /*quiet=*/true, {}, threads);
-               w->world().start();
-             }
+             w->built = buildWorld(scene.def, bed_cache, quietFor(quiet), threads);
              return w;
            }),
            py::arg("scene"), py::arg("threads") = 1, py::arg("bed_cache") = std::string(),
-           "Builds the scene's world (bed from the cache, or prepared) and starts it")
+           py::arg("quiet") = py::none(),
+           "Builds the scene's world (bed from the cache, or prepared) and starts it. quiet: "
+           "None shows the preparation's progress on stderr when it is a terminal. Ctrl-C "
+           "while the bed is prepared raises KeyboardInterrupt, nothing cached")
       .def("step", &stepWorld, py::arg("n") = 1, "Advances n steps of dt")
       .def_property_readonly("time", [](PyWorld& w) { return w.world().time(); }, "Simulated time [s]")
       .def_property_readonly("steps", [](PyWorld& w) { return w.world().steps(); })
