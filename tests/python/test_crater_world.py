@@ -121,6 +121,9 @@ def test_set_velocity_between_steps(crater_module, scene_path):
     assert world.x[k] == x0
     with pytest.raises(IndexError):
         world.set_velocity(99, (0.0, 0.0))
+    with pytest.raises(ValueError, match="must be finite"):
+        world.set_velocity(0, (float("nan"), 0.0))
+    assert world.vy[k] == 2.0
 
 
 def test_add_body_between_steps(crater_module, scene_path):
@@ -137,6 +140,8 @@ def test_add_body_between_steps(crater_module, scene_path):
         world.add_body(x=float(world.x[k0]), y=0.0, radius=0.75e-3)
     with pytest.raises(ValueError, match="step of at most"):
         world.add_body(x=0.05, y=0.05, radius=1e-6)  # light: its contacts need a shorter step
+    with pytest.raises(ValueError, match="must be finite"):
+        world.add_body(x=-3e-3, y=0.0, radius=0.75e-3, vx=float("nan"))
     new = world.add_body(x=-3e-3, y=0.0, radius=0.75e-3, density=2500, vx=5.0)
     assert new == 2 and len(world) == 3 and sorted(world.ids.tolist()) == [0, 1, 2]
     e_after = world.energy()
