@@ -37,6 +37,24 @@ py::object jsonToPython(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
+/// The pairs of used materials as `crater check` tables them: one dict a pair, an
+/// `*_from_entry` flag saying whether a `contacts:` entry or the mixing rule gave the value.
+py::list materialPairsList(const std::vector<CheckedMaterialPair>& pairs) {
+  py::list out;
+  for (const CheckedMaterialPair& m : pairs) {
+    py::dict pair;
+    pair["pair"] = py::make_tuple(m.a, m.b);
+    pair["restitution"] = m.restitution;
+    pair["restitution_from_entry"] = m.restitution_from_entry;
+    pair["friction"] = m.friction;
+    pair["friction_from_entry"] = m.friction_from_entry;
+    pair["damping"] = m.damping;
+    pair["effective_modulus"] = m.effective_modulus;
+    out.append(pair);
+  }
+  return out;
+}
+
 py::dict checkDict(const PyScene& scene, bool prepare_bed) {
   const SceneCheck c = checkSceneFigures(scene.def);
   const StepChoice& step = c.step;
@@ -66,9 +84,11 @@ py::dict checkDict(const PyScene& scene, bool prepare_bed) {
     group["radius"] = g.radius;
     group["mass"] = g.mass;
     group["inertia"] = g.inertia;
+    group["material"] = g.material.empty() ? py::object(py::none()) : py::object(py::str(g.material));
     groups.append(group);
   }
   d["groups"] = groups;
+  d["material_pairs"] = materialPairsList(c.material_pairs);
   d["restitution"] = c.restitution;
   d["damping_ratio"] = c.damping_ratio;
   d["textbook_damping_ratio"] = c.textbook_damping_ratio;

@@ -76,3 +76,26 @@ def test_check_gives_what_crater_check_prints(crater_module, crater_binary, scen
         for line, group in zip(lines, c["groups"]):
             assert group["label"] in line
             assert f"m = {group['mass']:.4g} kg" in line
+
+
+def test_check_gives_each_group_material_and_the_pair_table(crater_module):
+    # A steel disk on two glass disks: the glass-steel entry gives e = 0.6 and the mixing
+    # rule the friction min(0.5, 0.2); steel-steel and glass-glass are the materials' own.
+    scene = crater_module.Scene.from_yaml(
+        "name: mixed\ndomain: {width: 0.05, height: 0.05}\n"
+        "materials: [{name: glass, density: 2500, friction: 0.5},"
+        " {name: steel, density: 7800, restitution: 0.9, friction: 0.2}]\n"
+        "contacts: [{pair: [steel, glass], restitution: 0.6}]\n"
+        "bodies:\n"
+        "  - {x: 0.010, y: 0.01, radius: 1.0e-3, material: glass}\n"
+        "  - {x: 0.020, y: 0.01, radius: 1.0e-3, material: glass}\n"
+        "  - {x: 0.015, y: 0.02, radius: 2.0e-3, material: steel}\n")
+    c = scene.check()
+    assert sorted(g["material"] for g in c["groups"]) == ["glass", "steel"]
+    pairs = {tuple(sorted(p["pair"])): p for p in c["material_pairs"]}
+    assert set(pairs) == {("glass", "glass"), ("glass", "steel"), ("steel", "steel")}
+    mixed = pairs[("glass", "steel")]
+    assert mixed["restitution"] == pytest.approx(0.6) and mixed["restitution_from_entry"]
+    assert mixed["friction"] == pytest.approx(0.2) and not mixed["friction_from_entry"]
+    assert pairs[("steel", "steel")]["restitution"] == pytest.approx(0.9)
+    assert pairs[("glass", "glass")]["friction"] == pytest.approx(0.5)
