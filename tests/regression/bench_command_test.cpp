@@ -178,9 +178,16 @@ TEST(BenchCommand, FeaturesShowTheFrictionlessListsKeepNoHistory) {
   test::writeFile(dir / "small.yaml", kSmallScene);
   const std::string out = benchCommand(dir, "--features --steps 30 --rounds 2");
   const std::vector<Row> rows = rowsOf(out, true);
-  ASSERT_EQ(rows.size(), 2u) << out;
+  ASSERT_EQ(rows.size(), 4u) << out;
   EXPECT_EQ(rows[0].words[0], "as");
   EXPECT_EQ(rows[1].words[0], "frictionless");
+  EXPECT_EQ(rows[2].words[0] + " " + rows[2].words[1], "one material");
+  EXPECT_EQ(rows[3].words[0] + " " + rows[3].words[1], "two materials");
+  // The material cases step the same bed with friction: the same history bytes and contacts.
+  for (std::size_t k : {2u, 3u}) {
+    EXPECT_EQ(rows[k].number(4), rows[0].number(4)) << out;
+    EXPECT_EQ(rows[k].number(5), rows[0].number(5)) << out;
+  }
   // case, particle-steps/s, ns/p-step, B/pair, contacts/p, speed-up ("as given" is 2 words)
   const double with_history = rows[0].number(4), without = rows[1].number(3);
   EXPECT_NEAR(with_history - without, 8.0, 1e-9) << out;
