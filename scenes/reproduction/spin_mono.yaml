@@ -6,7 +6,9 @@
 name: spin-mono
 thickness: 1.5e-3
 gravity: [0, -9.81]
-contact: {kn: 1.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
+# k_n = 4e6 N/m and t_c/50: the spin stiffness and time-step rows failed at 1e6 and t_c/10
+# (docs/reproduction.md#convergence-of-the-set-up).
+contact: {kn: 4.0e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
 domain: {width: 0.12, height: 0.15}    # 15 projectile diameters: the larger bed of the
                                        # spin-bed convergence sweep, since the 10 D x 5 D one failed
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
@@ -25,5 +27,5 @@ projectile:
   end_at_stop: true               # the run ends there, or 2 ms after the speed falls below 5 cm/s,
 time:
   end: 0.04                       # s, or here
-  dt_fraction: 0.1                # t_c / 10, as the penetration study (docs/accuracy.md)
+  dt_fraction: 0.02               # t_c / 50, as the penetration study
 output: {interval: 1.0e-4, states: false}

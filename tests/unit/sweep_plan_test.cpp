@@ -162,7 +162,8 @@ TEST(SweepPlan, ShippedStudies) {
   EXPECT_EQ(mix.fractions, (std::vector<double>{0.5, 0.5}));
 }
 
-// The spin study likewise: the primary bed is uniform, w = 10 % around 0.9 mm.
+// The spin study likewise: the primary bed is uniform, w = 10 % around 0.9 mm, at k_n = 4e6 N/m
+// and dt = t_c/50.
 TEST(SweepPlan, ShippedSpinStudies) {
   const RunPlan spin = buildRunPlan(readSweep(kScenes + "/reproduction/spin_sweep.yaml"));
   EXPECT_EQ(spin.runs.size(), 5u * 5u);
@@ -175,6 +176,8 @@ TEST(SweepPlan, ShippedSpinStudies) {
     // The larger bed of the spin-bed convergence sweep: 15 D x 7.5 D for the 8 mm disk.
     EXPECT_DOUBLE_EQ(run.scene.domain.width, 0.12);
     EXPECT_EQ(run.scene.bed.count, 9675);
+    EXPECT_DOUBLE_EQ(run.scene.contact.kn, 4.0e6);  // the finer set-up of the spin convergence rows
+    EXPECT_DOUBLE_EQ(run.scene.time.dt_fraction, 0.02);
   }
   // The seed-literal spin beds: mono-sized 0.9 mm and the seed's uniform 0.7-1.1 mm, each
   // with the primary scene's other keys (same omegas and seeds).
@@ -199,7 +202,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
-                {"perturbation_steel_sweep.yaml", 2 * 3, 3}};  // the start moves, the bed does not
+                {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
+                {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;

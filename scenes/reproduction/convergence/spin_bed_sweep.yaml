@@ -6,6 +6,9 @@
 #   crater sweep scenes/reproduction/convergence/spin_bed_sweep.yaml --out runs/convergence-spin-bed
 name: convergence-spin-bed
 scene: ../spin.yaml
+set:
+  contact.kn: 1.0e6               # N/m and t_c/10: the set-up this row was measured at
+  time.dt_fraction: 0.1
 vary:
   # [domain.width, bed.count]: 10 D x 5 D, 10 D x 7.5 D, 15 D x 5 D, 15 D x 7.5 D
   - keys: [domain.width, bed.count]

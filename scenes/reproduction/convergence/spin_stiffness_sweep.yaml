@@ -7,6 +7,8 @@
 #   crater sweep scenes/reproduction/convergence/spin_stiffness_sweep.yaml --jobs 1 --out runs/convergence-spin-stiffness
 name: convergence-spin-stiffness
 scene: ../spin.yaml
+set:
+  time.dt_fraction: 0.1           # t_c/10: the step this row was measured at
 vary:
   - {key: contact.kn, column: kn, values: [1.0e6, 4.0e6]}
   - {key: projectile.omega, column: omega, values: [-1000, 1000]}

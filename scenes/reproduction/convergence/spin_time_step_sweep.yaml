@@ -7,6 +7,8 @@
 #   crater sweep scenes/reproduction/convergence/spin_time_step_sweep.yaml --jobs 1 --out runs/convergence-spin-time-step
 name: convergence-spin-time-step
 scene: ../spin.yaml
+set:
+  contact.kn: 1.0e6               # N/m: the stiffness this row was measured at
 vary:
   - {key: time.dt_fraction, column: dt_fraction, values: [0.1, 0.02]}
   - {key: projectile.omega, column: omega, values: [-1000, 1000]}
