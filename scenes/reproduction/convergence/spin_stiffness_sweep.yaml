@@ -1,9 +1,10 @@
 # Convergence of the spin set-up in the contact stiffness: the 8 mm disk at 30 m/s spinning
 # at -1000 and +1000 rad/s (the largest drifts) on the study's bed (15 D x 7.5 D, 9,675
-# grains), k_n = 1e6 N/m (spin.yaml's) against 4e6 N/m, both at dt = t_c/10, on the same
-# three bed seeds (the beds are settled at each stiffness). The spin claim rests on the
-# drift offset(-1000) - offset(+1000) of each seed; the report gives the paired relative
-# differences of the depths and of the final x offset; pass: the 95 % interval within +-5 %.
+# grains), k_n = 1e6 N/m (this row failed, so spin.yaml uses 4e6 and t_c/50) against
+# 4e6 N/m, both at dt = t_c/10, on the same three bed seeds (the beds are settled at each
+# stiffness). The spin claim rests on the drift offset(-1000) - offset(+1000) of each seed;
+# the report gives the paired relative differences of the depths and of the final x offset,
+# the drift is taken from sweep.csv; pass: the 95 % interval within +-5 %.
 #   crater sweep scenes/reproduction/convergence/spin_stiffness_sweep.yaml --jobs 1 --out runs/convergence-spin-stiffness
 name: convergence-spin-stiffness
 scene: ../spin.yaml

@@ -1,9 +1,9 @@
 # Convergence of the spin set-up in the time step: the 8 mm disk at 30 m/s spinning at
-# -1000 and +1000 rad/s on the study's bed (15 D x 7.5 D, 9,675 grains), dt = t_c/10
-# (spin.yaml's) against t_c/50, both at k_n = 1e6 N/m, on the same three bed seeds. The beds
-# are deposited alike and settled at each run's own step. The t_c/10 runs are the same
-# scenes as spin_stiffness_sweep.yaml's k_n = 1e6 runs. Pass: the 95 % interval of the
-# paired relative difference within +-5 %.
+# -1000 and +1000 rad/s on the study's bed (15 D x 7.5 D, 9,675 grains), dt = t_c/10 (this
+# row failed, so spin.yaml uses t_c/50 and k_n = 4e6) against t_c/50, both at k_n = 1e6 N/m,
+# on the same three bed seeds. The beds are deposited alike and settled at each run's own
+# step. The t_c/10 runs are the same scenes as spin_stiffness_sweep.yaml's k_n = 1e6 runs.
+# Pass: the 95 % interval of the paired relative difference within +-5 %.
 #   crater sweep scenes/reproduction/convergence/spin_time_step_sweep.yaml --jobs 1 --out runs/convergence-spin-time-step
 name: convergence-spin-time-step
 scene: ../spin.yaml
