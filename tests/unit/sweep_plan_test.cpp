@@ -203,7 +203,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
-                {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3}};
+                {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
+                {"spin_perturbation_sweep.yaml", 2 * 2 * 3, 3}};
   for (const auto& f : kFiles) {
     const RunPlan plan = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/" + f.file));
     EXPECT_EQ(plan.runs.size(), f.runs) << f.file;
