@@ -13,7 +13,9 @@ KIND spin: the seed's figures 3-4: trajectories under the surface, final x offse
   omega, and the friction mechanism (spin lost against lateral velocity gained).
 KIND convergence: each set-up (the values of --x) against the first one, per --group value,
   paired by --ensemble (the same bed seed): the mean paired relative difference of the
-  depths and the x offset with its 95 % interval, and whether it lies within +-5 %.
+  depths and the x offset with its 95 % interval, and whether it lies within +-5 %. Where
+  the --group values come in pairs -w, +w (a spin sweep's omega), also the drift
+  final_x_offset(-w) - final_x_offset(+w) of each seed, paired the same way.
 
 Every point is an ensemble over --ensemble (default: the column "seed" if there is one):
 mean and standard error (sample standard deviation / sqrt(n)). Depths are plotted in mm.
@@ -443,6 +445,37 @@ CONVERGENCE_QUANTITIES = [("max_depth", "max depth"), ("final_depth", "final dep
                           ("depth_at_0.005", "depth 5 ms after impact"), ("final_x_offset", "final x offset")]
 
 
+def convergence_drift(rows, args, reference, others):
+    """Per seed, the drift D = final_x_offset(-w) - final_x_offset(+w) of each pair of --group
+    values -w, +w (w > 0), in the reference set-up and in each other one, and the paired
+    relative difference of D: Markdown rows and {"w": {other: result}}; none without pairs."""
+    if args.group is None or not rows or "final_x_offset" not in rows[0]:
+        return [], {}
+    values = {number(r[args.group]): r[args.group] for r in rows}
+    spins = sorted(w for w in values if w > 0 and -w in values)
+    by = {(r[args.x], r[args.group], r.get(args.ensemble)): number(r["final_x_offset"]) for r in rows}
+    seeds = sorted({r.get(args.ensemble) for r in rows}, key=lambda s: sort_key(s or ""))
+
+    def drift(setup, w, seed):
+        neg, pos = (setup, values[-w], seed), (setup, values[w], seed)
+        return by[neg] - by[pos] if neg in by and pos in by else None
+
+    md, results = [], {}
+    for w in spins:
+        for other in others:
+            pairs = [(drift(reference, w, s), drift(other, w, s)) for s in seeds]
+            pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
+            p = paired_relative_difference([a for a, _ in pairs], [b for _, b in pairs])
+            p["reference_mm"] = [a * 1e3 for a, _ in pairs]
+            p["other_mm"] = [b * 1e3 for _, b in pairs]
+            results.setdefault(values[w], {})[other] = p
+            interval = f"[{p['low'] * 100:.1f}, {p['high'] * 100:.1f}]" if p["n"] > 1 else "–"
+            verdict = ("pass" if p["passes"] else "FAIL") if p["n"] > 1 else "– (fewer than 2 pairs)"
+            md.append(f"| ±{values[w]} | {other} | drift x(−w) − x(+w) | {p['n']} | "
+                      f"{p['mean'] * 100:.2f} | {interval} | {verdict} |")
+    return md, results
+
+
 def plot_convergence(rows, args):
     """Set-ups against the first value of --x, paired by --ensemble within each --group."""
     setups = list(dict.fromkeys(r[args.x] for r in rows))  # in the sweep file's order
@@ -478,6 +511,10 @@ def plot_convergence(rows, args):
                                 label=name if k == 0 else None)
             labels.append(f"{other}\n{label_of(args.group, g) if g is not None else ''}")
             k += 1
+    drift_md, drift = convergence_drift(rows, args, reference, others)
+    md += drift_md
+    if drift:
+        results["drift"] = drift
     ax.axhspan(-5, 5, color="0.9", zorder=0)
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xticks(range(len(labels)))

@@ -248,3 +248,27 @@ def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp
         assert wide["n"] == 3 and wide["passes"] and wide["low"] <= 0.01 <= wide["high"]
         assert deep["n"] == 3 and not deep["passes"] and deep["low"] <= 0.10 <= deep["high"]
     assert "FAIL" in (tmp_path / "plots" / "analysis.md").read_text()
+
+
+def test_plot_sweep_convergence_pairs_the_spin_drift_of_each_seed(tmp_path):
+    pytest.importorskip("matplotlib")
+    import json
+    import subprocess
+    # Offsets x(-1000) = +d_s / 2 and x(+1000) = -d_s / 2, so the drift of seed s is d_s;
+    # the "stiff" set-up scales each seed's drift by 0.8: r = -20 % on every seed.
+    drifts = {1: 15e-3, 2: 22e-3, 3: 21e-3}
+    lines = ["run,kn,omega,seed,status,max_depth,final_depth,final_x_offset"]
+    for kn, scale in (("soft", 1.0), ("stiff", 0.8)):
+        for omega, sign in ((-1000, 0.5), (1000, -0.5)):
+            for seed, d in drifts.items():
+                lines.append(f"{kn}-{omega}-{seed},{kn},{omega},{seed},done,0.03,0.03,{sign * d * scale!r}")
+    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
+    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
+                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), "--kind", "convergence",
+                    "--x", "kn", "--group", "omega", "--ensemble", "seed", "--quiet"], check=True)
+    drift = json.loads((tmp_path / "plots" / "fits.json").read_text())["paired"]["drift"]["1000"]["stiff"]
+    assert drift["n"] == 3 and drift["mean"] == pytest.approx(-0.2)
+    assert drift["reference_mm"] == pytest.approx([15.0, 22.0, 21.0])
+    assert not drift["passes"]
+    assert "drift x(−w) − x(+w)" in (tmp_path / "plots" / "analysis.md").read_text()

@@ -4,7 +4,7 @@
 # 4e6 N/m, both at dt = t_c/10, on the same three bed seeds (the beds are settled at each
 # stiffness). The spin claim rests on the drift offset(-1000) - offset(+1000) of each seed;
 # the report gives the paired relative differences of the depths and of the final x offset,
-# the drift is taken from sweep.csv; pass: the 95 % interval within +-5 %.
+# plots/analysis.md gives the drift row too (plot_sweep.py pairs omega = -1000 with +1000); pass: the 95 % interval within +-5 %.
 #   crater sweep scenes/reproduction/convergence/spin_stiffness_sweep.yaml --jobs 1 --out runs/convergence-spin-stiffness
 name: convergence-spin-stiffness
 scene: ../spin.yaml
