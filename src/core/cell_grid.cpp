@@ -11,25 +11,17 @@ namespace crater {
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<std::uint32_t>& members, double cell_size,
                      std::size_t max_cells, int threads) {
-  // One piece of the members a thread (one piece on one thread) for the two passes that
-  // run on the threads.
+  // The two passes over the members run in fixed chunks (kBodyChunk), on up to `threads`
+  // threads: the chunks depend on the members alone, so the grid is the same for any team.
   const std::size_t m = members.size();
-  const auto pieces = static_cast<std::size_t>(threads > 1 && m >= kThreadedBuildMin ? threads : 1);
-  const std::size_t piece = std::max<std::size_t>(1, chunkCount(m, pieces));
-  const std::size_t used = std::max<std::size_t>(1, chunkCount(m, piece));
-  auto each = [&](const auto& body) {
-    forEachChunk(threads, used, 1, [&](std::size_t c, std::size_t, std::size_t) {
-      body(c, c * piece, std::min(m, (c + 1) * piece));
-    });
-  };
 
   // The bounding box: a minimum and a maximum are exact in any order.
   struct Box {
     double xmin = std::numeric_limits<double>::max(), xmax = -std::numeric_limits<double>::max();
     double ymin = std::numeric_limits<double>::max(), ymax = -std::numeric_limits<double>::max();
   };
-  std::vector<Box> boxes(used);
-  each([&](std::size_t c, std::size_t begin, std::size_t end) {
+  std::vector<Box> boxes(chunkCount(m, kBodyChunk));
+  forEachChunk(threads, m, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t c) {
     Box b;
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t q = members[k];
@@ -66,7 +58,7 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   // members' order and needs no count per thread.
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   cell_of_.resize(m);
-  each([&](std::size_t, std::size_t begin, std::size_t end) {
+  forEachChunk(threads, m, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t q = members[k];
       cell_of_[k] = static_cast<std::uint32_t>(cellIndex(columnOf(x[q]), rowOf(y[q])));

@@ -12,12 +12,11 @@ namespace crater {
 class CellGrid {
  public:
   /// Bins the bodies listed in `members` (indices into x, y). The grid covers their
-  /// bounding box with cells of side >= cell_size [m], at most max_cells of them. On
-  /// `threads` threads from kThreadedBuildMin members: the same grid either way.
+  /// bounding box with cells of side >= cell_size [m], at most max_cells of them, on up to
+  /// `threads` threads: the same grid for any number.
   void build(const std::vector<double>& x, const std::vector<double>& y,
              const std::vector<std::uint32_t>& members, double cell_size, std::size_t max_cells,
              int threads = 1);
-  static constexpr std::size_t kThreadedBuildMin = 8192;
 
   int columns() const { return nx_; }
   int rows() const { return ny_; }

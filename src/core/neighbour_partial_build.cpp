@@ -23,8 +23,8 @@
 namespace crater {
 namespace {
 
-// Below this many list entries the merge stays on one thread.
-constexpr std::size_t kThreadedMergeMin = 4096;
+// List entries a piece of the merge: the pieces depend on the list alone, never on the team.
+constexpr std::size_t kMergePiece = 8192;
 
 // Room a list grows into before its arrays move: an eighth more entries. A list that grows
 // by one entry past its capacity would otherwise be copied whole (and, at twice its size,
@@ -119,12 +119,12 @@ bool NeighbourSearch::findMovers(const Particles& p, double threshold, std::size
 }
 
 void NeighbourSearch::mergeFound(const Particles& p, PairList& list, bool wall_list, PairList& out) {
-  // Each piece of the list (one a thread) first counts what it keeps, then writes it at its
-  // own offset of `out`: no piece is copied twice. `out` keeps the size of the list it held
-  // last (the one this merge replaced last time), so resizing it writes only the difference.
+  // Each piece of the list (kMergePiece entries, on up to threads_ threads) first counts what
+  // it keeps, then writes it at its own offset of `out`: no piece is copied twice. `out`
+  // keeps the size of the list it held last (the one this merge replaced last time), so
+  // resizing it writes only the difference.
   const std::size_t n = list.size();
-  const auto pieces = static_cast<std::size_t>(threads_ <= 1 || n < kThreadedMergeMin ? 1 : threads_);
-  const std::size_t piece = std::max<std::size_t>(1, chunkCount(n, pieces));
+  const std::size_t piece = kMergePiece;
   const std::size_t used = std::max<std::size_t>(1, chunkCount(n, piece));
   // Piece c: entries [c piece, (c + 1) piece) and the found keys from the first of its key
   // range up to the next piece's first (all that are left, for the last piece).

@@ -25,9 +25,9 @@ struct DeferredForce {
   double fx, fy, torque, normal;
 };
 
-/// What the additions read of a batch (PairBatch less the statistics), kept for later: with
-/// two threads, the one done first computes some of the other's pairs, and their owner adds
-/// them when it reaches them (threaded_pair_forces.hpp). 40 bytes a pair.
+/// What the additions read of a batch (PairBatch less the statistics), kept for later: a
+/// worker done with its own range computes blocks of another's, and their owner adds them
+/// when it reaches them (threaded_pair_forces.hpp). 40 bytes a pair.
 struct PairForces {
   alignas(64) double fx[kPairBatch];
   alignas(64) double fy[kPairBatch];

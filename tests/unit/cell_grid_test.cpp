@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/cell_grid.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace crater {
 namespace {
@@ -70,7 +71,7 @@ void expectSameGridOnThreads(const Cloud& c, const std::vector<std::uint32_t>& m
 }
 
 TEST(CellGrid, ThreadsBinEveryBodyAsOneThreadDoes) {
-  const std::size_t n = 3 * CellGrid::kThreadedBuildMin;
+  const std::size_t n = 24 * kBodyChunk;  // many chunks: every thread gets some
   const Cloud c = randomCloud(n, 7);
   std::vector<std::uint32_t> all(n);
   for (std::uint32_t k = 0; k < n; ++k) all[k] = k;
@@ -78,7 +79,7 @@ TEST(CellGrid, ThreadsBinEveryBodyAsOneThreadDoes) {
 }
 
 TEST(CellGrid, ThreadsKeepTheOrderOfAnyMemberList) {
-  const std::size_t n = 3 * CellGrid::kThreadedBuildMin;
+  const std::size_t n = 24 * kBodyChunk;  // many chunks: every thread gets some
   Cloud c = randomCloud(n, 11);
   c.x[17] = 40.0;  // a grain flung far away: the cells widen to fit the budget
   c.y[17] = 25.0;
