@@ -123,80 +123,31 @@ inline void scatterBatch(const BodyArrays& p, const PairArrays& q, std::size_t b
 /// b's; the rest are added at once. The same operations on every body as scatterBatch, less
 /// the kept contributions whose four numbers are all +-0 (an apart pair's): a sum starts at
 /// +0.0 and adding numbers to it never makes it -0.0, so adding +-0 to it changes no bit.
-/// About half the kept contributions are such, and every one kept crosses to the other
-/// thread's core.
+/// Only the batches of the band at a range's start (a few rows of grains) come here: a
+/// plain loop is enough.
 template <bool kFriction, class Batch>
 inline void scatterBatchDeferring(const BodyArrays& p, const PairArrays& q, std::size_t begin,
                                   std::size_t count, const Batch& batch,
                                   std::uint32_t shared_limit, std::vector<DeferredForce>& deferred) {
-  std::size_t k = 0;
-#if defined(__AVX512F__)
-  if (count >= 4) {
-    // Four pairs at a time as in scatterBatch, without a branch per side (the sides kept
-    // and the sides added mix near the limit, in no pattern). Every side is written to the
-    // next free entry of `deferred`, which moves on only for a side kept; and every side is
-    // added to a body's sums, the body's own or, for a side kept, a slot of `spare` (one a
-    // lane and side, so that the additions to it do not wait on one another), which is
-    // never read. Entries are {body, then the four sums' numbers}, as DeferredForce lays
-    // them out.
-    static_assert(offsetof(DeferredForce, fx) == 8 && offsetof(DeferredForce, fy) == 16 &&
-                      offsetof(DeferredForce, torque) == 24 && offsetof(DeferredForce, normal) == 32,
-                  "an entry's sums are one 32-byte store");
-    const std::uint32_t* __restrict pi = q.i + begin;
-    const std::uint32_t* __restrict pj = q.j + begin;
-    alignas(32) ContactSums spare[16];
-    std::size_t used = deferred.size();
-    deferred.resize(used + 2 * (count - count % 4));  // room for every side of the groups
-    DeferredForce* const kept = deferred.data();
-    const __m256d zero = _mm256_setzero_pd();
-    auto add = [&](std::uint32_t body, ContactSums* spare_slot, __m256d sums) {
-      const bool keep = body <= shared_limit;
-      // Not equal, or unordered: a NaN is kept.
-      const bool nonzero = _mm256_movemask_pd(_mm256_cmp_pd(sums, zero, _CMP_NEQ_UQ)) != 0;
-      DeferredForce& entry = kept[used];
-      entry.body = body;
-      _mm256_storeu_pd(&entry.fx, sums);
-      used += keep & nonzero;
-      double* to = reinterpret_cast<double*>(keep ? spare_slot : p.sums + body);
-      _mm256_store_pd(to, _mm256_add_pd(_mm256_load_pd(to), sums));
-    };
-    for (; k + 4 <= count; k += 4) {
-      __m256d sides[8];
-      sidesOfFourPairs(batch, k, sides);
-      for (std::size_t l = 0; l < 4; ++l) {
-        add(pi[k + l], spare + l, sides[2 * l]);
-        add(pj[k + l], spare + 8 + l, sides[2 * l + 1]);
-      }
-    }
-    deferred.resize(used);
-  }
-#endif
-  // Zero (+0 or -0, as != says) in all four numbers.
+  // Zero (+0 or -0, as != says) in all four numbers; a NaN is kept.
   auto zero = [](const DeferredForce& d) { return !(d.fx != 0.0 || d.fy != 0.0 || d.torque != 0.0 || d.normal != 0.0); };
-  for (; k < count; ++k) {
-    const std::uint32_t a = q.i[begin + k], b = q.j[begin + k];
+  auto add = [&](const DeferredForce& d) {
+    if (d.body <= shared_limit) {
+      if (!zero(d)) deferred.push_back(d);
+      return;
+    }
+    ContactSums& s = p.sums[d.body];
+    s.fx += d.fx;
+    s.fy += d.fy;
+    if constexpr (kFriction) s.torque += d.torque;
+    s.contact_force += d.normal;
+  };
+  for (std::size_t k = 0; k < count; ++k) {
     const double ta = kFriction ? batch.torque_a[k] : 0.0;
     const double tb = kFriction ? batch.torque_b[k] : 0.0;
-    if (a <= shared_limit) {
-      const DeferredForce d{a, batch.fx[k], batch.fy[k], ta, batch.normal[k]};
-      if (!zero(d)) deferred.push_back(d);
-    } else {
-      ContactSums& s = p.sums[a];
-      s.fx += batch.fx[k];
-      s.fy += batch.fy[k];
-      if constexpr (kFriction) s.torque += ta;
-      s.contact_force += batch.normal[k];
-    }
-    if (b <= shared_limit) {
-      const DeferredForce d{b, -batch.fx[k], -batch.fy[k], tb, batch.normal[k]};
-      if (!zero(d)) deferred.push_back(d);
-    } else {
-      ContactSums& s = p.sums[b];
-      s.fx -= batch.fx[k];
-      s.fy -= batch.fy[k];
-      if constexpr (kFriction) s.torque += tb;
-      s.contact_force += batch.normal[k];
-    }
+    // b - f is b + (-f) in IEEE arithmetic: the same bits as scatterBatch's b.fx -= f.
+    add({q.i[begin + k], batch.fx[k], batch.fy[k], ta, batch.normal[k]});
+    add({q.j[begin + k], -batch.fx[k], -batch.fy[k], tb, batch.normal[k]});
   }
 }
 
