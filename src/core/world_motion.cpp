@@ -262,10 +262,10 @@ void World::step() {
 void World::advance() {
   if (!started_) throw std::logic_error("World::step before start()");
   // The stages, in order: predict (the previous step's pending closing half-kick, the
-  // opening one and the drift, one pass over the bodies), neighbour update, pair forces,
-  // wall forces, large bodies, the forces' statistics (computeForces), correct (the
-  // closing half-kick, left pending to the next predict or to settle()), and the energy
-  // accounts.
+  // opening one and the drift, one pass over the bodies), neighbour update, pair forces
+  // with each body's wall forces, large bodies, the forces' statistics (computeForces),
+  // correct (the closing half-kick, left pending to the next predict or to settle()), and
+  // the energy accounts.
   const bool verlet = config_.integrator == Integrator::kVelocityVerlet;
   const double small_drift = predict();
   neighbours_.update(particles_, small_drift);
