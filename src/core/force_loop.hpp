@@ -50,18 +50,21 @@ struct WallPairResult {
 
 /// The same for body-wall pairs (pairs.j is the wall side); wall index reported as -1 - w.
 /// Each pair's force is evaluated from its body's state, then all are added in list order.
-/// The step's wall-forces stage does this for the small bodies on its team instead
-/// (addWallForcesOfBodies). `scratch` keeps the per-pair results between calls (else they
-/// are allocated).
+/// The step does this for the small bodies on its team instead (addWallForcesOfBodies), each
+/// worker the pairs of its own bodies within the pair-forces stage: a team of their own
+/// would cost a wake-up, a join and the reads of bodies another worker has just moved, more
+/// than the wall pairs themselves take. `scratch` keeps the per-pair results between calls
+/// (else they are allocated).
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                    double dt, ForceStats& stats, std::vector<WallPairResult>* scratch = nullptr);
 
 /// addWallForces in two halves, for a caller that runs the pairs on threads of its own (the
-/// wall-forces stage, a chunk of bodies a task). First, for the pairs whose body lies in
-/// [first_body, end_body), their forces into `results` (sized to the list) and onto their
-/// bodies, in list order; a body's additions are its own, so any thread may add them.
-/// Then, once every pair's is in `results`, what addWallForces adds to `stats`, in list
-/// order: the same bits.
+/// threaded pair forces, each thread on the wall pairs of its own bodies). First, for the
+/// pairs whose body lies in [first_body, end_body), their forces into `results` (sized to
+/// the list) and onto their bodies, in list order; a body's additions are its own, so the
+/// thread that owns it adds them, and no other core's cache gives its sums back. Then, once
+/// every pair's is in `results`, what addWallForces adds to `stats`, in list order: the
+/// same bits.
 void addWallForcesOfBodies(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
                            double dt, std::size_t first_body, std::size_t end_body,
                            std::vector<WallPairResult>& results);

@@ -144,8 +144,8 @@ template <bool kFriction>
 class ThreadedPairForces::Call {
  public:
   Call(ThreadedPairForces& self, Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
-       double worst_so_far)
-      : s_(self), p_(particles), bodies_(particles), q_(pairs), law_(law), dt_(dt), n_(pairs.size()),
+       double worst_so_far, const std::function<void(std::size_t, std::size_t)>& own_bodies)
+      : s_(self), p_(particles), bodies_(particles), q_(pairs), law_(law), dt_(dt), n_(pairs.size()), own_bodies_(own_bodies),
         call_(self.sync_.call) {
     step_so_far_.worst = worst_so_far;
     step_so_far_.worst_pair = n_;
@@ -198,7 +198,8 @@ class ThreadedPairForces::Call {
   /// Range r on `worker`: its blocks in order, each added to the bodies as the serial loop
   /// adds it, except what it keeps for later (bodies an earlier range touches). The blocks
   /// below the help floor go without a claim: an atomic a block waits for every store
-  /// before it to reach the cache, and the scatter's stores are many.
+  /// before it to reach the cache, and the scatter's stores are many. Then its bodies past
+  /// the band are handed over.
   void ownRange(std::size_t r, std::size_t worker) {
     std::vector<DeferredForce>& deferred = s_.deferred_[r];
     deferred.clear();
@@ -243,6 +244,7 @@ class ThreadedPairForces::Call {
     s_.computed_[worker] += computed;
     range.kept_all.store(true, std::memory_order_release);
     range.done.store(true, std::memory_order_release);
+    handOver(pastBand(r), s_.body_border_[r + 1]);
   }
 
   /// One block claimed from the back of another range, its kernel computed into the range's
@@ -275,9 +277,9 @@ class ThreadedPairForces::Call {
     return false;
   }
 
-  /// Worker 0: the next range's kept additions, once the range before it is done (its
-  /// additions, and through it every earlier range's, are in) and the range's own are all
-  /// written; false if they must wait (or none are left).
+  /// Worker 0: the next range's kept additions and its band's hand-over, once the range
+  /// before it is done (its additions, and through it every earlier range's, are in) and the
+  /// range's own are all written; false if they must wait (or none are left).
   bool addNextKept() {
     const std::size_t t = next_kept_;
     if (t >= static_cast<std::size_t>(s_.team_)) return false;
@@ -286,8 +288,20 @@ class ThreadedPairForces::Call {
       if (!sync(t).kept_all.load(std::memory_order_acquire)) return false;
       addDeferred<kFriction>(bodies_, s_.deferred_[t]);
     }
+    handOver(s_.body_border_[t], pastBand(t));
     ++next_kept_;
     return true;
+  }
+
+  /// Range r's bodies past its shared limit have all their additions once the range is
+  /// done (no other range touches them); its bodies up to the limit (the band) once its kept
+  /// additions are in.
+  std::size_t pastBand(std::size_t r) const {
+    const auto past = static_cast<std::size_t>(s_.shared_limit_[r] + 1);
+    return std::clamp(past, s_.body_border_[r], s_.body_border_[r + 1]);
+  }
+  void handOver(std::size_t first, std::size_t end) {
+    if (own_bodies_ && first < end) own_bodies_(first, end);
   }
 
   ThreadedPairForces& s_;
@@ -297,6 +311,7 @@ class ThreadedPairForces::Call {
   const ContactLaw& law_;
   const double dt_;
   const std::size_t n_;
+  const std::function<void(std::size_t, std::size_t)>& own_bodies_;
   const std::int64_t call_;
   PairBlockStats step_so_far_;
   std::size_t next_kept_ = 0;  ///< worker 0's: the range whose kept additions come next
@@ -305,7 +320,8 @@ class ThreadedPairForces::Call {
 
 void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                                    ForceStats& stats, std::int64_t list_generation, int workers,
-                                   bool sums_zero) {
+                                   bool sums_zero,
+                                   const std::function<void(std::size_t, std::size_t)>& own_bodies) {
   const std::size_t n = pairs.size();
   const int team = static_cast<int>(std::clamp<std::size_t>(chunkCount(n, kPairBlock), 1,
                                                              static_cast<std::size_t>(std::max(workers, 1))));
@@ -337,10 +353,10 @@ void ThreadedPairForces::setForces(Particles& p, PairList& pairs, const ContactL
     helped_ = call.helped();
   };
   if (law.frictional()) {
-    Call<true> call(*this, p, pairs, law, dt, stats.max_overlap_ratio);
+    Call<true> call(*this, p, pairs, law, dt, stats.max_overlap_ratio, own_bodies);
     run(call);
   } else {
-    Call<false> call(*this, p, pairs, law, dt, stats.max_overlap_ratio);
+    Call<false> call(*this, p, pairs, law, dt, stats.max_overlap_ratio, own_bodies);
     run(call);
   }
   // The blocks in order, as the serial loop meets them.

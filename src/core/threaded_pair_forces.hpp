@@ -25,6 +25,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -46,9 +47,16 @@ class ThreadedPairForces {
   /// counter): the split is remade then. `workers`: the team's size (1: the serial loop).
   /// `sums_zero`: the sums are zero already (the pass over the bodies cleared them), so the
   /// fill is left out.
+  /// `own_bodies(first, end)`, if set, is called for every body once, for runs [first, end)
+  /// of one range's bodies (bodyBorders), as soon as the bodies' sums hold all their pairs'
+  /// additions, and mostly on the worker of their range: to add more forces to them (the
+  /// wall pairs') after the pairs', as a serial loop would. A range's bodies past what the
+  /// ranges before it touch are handed over when its pairs are done; the others (the band
+  /// at its start) once its kept additions are in, by worker 0, which adds those.
   void setForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
                  ForceStats& stats, std::int64_t list_generation, int workers,
-                 bool sums_zero = false);
+                 bool sums_zero = false,
+                 const std::function<void(std::size_t, std::size_t)>& own_bodies = {});
   /// Where each worker's bodies begin (and, last, the number of bodies) at the latest call:
   /// the bodies of its pairs, so that a pass over the bodies split the same way finds them
   /// in the worker's cache. Empty before the first call.

@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "core/errors.hpp"
-#include "core/parallel_chunks.hpp"
 
 namespace crater {
 World::World(const WorldConfig& config) : config_(config) {}
@@ -195,37 +194,28 @@ void World::sortSpatially() {
 
 void World::computeForces(bool drifted) {
   ForceStats stats;
-  addBodyPairForces(drifted, stats);
-  addSmallWallForces(stats);
+  addSmallBodyForces(drifted, stats);
   addLargeBodyForces(stats);
   finishForceStatistics(stats);
 }
 
-void World::addBodyPairForces(bool drifted, ForceStats& stats) {
-  // Stage pair forces: the small bodies' pairs, on the team (threaded_pair_forces.hpp).
-  threaded_pairs_.setForces(particles_, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
-                            neighbours_.stats().smallGeneration(), config_.threads, drifted);
-  pair_threads_ = threaded_pairs_.threadsRan();
-}
-
-void World::addSmallWallForces(ForceStats& stats) {
-  // Stage wall forces: each small body's wall pairs after all its body pairs, in fixed
-  // chunks of the list (kWallChunk pairs, each cut where a body's pairs begin, so that a
-  // body's additions are one worker's), then the walls' statistics in list order. A bed's
-  // wall pairs are mostly one chunk: the calling thread's, without a team to wake.
-  constexpr std::size_t kWallChunk = 4096;
+void World::addSmallBodyForces(bool drifted, ForceStats& stats) {
+  // Stages pair forces and wall forces: each body gets its body pairs' forces, then its
+  // walls'. The team's worker of a range of bodies adds their wall pairs too, whose state it
+  // just moved, once their body pairs are in, so that the bodies along the bed's sides and
+  // floor have their sums taken to no other core. The walls' statistics come in
+  // finishForceStatistics, in list order.
   Particles& p = particles_;
   PairList& wall_pairs = neighbours_.smallWallPairs();
-  const std::size_t n = wall_pairs.size();
-  wall_results_.resize(n);
-  auto first_body = [&](std::size_t k) -> std::size_t {
-    return k == 0 ? 0 : k < n ? std::size_t{wall_pairs.i[k]} : p.size();
-  };
-  forEachChunk(config_.threads, n, kWallChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    addWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_, first_body(begin), first_body(end),
-                          wall_results_);
-  });
+  wall_results_.resize(wall_pairs.size());
+  threaded_pairs_.setForces(p, neighbours_.bodyPairs(), config_.body_law, dt_, stats,
+                            neighbours_.stats().smallGeneration(), config_.threads, drifted,
+                            [&](std::size_t first, std::size_t end) {
+                              addWallForcesOfBodies(p, wall_pairs, config_.walls, config_.wall_law, dt_, first,
+                                                    end, wall_results_);
+                            });
   addWallStats(wall_pairs, config_.wall_law, wall_results_, stats);
+  pair_threads_ = threaded_pairs_.threadsRan();
 }
 
 void World::addLargeBodyForces(ForceStats& stats) {

@@ -159,12 +159,11 @@ class World {
   void resetEnergyAccounts();
 
  private:
-  /// The force stages of a step: pair forces, wall forces, large bodies, then the
-  /// statistics. `drifted`: right after kickAndDrift, which leaves every body's contact
-  /// sums at zero.
+  /// The force stages of a step: pair forces and wall forces (addSmallBodyForces), large
+  /// bodies, then the statistics. `drifted`: right after kickAndDrift, which leaves every
+  /// body's contact sums at zero.
   void computeForces(bool drifted);
-  void addBodyPairForces(bool drifted, ForceStats& stats);
-  void addSmallWallForces(ForceStats& stats);
+  void addSmallBodyForces(bool drifted, ForceStats& stats);
   void addLargeBodyForces(ForceStats& stats);
   /// The forces' statistics, the constraints' external work and the overlap check.
   void finishForceStatistics(const ForceStats& stats);

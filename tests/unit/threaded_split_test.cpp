@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -40,7 +42,8 @@ SerialForces serialForces(const World& world) {
   return serial;
 }
 
-// The threaded loop on a copy of the bed's bodies and pairs, its split set to `shares`.
+// The threaded loop on a copy of the bed's bodies and pairs, its split set to `shares`;
+// `own_bodies(bodies, first, end)`, if set, sees each run of bodies handed over.
 struct ThreadedRun {
   Particles bodies;
   PairList pairs;
@@ -48,12 +51,15 @@ struct ThreadedRun {
   std::vector<std::size_t> borders;  ///< bodyBorders of the call
   int threads_ran = 0;                ///< the team that ran the call
 };
-ThreadedRun runSplit(const World& world, const std::vector<double>& shares) {
+ThreadedRun runSplit(const World& world, const std::vector<double>& shares,
+                     const std::function<void(const Particles&, std::size_t, std::size_t)>& own_bodies = {}) {
   ThreadedRun run{world.particles(), world.neighbours().bodyPairs(), {}, {}};
   ThreadedPairForces forces;
   forces.setShares(shares);
+  std::function<void(std::size_t, std::size_t)> hand_over;
+  if (own_bodies) hand_over = [&](std::size_t first, std::size_t end) { own_bodies(run.bodies, first, end); };
   forces.setForces(run.bodies, run.pairs, world.config().body_law, world.dt(), run.stats,
-                   /*list_generation=*/1, static_cast<int>(shares.size()));
+                   /*list_generation=*/1, static_cast<int>(shares.size()), /*sums_zero=*/false, hand_over);
   run.borders = forces.bodyBorders();
   run.threads_ran = forces.threadsRan();
   return run;
@@ -89,6 +95,44 @@ TEST(ThreadedSplit, AnyBordersGiveTheSerialBits) {
     EXPECT_EQ(run.threads_ran, static_cast<int>(shares.size()));  // a thread a range ran
     const double first = static_cast<double>(run.borders[1]) / static_cast<double>(run.bodies.size());
     EXPECT_NEAR(first, shares[0], 0.1);
+    expectSerialBits(run.bodies, run.pairs, run.stats, serial);
+  }
+}
+
+// The bodies are handed to own_bodies (where the wall pairs' forces are added) each once,
+// and only when their sums hold every pair's addition: the serial loop's final bits. A body
+// handed over early, before the kept additions of the band at a range's start, would have
+// its wall forces added out of the serial order.
+TEST(ThreadedSplit, EachBodyIsHandedOverOnceWithAllItsPairsAdded) {
+  CRATER_NEEDS_OPENMP();
+  const auto world = makeBed(120);
+  ASSERT_GE(world->neighbours().bodyPairs().size(), 24 * kPairBlock);
+  const SerialForces serial = serialForces(*world);
+  const std::size_t n = serial.bodies.size();
+
+  const std::vector<std::vector<double>> splits = {
+      {0.5, 0.5}, {0.97, 0.03}, {0.03, 0.97}, {0.2, 0.3, 0.5}, {0.45, 0.1, 0.45}};
+  for (const std::vector<double>& shares : splits) {
+    SCOPED_TRACE(testing::Message() << shares.size() << " threads, first share " << shares[0]);
+    std::vector<std::atomic<int>> handed(n);
+    std::vector<ContactSums> seen(n);
+    const ThreadedRun run = runSplit(*world, shares, [&](const Particles& bodies, std::size_t first, std::size_t end) {
+      ASSERT_LE(first, end);
+      ASSERT_LE(end, n);
+      for (std::size_t b = first; b < end; ++b) {
+        handed[b].fetch_add(1, std::memory_order_relaxed);
+        seen[b] = bodies.sums[b];
+      }
+    });
+    std::size_t wrong_count = 0, early = 0;
+    for (std::size_t b = 0; b < n; ++b) {
+      wrong_count += handed[b].load() != 1;
+      early += !(seen[b] == serial.bodies.sums[b]);
+    }
+    EXPECT_EQ(wrong_count, 0u) << "bodies not handed over exactly once";
+    EXPECT_EQ(early, 0u) << "bodies handed over before all their pairs were added";
+    EXPECT_EQ(run.threads_ran, static_cast<int>(shares.size()));
+    // Handing over changes nothing else.
     expectSerialBits(run.bodies, run.pairs, run.stats, serial);
   }
 }
