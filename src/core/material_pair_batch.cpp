@@ -16,7 +16,7 @@ namespace {
 /// The table's constants of pairs [0, count) of a batch, one array a field.
 struct PairMaterialLanes {
   alignas(64) double mu[kPairBatch];
-  alignas(64) double dashpot_scale[kPairBatch];
+  alignas(64) double gamma[kPairBatch];  ///< the list's dashpot times the pair's dashpot_scale [kg/s]
   alignas(64) double hertz_modulus[kPairBatch];
   alignas(64) double mindlin[kPairBatch];
 };
@@ -26,7 +26,7 @@ void gatherMaterials(const BodyArrays& p, const PairArrays& q, std::size_t count
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t c = t.pairIndex(p.material[q.i[k]], p.material[q.j[k]]);
     lanes.mu[k] = t.mu[c];
-    lanes.dashpot_scale[k] = t.dashpot_scale[c];
+    lanes.gamma[k] = q.gamma[k] * t.dashpot_scale[c];
     if (hertz) {
       lanes.hertz_modulus[k] = t.hertz_modulus[c];
       lanes.mindlin[k] = t.mindlin[c];
@@ -52,9 +52,11 @@ std::int64_t materialBatchWith(const BodyArrays& p, const PairArrays& all, std::
                                const ContactLaw& law, double dt, PairBatch& out) {
   using B = WideBackend;
   constexpr std::size_t kLanes = B::kLanes;
-  const PairArrays q = all.from(begin);
+  const PairArrays listed = all.from(begin);
   PairMaterialLanes lanes;
-  gatherMaterials(p, q, count, *law.materials, law.hertz, lanes);
+  gatherMaterials(p, listed, count, *law.materials, law.hertz, lanes);
+  // The law reads each pair's dashpot from the lanes, its history from the list.
+  const PairArrays q(listed.i, listed.j, lanes.gamma, listed.xi, listed.touching);
   std::int64_t contacts = 0;
   std::size_t k = 0;
   if constexpr (B::kRecordGather) {
@@ -63,9 +65,8 @@ std::int64_t materialBatchWith(const BodyArrays& p, const PairArrays& all, std::
     if (coverBatch(p, q.i, q.j, count)) {
       const LawConstants<typename B::V> base(law, dt, B::mask(true), B::mask(false));
       for (; k + kLanes <= count; k += kLanes) {
-        contacts += lawOfGroup<B, kFriction, Normal, true>(groupFromRecords<B, kFriction>(*p.window, q.i + k, q.j + k),
-                                                           q, constantsOfGroup<B, Normal>(base, lanes, k), k, out,
-                                                           lanes.dashpot_scale);
+        contacts += lawOfGroup<B, kFriction, Normal>(groupFromRecords<B, kFriction>(*p.window, q.i + k, q.j + k),
+                                                           q, constantsOfGroup<B, Normal>(base, lanes, k), k, out);
       }
     }
   }
@@ -75,16 +76,15 @@ std::int64_t materialBatchWith(const BodyArrays& p, const PairArrays& all, std::
   if constexpr (kLanes > 1) {
     const LawConstants<typename B::V> base(law, dt, B::mask(true), B::mask(false));
     for (; k + kLanes <= count; k += kLanes) {
-      contacts += lawOfGroup<B, kFriction, Normal, true>(groupFromInputs<B, kFriction>(in, k), q,
-                                                         constantsOfGroup<B, Normal>(base, lanes, k), k, out,
-                                                         lanes.dashpot_scale);
+      contacts += lawOfGroup<B, kFriction, Normal>(groupFromInputs<B, kFriction>(in, k), q,
+                                                         constantsOfGroup<B, Normal>(base, lanes, k), k, out);
     }
   }
   const LawConstants<double> base(law, dt, true, false);
   for (; k < count; ++k) {
-    contacts += lawOfGroup<ScalarBackend, kFriction, Normal, true>(
+    contacts += lawOfGroup<ScalarBackend, kFriction, Normal>(
         groupFromInputs<ScalarBackend, kFriction>(in, k), q, constantsOfGroup<ScalarBackend, Normal>(base, lanes, k),
-        k, out, lanes.dashpot_scale);
+        k, out);
   }
   return contacts;
 }

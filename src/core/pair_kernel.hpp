@@ -213,16 +213,14 @@ inline PairGroup<B> groupFromRecords(const BodyRecordWindow& window, const std::
 
 /// The law (contact_law.hpp) of pairs [k, k + B::kLanes) of a batch from their geometry:
 /// their history (xi, touching) updated and their results stored at [k, k + kLanes) of
-/// `out`. Returns how many touch. kScaledDashpot (a law with a material table): each pair's
-/// dashpot is its list entry times dashpot_scale[k] (material_table.hpp).
-template <class B, bool kFriction, class Normal = LinearNormal, bool kScaledDashpot = false>
+/// `out`. Returns how many touch.
+template <class B, bool kFriction, class Normal = LinearNormal>
 inline std::int64_t lawOfGroup(const PairGroup<B>& group, const PairArrays& q, const LawConstants<typename B::V>& c,
-                               std::size_t k, PairBatch& out, const double* dashpot_scale = nullptr) {
+                               std::size_t k, PairBatch& out) {
   using V = typename B::V;
   const ContactGeometry<V>& g = group.g;
   ContactState<V> state{.gamma = B::load(q.gamma + k), .xi = kFriction ? B::load(q.xi + k) : V(0.0),
                         .was = B::loadStates(q.touching + k)};
-  if constexpr (kScaledDashpot) state.gamma = state.gamma * B::load(dashpot_scale + k);
   // The Hertz law's R* from the radii the group already holds; the linear law reads none.
   if constexpr (std::is_same_v<Normal, HertzNormal>) state.r_star = group.ra * group.rb / (group.ra + group.rb);
   const ContactResult<V> r = contactLaw<B, kFriction, Normal>(c, g, state);
