@@ -199,20 +199,25 @@ def test_paired_log_exponent_recovers_a_known_exponent_and_drops_non_positive_pa
 
 
 # ---------------------------------------------------------------- through plot_sweep.py
-def test_plot_sweep_reports_the_comparison_of_a_penetration_table(tmp_path):
-    pytest.importorskip("matplotlib")
+def plot_sweep(tmp_path, lines, *args):
+    """Writes `lines` as tmp_path/sweep.csv, runs scripts/plot_sweep.py on it with `args` into
+    tmp_path/plots and returns its fits.json."""
     import json
     import subprocess
+    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
+    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
+                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), *args, "--quiet"], check=True)
+    return json.loads((tmp_path / "plots" / "fits.json").read_text())
+
+
+def test_plot_sweep_reports_the_comparison_of_a_penetration_table(tmp_path):
+    pytest.importorskip("matplotlib")
     d = noisy(poncelet(V), 0.05e-3, 21)
     lines = ["run,speed,seed,status,max_depth,final_depth,impact_time"]
     for k, (v, dk) in enumerate(zip(V, d)):
         lines.append(f"r{k},{v:g},{k % 5 + 1},done,{dk!r},{0.9 * dk!r},")
-    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
-    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
-                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), "--kind", "penetration",
-                    "--x", "speed", "--quiet"], check=True)
-    fits = json.loads((tmp_path / "plots" / "fits.json").read_text())["max_depth"]["None"]
+    fits = plot_sweep(tmp_path, lines, "--kind", "penetration", "--x", "speed")["max_depth"]["None"]
     assert fits["comparison"]["best"] == "poncelet"
     assert fits["comparison"]["significant"]
     assert fits["poncelet"]["B"] == pytest.approx(PONCELET[1], rel=0.1)
@@ -221,8 +226,6 @@ def test_plot_sweep_reports_the_comparison_of_a_penetration_table(tmp_path):
 
 def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp_path):
     pytest.importorskip("matplotlib")
-    import json
-    import subprocess
     # Beds differ by up to 30 % from seed to seed; "wide" adds 1 % +- 0.3 % to each bed's
     # depth (passes), "deep" adds 10 % (fails), in the sweep file's order study, wide, deep.
     rng = np.random.default_rng(5)
@@ -235,12 +238,8 @@ def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp
             for seed in (1, 2, 3):
                 d = base[seed] * speed / 35 * factor[setup]()
                 lines.append(f"{setup}-{speed}-{seed},{setup},{speed},{seed},done,{d!r},{d!r},0.001")
-    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
-    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
-                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), "--kind", "convergence",
-                    "--x", "bed_size", "--group", "speed", "--ensemble", "seed", "--quiet"], check=True)
-    fits = json.loads((tmp_path / "plots" / "fits.json").read_text())
+    fits = plot_sweep(tmp_path, lines, "--kind", "convergence", "--x", "bed_size", "--group", "speed",
+                      "--ensemble", "seed")
     assert fits["reference"] == "study"
     for speed in ("35", "65"):
         wide = fits["paired"][speed]["wide"]["max_depth"]
@@ -252,8 +251,6 @@ def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp
 
 def test_plot_sweep_convergence_pairs_the_spin_drift_of_each_seed(tmp_path):
     pytest.importorskip("matplotlib")
-    import json
-    import subprocess
     # Offsets x(-1000) = +d_s / 2 and x(+1000) = -d_s / 2, so the drift of seed s is d_s;
     # the "stiff" set-up scales each seed's drift by 0.8: r = -20 % on every seed.
     drifts = {1: 15e-3, 2: 22e-3, 3: 21e-3}
@@ -262,12 +259,9 @@ def test_plot_sweep_convergence_pairs_the_spin_drift_of_each_seed(tmp_path):
         for omega, sign in ((-1000, 0.5), (1000, -0.5)):
             for seed, d in drifts.items():
                 lines.append(f"{kn}-{omega}-{seed},{kn},{omega},{seed},done,0.03,0.03,{sign * d * scale!r}")
-    (tmp_path / "sweep.csv").write_text("\n".join(lines) + "\n")
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot_sweep.py")
-    subprocess.run([sys.executable, script, "--table", str(tmp_path / "sweep.csv"), "--runs",
-                    str(tmp_path / "runs"), "--out", str(tmp_path / "plots"), "--kind", "convergence",
-                    "--x", "kn", "--group", "omega", "--ensemble", "seed", "--quiet"], check=True)
-    drift = json.loads((tmp_path / "plots" / "fits.json").read_text())["paired"]["drift"]["1000"]["stiff"]
+    fits = plot_sweep(tmp_path, lines, "--kind", "convergence", "--x", "kn", "--group", "omega",
+                      "--ensemble", "seed")
+    drift = fits["paired"]["drift"]["1000"]["stiff"]
     assert drift["n"] == 3 and drift["mean"] == pytest.approx(-0.2)
     assert drift["reference_mm"] == pytest.approx([15.0, 22.0, 21.0])
     assert not drift["passes"]
