@@ -362,7 +362,7 @@ inline bool mayRaiseWorst(const PairBatch& r, std::size_t count, double worst) {
 /// that has it, if it is above the block's so far; the ratios are divided out only where
 /// mayRaiseWorst says one could be (in a bed that is a few batches a step: the list goes up
 /// the bed, and the deepest grains, which overlap most, come first).
-inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
+[[gnu::always_inline]] inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
                           PairBlockStats& s) {
   constexpr std::size_t kLanes = 8;
   alignas(64) double normal[kLanes] = {}, slip[kLanes] = {};
