@@ -72,6 +72,7 @@ if(CRATER_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Align's cache-line allocator
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -95,7 +96,7 @@ function(crater_layer name dir)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE crater_warnings)
 endfunction()
 
-crater_layer(crater_core core Eigen3::Eigen)
+crater_layer(crater_core core Eigen3::Eigen Boost::headers)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(crater_core PRIVATE OpenMP::OpenMP_CXX)
 endif()

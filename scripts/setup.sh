@@ -20,7 +20,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev ffmpeg
-  libcpp-httplib-dev libcgal-dev libgmp-dev libmpfr-dev
+  libcpp-httplib-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-pytest
   pybind11-dev python3-dev
   clang libclang-rt-dev llvm

@@ -57,8 +57,8 @@ struct StealMeter {
   double share() const { return sum.total > 0 ? sum.stolen / sum.total : 0.0; }
 };
 
-template <class T>
-double bytesOf(const std::vector<T>& v) {
+template <class T, class Allocator>
+double bytesOf(const std::vector<T, Allocator>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
@@ -156,7 +156,7 @@ BenchFigures benchFigures(const World& world, int threads, std::int64_t steps, d
   const WorldState state = world.exportState();
   const Particles& p = state.particles;
   double body_bytes = bytesOf(p.id) + bytesOf(p.kind) + bytesOf(p.rotation) + bytesOf(state.index_of_id);
-  for (const std::vector<double>* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega,
+  for (const AlignedVector<double>* v : {&p.x, &p.y, &p.vx, &p.vy, &p.vx_pred, &p.vy_pred, &p.omega,
                                        &p.angle, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia,
                                        &p.gravity_scale}) {
     body_bytes += bytesOf(*v);

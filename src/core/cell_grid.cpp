@@ -8,7 +8,7 @@
 
 namespace crater {
 
-void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
+void CellGrid::build(std::span<const double> x, std::span<const double> y,
                      const std::vector<std::uint32_t>& members, double cell_size,
                      std::size_t max_cells, int threads) {
   // The two passes over the members run in fixed chunks (kBodyChunk), on up to `threads`

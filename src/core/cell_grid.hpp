@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace crater {
@@ -14,7 +15,7 @@ class CellGrid {
   /// Bins the bodies listed in `members` (indices into x, y). The grid covers their
   /// bounding box with cells of side >= cell_size [m], at most max_cells of them, on up to
   /// `threads` threads: the same grid for any number.
-  void build(const std::vector<double>& x, const std::vector<double>& y,
+  void build(std::span<const double> x, std::span<const double> y,
              const std::vector<std::uint32_t>& members, double cell_size, std::size_t max_cells,
              int threads = 1);
 

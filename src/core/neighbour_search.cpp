@@ -59,7 +59,7 @@ void NeighbourSearch::start(const Particles& p, const Walls& walls, const Contac
   large_.clear();
   is_large_.assign(n, 0);
   if (n > 0) {
-    std::vector<double> radii(p.radius);
+    std::vector<double> radii(p.radius.begin(), p.radius.end());
     std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
     const double median = radii[n / 2];
     for (std::uint32_t k = 0; k < n; ++k) {

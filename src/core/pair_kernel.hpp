@@ -362,6 +362,7 @@ inline bool mayRaiseWorst(const PairBatch& r, std::size_t count, double worst) {
 /// that has it, if it is above the block's so far; the ratios are divided out only where
 /// mayRaiseWorst says one could be (in a bed that is a few batches a step: the list goes up
 /// the bed, and the deepest grains, which overlap most, come first).
+/// Always inlined: GCC 12 otherwise leaves it a call of its own, about 1 % of a step.
 [[gnu::always_inline]] inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
                           PairBlockStats& s) {
   constexpr std::size_t kLanes = 8;

@@ -6,19 +6,21 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/aligned_vector.hpp"
+
 namespace crater {
 
 struct PairList {
-  std::vector<std::uint32_t> i;   ///< first body, i < j for body pairs
-  std::vector<std::uint32_t> j;   ///< second body, or the wall index for wall lists
-  std::vector<double> gamma;      ///< dashpot of the pair [kg/s]
-  std::vector<double> xi;         ///< tangential displacement [m]; 0 when not touching;
+  AlignedVector<std::uint32_t> i;   ///< first body, i < j for body pairs
+  AlignedVector<std::uint32_t> j;   ///< second body, or the wall index for wall lists
+  AlignedVector<double> gamma;      ///< dashpot of the pair [kg/s]
+  AlignedVector<double> xi;         ///< tangential displacement [m]; 0 when not touching;
                                   ///< empty when the pairs' law has no friction
   /// Whether push() and the builds give each pair a tangential history (xi): false for a
   /// frictionless law, which then keeps 8 bytes a pair less.
   bool keep_history = true;
   /// state at the last evaluation: 0 apart, 1 touching and pushing, 2 touching but clipped
-  std::vector<std::uint8_t> touching;
+  AlignedVector<std::uint8_t> touching;
 
   std::size_t size() const { return i.size(); }
   void clear() {

@@ -31,9 +31,9 @@ std::uint32_t Particles::add(const BodySpec& spec, double thickness) {
 }
 
 namespace {
-template <class T>
-void permuteArray(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(v.size());
+template <class Vector>
+void permuteArray(Vector& v, const std::vector<std::uint32_t>& order) {
+  Vector out(v.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
   v.swap(out);
 }

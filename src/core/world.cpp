@@ -179,14 +179,14 @@ void World::sortSpatially() {
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (n < 2) return;
-  std::vector<double> radii(p.radius);
+  std::vector<double> radii(p.radius.begin(), p.radius.end());
   std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
   const double strip_width = 2.0 * radii[n / 2];
   const auto [x_low, x_high] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [y_low, y_high] = std::minmax_element(p.y.begin(), p.y.end());
   const bool columns = *x_high - *x_low > *y_high - *y_low;
-  const std::vector<double>& across = columns ? p.x : p.y;  // which strip
-  const std::vector<double>& along = columns ? p.y : p.x;   // where in it
+  const AlignedVector<double>& across = columns ? p.x : p.y;  // which strip
+  const AlignedVector<double>& along = columns ? p.y : p.x;   // where in it
   const double start = columns ? *x_low : *y_low;
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t k = 0; k < n; ++k) order[k] = k;
@@ -441,9 +441,9 @@ Snapshot World::snapshot(bool with_contacts) const {
   s.kn = config_.body_law.kn;
   s.id = p.id;
   s.kind = p.kind;
-  s.x = p.x;
-  s.y = p.y;
-  auto to_float = [](const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); };
+  s.x.assign(p.x.begin(), p.x.end());
+  s.y.assign(p.y.begin(), p.y.end());
+  auto to_float = [](const auto& v) { return std::vector<float>(v.begin(), v.end()); };
   s.vx = to_float(p.vx);
   s.vy = to_float(p.vy);
   s.omega = to_float(p.omega);

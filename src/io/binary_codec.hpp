@@ -26,8 +26,8 @@ class BinaryWriter {
   void put(const T& value) {
     out_.append(reinterpret_cast<const char*>(&value), sizeof value);
   }
-  template <class T>
-  void putArray(const std::vector<T>& values) {
+  template <class T, class Allocator>
+  void putArray(const std::vector<T, Allocator>& values) {
     put<std::uint64_t>(values.size());
     out_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }

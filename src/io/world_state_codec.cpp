@@ -11,6 +11,13 @@ std::vector<T> getVector(BinaryReader& in) {
   return in.getArray<T>(in.remaining() / sizeof(T));
 }
 
+// The next array into `v`, whatever its allocator.
+template <class Vector>
+void readInto(BinaryReader& in, Vector& v) {
+  const auto values = getVector<typename Vector::value_type>(in);
+  v.assign(values.begin(), values.end());
+}
+
 void encodePairs(BinaryWriter& out, const PairList& pairs) {
   out.putArray(pairs.i);
   out.putArray(pairs.j);
@@ -21,11 +28,11 @@ void encodePairs(BinaryWriter& out, const PairList& pairs) {
 
 PairList decodePairs(BinaryReader& in) {
   PairList pairs;
-  pairs.i = getVector<std::uint32_t>(in);
-  pairs.j = getVector<std::uint32_t>(in);
-  pairs.gamma = getVector<double>(in);
-  pairs.xi = getVector<double>(in);
-  pairs.touching = getVector<std::uint8_t>(in);
+  readInto(in, pairs.i);
+  readInto(in, pairs.j);
+  readInto(in, pairs.gamma);
+  readInto(in, pairs.xi);
+  readInto(in, pairs.touching);
   return pairs;
 }
 
@@ -87,7 +94,7 @@ WorldState decodeWorldState(BinaryReader& in) {
   WorldState s;
   eachParticleArray(
       s.particles,
-      [&](auto& v) { v = getVector<typename std::decay_t<decltype(v)>::value_type>(in); },
+      [&](auto& v) { readInto(in, v); },
       [&](double ContactSums::*field) {
         const std::vector<double> column = getVector<double>(in);
         // Four arrays of different lengths cannot be one array of sums.

@@ -149,7 +149,7 @@ py::dict energyDict(PyWorld& w) {
 template <auto kMember>
 py::array doubleView(py::object self) {
   PyWorld& w = self.cast<PyWorld&>();
-  const std::vector<double>& v = w.particles().*kMember;
+  const auto& v = w.particles().*kMember;
   return view(v.data(), v.size(), sizeof(double), viewOwner(self));
 }
 
@@ -157,7 +157,7 @@ py::array doubleView(py::object self) {
 template <double ContactSums::*kField>
 py::array sumsView(py::object self) {
   PyWorld& w = self.cast<PyWorld&>();
-  const std::vector<ContactSums>& sums = w.particles().sums;
+  const auto& sums = w.particles().sums;
   const double* first = sums.empty() ? nullptr : &(sums.front().*kField);
   return view(first, sums.size(), sizeof(ContactSums), viewOwner(self));
 }

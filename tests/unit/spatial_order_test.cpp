@@ -34,9 +34,9 @@ std::uint32_t longestReach(const World& world) {
 
 // Along the body list, the strip (of `across`, two median radii wide) never goes back, and
 // within a strip `along` never does.
-void expectStrips(const Particles& p, const std::vector<double>& across, const std::vector<double>& along) {
+void expectStrips(const Particles& p, const AlignedVector<double>& across, const AlignedVector<double>& along) {
   const double low = *std::min_element(across.begin(), across.end());
-  std::vector<double> radii(p.radius);
+  std::vector<double> radii(p.radius.begin(), p.radius.end());
   std::nth_element(radii.begin(), radii.begin() + static_cast<long>(radii.size() / 2), radii.end());
   const double width = 2.0 * radii[radii.size() / 2];
   auto strip = [&](std::size_t k) { return std::floor((across[k] - low) / width); };
