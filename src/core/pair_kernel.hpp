@@ -363,8 +363,8 @@ inline bool mayRaiseWorst(const PairBatch& r, std::size_t count, double worst) {
 /// mayRaiseWorst says one could be (in a bed that is a few batches a step: the list goes up
 /// the bed, and the deepest grains, which overlap most, come first).
 /// Always inlined: GCC 12 otherwise leaves it a call of its own, about 1 % of a step.
-[[gnu::always_inline]] inline void addBatchStats(const PairBatch& r, std::size_t begin, std::size_t count,
-                          PairBlockStats& s) {
+[[gnu::always_inline]] inline void addBatchStats(const PairBatch& r, std::size_t begin,
+                                                 std::size_t count, PairBlockStats& s) {
   constexpr std::size_t kLanes = 8;
   alignas(64) double normal[kLanes] = {}, slip[kLanes] = {};
   std::size_t k = 0;

@@ -11,11 +11,11 @@
 namespace crater {
 
 struct PairList {
-  AlignedVector<std::uint32_t> i;   ///< first body, i < j for body pairs
-  AlignedVector<std::uint32_t> j;   ///< second body, or the wall index for wall lists
-  AlignedVector<double> gamma;      ///< dashpot of the pair [kg/s]
-  AlignedVector<double> xi;         ///< tangential displacement [m]; 0 when not touching;
-                                  ///< empty when the pairs' law has no friction
+  AlignedVector<std::uint32_t> i;       ///< first body, i < j for body pairs
+  AlignedVector<std::uint32_t> j;       ///< second body, or the wall index for wall lists
+  AlignedVector<double> gamma;          ///< dashpot of the pair [kg/s]
+  AlignedVector<double> xi;             ///< tangential displacement [m]; 0 when not touching;
+                                        ///< empty when the pairs' law has no friction
   /// Whether push() and the builds give each pair a tangential history (xi): false for a
   /// frictionless law, which then keeps 8 bytes a pair less.
   bool keep_history = true;

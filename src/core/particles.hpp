@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "core/aligned_vector.hpp"
-
 #include "core/snapshot.hpp"
 
 namespace crater {
@@ -48,20 +47,20 @@ struct Particles {
   std::vector<std::uint32_t> id;
   std::vector<BodyKind> kind;
   std::vector<RotationMode> rotation;
-  AlignedVector<double> x, y;             ///< centre [m]
-  AlignedVector<double> vx, vy;           ///< velocity [m/s] (half-step in velocity Verlet)
+  AlignedVector<double> x, y;           ///< centre [m]
+  AlignedVector<double> vx, vy;         ///< velocity [m/s] (half-step in velocity Verlet)
   /// Velocity predicted at the force evaluation time, v(t) + dt a(t) in velocity Verlet:
   /// the dashpot must see the velocity at the same instant as the positions, or it lags
   /// by half a step and the restitution error becomes first order in dt [m/s].
   AlignedVector<double> vx_pred, vy_pred;
-  AlignedVector<double> omega;            ///< angular velocity [rad/s]
-  AlignedVector<double> angle;            ///< rotation since start [rad]
-  AlignedVector<ContactSums> sums;        ///< contact force, torque and |F_n| sum
-  AlignedVector<double> radius;           ///< [m]
-  AlignedVector<double> mass;             ///< m = rho pi r^2 t [kg]
-  AlignedVector<double> inv_mass;         ///< 1/m, 0 for fixed bodies [1/kg]
-  AlignedVector<double> inv_inertia;      ///< 1/I, I = m r^2 / 2; 0 unless rotation is free [1/(kg m^2)]
-  AlignedVector<double> gravity_scale;    ///< 1 for mobile bodies, 0 for fixed ones [-]
+  AlignedVector<double> omega;          ///< angular velocity [rad/s]
+  AlignedVector<double> angle;          ///< rotation since start [rad]
+  AlignedVector<ContactSums> sums;      ///< contact force, torque and |F_n| sum
+  AlignedVector<double> radius;         ///< [m]
+  AlignedVector<double> mass;           ///< m = rho pi r^2 t [kg]
+  AlignedVector<double> inv_mass;       ///< 1/m, 0 for fixed bodies [1/kg]
+  AlignedVector<double> inv_inertia;    ///< 1/I, I = m r^2 / 2; 0 unless rotation is free [1/(kg m^2)]
+  AlignedVector<double> gravity_scale;  ///< 1 for mobile bodies, 0 for fixed ones [-]
   std::vector<std::uint8_t> material;   ///< material index (BodySpec::material)
 
   std::size_t size() const { return x.size(); }
