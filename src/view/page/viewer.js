@@ -492,6 +492,7 @@ async function start() {
   }
   const run = state.run;
   $('run-name').textContent = `${run.scene || ''}  ${run.run_dir}`;
+  $('run-name').title = $('run-name').textContent;
   fillSelect($('colour'), run.colour_modes, run.colour);
   fillSelect($('colormap'), run.colormaps, run.colormap);
   $('chains').checked = Boolean(run.force_chains);
