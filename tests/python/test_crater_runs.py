@@ -141,4 +141,4 @@ def test_examples_run_at_a_tiny_size(crater_module, tmp_path):
     assert (depths[:, 1] > 0).all() and depths[1, 1] > depths[0, 1]  # faster goes deeper
     intruder = np.loadtxt(tmp_path / "driven_intruder.py" / "intruder.csv", delimiter=",", skiprows=1)
     assert np.all(np.diff(intruder[:, 1]) > 0)  # driven down throughout
-    assert intruder[:, 3].mean() > 0  # the bed pushes it up
+    assert intruder[:, 3].mean() > 0 and intruder[:, 5].mean() > 0  # the bed pushes it up
