@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """Which penetration runs end buried, and how early that is decided (docs/reproduction.md,
 "Two outcomes on one bed"). For every run of a penetration sweep at v >= --min-speed it takes
-the projectile's velocity --lag seconds after its first contact (trajectory.csv), in units
-of the impact speed v0, and whether the run ends buried (final depth > D/2). Prints, per
+the projectile's velocity at the first row of trajectory.csv --lag seconds or more after its
+first contact (rows are output.interval apart), in units of the impact speed v0, and whether the run ends buried (final depth > D/2). Prints, per
 diameter, the downward speed -vy/v0 and the sideways speed |vx|/v0 of each outcome, and the
 threshold on -vy/v0 that best separates the two outcomes with the runs it misclassifies.
 
-    /usr/bin/python3 scripts/penetration_outcome.py runs/penetration [--lag 1e-4] [--min-speed 20]
+    /usr/bin/python3 scripts/penetration_outcome.py runs/penetration [--lag 2e-4] [--min-speed 20]
 """
 import argparse
 import csv
@@ -17,10 +17,11 @@ import numpy as np
 
 
 def velocity_after(trajectory, time):
-    """(vx, vy) [m/s] at the first row of a trajectory table (t, x, y, vx, vy, ...) at or after
-    `time` [s]; None when the table ends before it."""
+    """(t, vx, vy) [s, m/s] at the first row of a trajectory table (t, x, y, vx, vy, ...) at or
+    after `time` [s]; None when the table ends before it. The rows are output.interval apart,
+    so t can lie up to one interval after `time`."""
     k = int(np.searchsorted(trajectory[:, 0], time))
-    return None if k >= len(trajectory) else (float(trajectory[k, 3]), float(trajectory[k, 4]))
+    return None if k >= len(trajectory) else tuple(float(trajectory[k, c]) for c in (0, 3, 4))
 
 
 def best_threshold(values, buried):
@@ -46,12 +47,13 @@ def read_runs(sweep_dir, lag, min_speed):
             folder = os.path.join(sweep_dir, "runs", r["run"])
             summary = json.load(open(os.path.join(folder, "summary.json")))["projectile"]
             trajectory = np.loadtxt(os.path.join(folder, "trajectory.csv"), delimiter=",", skiprows=1)
-            v = velocity_after(trajectory, summary["impact_time"] + lag)
-            if v is None:
+            sample = velocity_after(trajectory, summary["impact_time"] + lag)
+            if sample is None:
                 continue
+            t, vx, vy = sample
             d, v0 = float(r["diameter"]), float(r["speed"])
             rows.append({"D": d, "v0": v0, "seed": r["seed"], "buried": float(r["final_depth"]) > 0.5 * d,
-                         "vx": abs(v[0]) / v0, "down": -v[1] / v0})
+                         "after": t - summary["impact_time"], "vx": abs(vx) / v0, "down": -vy / v0})
     return rows
 
 
@@ -62,11 +64,13 @@ def span(values):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep_dir")
-    parser.add_argument("--lag", type=float, default=1e-4, help="time after first contact [s]")
+    parser.add_argument("--lag", type=float, default=2e-4, help="time after first contact [s]")
     parser.add_argument("--min-speed", type=float, default=20.0, help="least impact speed [m/s]")
     args = parser.parse_args()
     rows = read_runs(args.sweep_dir, args.lag, args.min_speed)
-    print(f"velocity {args.lag * 1e3:g} ms after first contact, runs at v >= {args.min_speed:g} m/s; "
+    after = [r["after"] * 1e3 for r in rows]
+    print(f"velocity at the first stored sample {args.lag * 1e3:g} ms or more after first contact "
+          f"({min(after):.3f}-{max(after):.3f} ms after it), runs at v >= {args.min_speed:g} m/s; "
           "median [range] in units of the impact speed")
     print("| D | runs | buried | -vy/v0 buried | -vy/v0 not buried | \\|vx\\|/v0 buried | "
           "\\|vx\\|/v0 not buried | threshold on -vy/v0 | misclassified |")

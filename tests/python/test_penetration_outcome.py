@@ -15,8 +15,8 @@ import penetration_outcome as po  # noqa: E402
 
 def test_velocity_after_takes_the_first_row_at_or_after_the_time():
     t = np.array([[0.0, 0, 0, 1.0, -40.0], [1e-4, 0, 0, 2.0, -8.0], [2e-4, 0, 0, 3.0, -6.0]])
-    assert po.velocity_after(t, 1e-4) == (2.0, -8.0)
-    assert po.velocity_after(t, 1.5e-4) == (3.0, -6.0)
+    assert po.velocity_after(t, 1e-4) == (1e-4, 2.0, -8.0)
+    assert po.velocity_after(t, 1.5e-4) == (2e-4, 3.0, -6.0)
     assert po.velocity_after(t, 3e-4) is None
 
 
@@ -60,5 +60,5 @@ def test_read_runs_keeps_fast_runs_and_scales_by_the_impact_speed(tmp_path):
     assert len(runs) == 2
     a = next(r for r in runs if r["buried"])
     b = next(r for r in runs if not r["buried"])
-    assert a["down"] == 8.0 / 40 and a["vx"] == 2.0 / 40
+    assert a["down"] == 8.0 / 40 and a["vx"] == 2.0 / 40 and a["after"] == 1e-4
     assert b["down"] == 1.0 / 40 and b["vx"] == 6.0 / 40
