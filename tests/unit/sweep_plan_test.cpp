@@ -193,15 +193,16 @@ TEST(SweepPlan, ShippedSpinStudies) {
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
-// three bed seeds (paired), and each (set-up, seed) has its own bed where the set-up shapes it.
+// bed seeds (paired: 1-3, or 1-8 for the finer time-step row), and each (set-up, seed) has its
+// own bed where the set-up shapes it.
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
     const char* file;
-    std::size_t runs, beds;
+    std::size_t runs, beds, seeds = 3;
   } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
-                {"time_step_fine_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
+                {"time_step_fine_steel_sweep.yaml", 2 * 8, 2 * 8, 8}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
                 {"spin_perturbation_sweep.yaml", 2 * 2 * 3, 3}};
@@ -212,9 +213,9 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
     EXPECT_EQ(plan.def.plot.kind, "convergence") << f.file;
     std::map<std::string, std::set<std::uint64_t>> seeds;  // set-up -> its bed seeds
     for (const PlannedRun& run : plan.runs) seeds[run.labels.front()].insert(run.scene.bed.seed);
-    for (const auto& [setup, s] : seeds) {
-      EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3})) << f.file << " " << setup;
-    }
+    std::set<std::uint64_t> expected;
+    for (std::uint64_t seed = 1; seed <= f.seeds; ++seed) expected.insert(seed);
+    for (const auto& [setup, s] : seeds) EXPECT_EQ(s, expected) << f.file << " " << setup;
   }
 }
 
