@@ -23,7 +23,7 @@ import numpy as np
 
 import crater
 
-GRAVITY_Y = -9.81  # m/s^2, the scene's gravity
+GRAVITY_Y = -9.81  # m/s^2: the scene's gravity, and the share chunk_mean_force_y takes off
 
 # A steel disk of 8 mm just above a bed of 2,000 glass disks of 1.5 mm (scenes/default.yaml's).
 SCENE = """
@@ -32,10 +32,9 @@ contact: {kn: 2.5e6, kt_ratio: 0.2857, restitution: 0.5, friction: 0.5}
 domain: {width: 0.08, height: 0.2}
 walls: {left: true, right: true, bottom: true, top: false}
 bed: {size: {kind: mono, diameter: 1.5e-3}, density: 2500, count: 2000, seed: 1}
-gravity: [0, -9.81]
 projectile: {diameter: 8.0e-3, density: 7800, velocity: [0, -0.2]}
 time: {end: 0.05}
-"""
+""" + f"gravity: [0, {GRAVITY_Y}]\n"
 
 
 def intruder_scene(tiny):
@@ -75,8 +74,8 @@ def main():
     while y_contact - world.y[k] < depth_wanted:
         world.set_velocity(intruder, (0.0, -args.speed))
         world.step(chunk)
-        rows.append((world.time, y_contact - world.y[k], world.fx[k], world.fy[k], world.contact_force[k],
-                     chunk_mean_force_y(world, k, -args.speed, chunk)))
+        rows.append((world.time, y_contact - world.y[k], world.fx[k], world.fy[k],
+                     world.contact_force[k], chunk_mean_force_y(world, k, -args.speed, chunk)))
     os.makedirs(args.out, exist_ok=True)
     table = np.array(rows)
     np.savetxt(os.path.join(args.out, "intruder.csv"), table, delimiter=",",

@@ -2,9 +2,10 @@
 """Which penetration runs end buried, and how early that is decided (docs/reproduction.md,
 "Two outcomes on one bed"). For every run of a penetration sweep at v >= --min-speed it takes
 the projectile's velocity at the first row of trajectory.csv --lag seconds or more after its
-first contact (rows are output.interval apart), in units of the impact speed v0, and whether the run ends buried (final depth > D/2). Prints, per
-diameter, the downward speed -vy/v0 and the sideways speed |vx|/v0 of each outcome, and the
-threshold on -vy/v0 that best separates the two outcomes with the runs it misclassifies.
+first contact (rows are output.interval apart), in units of the impact speed v0, and whether
+the run ends buried (final depth > D/2). Prints, per diameter, the downward speed -vy/v0 and
+the sideways speed |vx|/v0 of each outcome, and the threshold on -vy/v0 that best separates
+the two outcomes with the runs it misclassifies.
 
     /usr/bin/python3 scripts/penetration_outcome.py runs/penetration [--lag 2e-4] [--min-speed 20]
 """
@@ -38,7 +39,8 @@ def best_threshold(values, buried):
 
 def read_runs(sweep_dir, lag, min_speed):
     """One dict per finished run of the sweep at v >= min_speed: D [m], v0, seed, buried, and the
-    velocity `lag` after first contact in units of v0."""
+    velocity at the first trajectory row `lag` or more after first contact (`after` [s] past
+    it) in units of v0."""
     rows = []
     with open(os.path.join(sweep_dir, "sweep.csv")) as table:
         for r in csv.DictReader(table):
@@ -46,13 +48,15 @@ def read_runs(sweep_dir, lag, min_speed):
                 continue
             folder = os.path.join(sweep_dir, "runs", r["run"])
             summary = json.load(open(os.path.join(folder, "summary.json")))["projectile"]
-            trajectory = np.loadtxt(os.path.join(folder, "trajectory.csv"), delimiter=",", skiprows=1)
+            trajectory = np.loadtxt(os.path.join(folder, "trajectory.csv"), delimiter=",",
+                                    skiprows=1)
             sample = velocity_after(trajectory, summary["impact_time"] + lag)
             if sample is None:
                 continue
             t, vx, vy = sample
             d, v0 = float(r["diameter"]), float(r["speed"])
-            rows.append({"D": d, "v0": v0, "seed": r["seed"], "buried": float(r["final_depth"]) > 0.5 * d,
+            rows.append({"D": d, "v0": v0, "seed": r["seed"],
+                         "buried": float(r["final_depth"]) > 0.5 * d,
                          "after": t - summary["impact_time"], "vx": abs(vx) / v0, "down": -vy / v0})
     return rows
 
