@@ -119,7 +119,9 @@ Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& 
   Renderer renderer(panel);
   Image image;
   for (int k = 0; k < n; ++k) {
-    OverlayDef parts{true, panel.overlay.scale_bar && k == 0, false};
+    OverlayDef parts = OverlayDef::none();
+    parts.time = true;
+    parts.scale_bar = panel.overlay.scale_bar && k == 0;
     if (options.letters) parts.time_prefix = panelLetter(k);
     if (static_cast<std::size_t>(k) < options.captions.size()) {
       parts.time_prefix += options.captions[static_cast<std::size_t>(k)];

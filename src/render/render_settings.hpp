@@ -34,6 +34,8 @@ struct OverlayDef {
   /// Text before the time stamp: a sheet panel's letter and caption, "(a) " [ASCII].
   std::string time_prefix;
   bool any() const { return time || scale_bar || colour_bar; }
+  /// No overlay at all: the bare frame.
+  static OverlayDef none() { return {.time = false, .scale_bar = false, .colour_bar = false, .time_prefix = {}}; }
 };
 
 struct RenderSettings {

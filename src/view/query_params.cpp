@@ -10,7 +10,10 @@ namespace crater {
 namespace {
 
 std::string shown(const std::string& text) {
-  return text.size() > 40 ? "'" + text.substr(0, 40) + "...'" : "'" + text + "'";
+  std::string quoted = "'";
+  quoted.append(text, 0, 40);
+  quoted.append(text.size() > 40 ? "...'" : "'");
+  return quoted;
 }
 
 std::string formatBound(double v) {

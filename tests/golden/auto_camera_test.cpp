@@ -87,7 +87,7 @@ TEST(AutoCamera, PictureShowsTheBedTopAndProjectileAndCutsTheSky) {
   RenderSettings settings;
   settings.width = 120;
   settings.height = 120;
-  settings.overlay = {false, false, false};
+  settings.overlay = OverlayDef::none();
   settings.camera.mode = Camera::Mode::kAuto;
   Renderer renderer(settings);
   const Image image = renderer.render(s);

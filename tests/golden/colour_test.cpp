@@ -102,7 +102,7 @@ TEST(ColourModes, DiskCentreHasTheColourMapColourOfItsValue) {
       RenderSettings settings;
       settings.width = 128;
       settings.height = 96;
-      settings.overlay = {false, false, false};
+      settings.overlay = OverlayDef::none();
       settings.colour = mode_case.mode;
       settings.colormap = map;
       settings.range = mode_case.range;
@@ -151,7 +151,7 @@ TEST(Photoelastic, ShaderMatchesTheFormulaAtTheDiskCentre) {
   RenderSettings settings;
   settings.width = 128;
   settings.height = 96;
-  settings.overlay = {false, false, false};
+  settings.overlay = OverlayDef::none();
   settings.colour = "photoelastic";
   settings.fringe_value = fringe;
   Renderer renderer(settings);
@@ -177,7 +177,7 @@ TEST(Projectile, MarkerTurnsWithTheBody) {
   RenderSettings settings;
   settings.width = 128;
   settings.height = 96;
-  settings.overlay = {false, false, false};
+  settings.overlay = OverlayDef::none();
   const View view = makeView(settings.camera, s, 128, 96, 0, 0, 128, 96);
   Renderer renderer(settings);
   // A point up and to the right of the centre lies in the body's first (dark) quadrant at

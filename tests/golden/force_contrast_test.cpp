@@ -59,7 +59,7 @@ TEST(ForceContrast, DisksOfKnownForceHaveTheirColourUnderThePercentileRange) {
   RenderSettings settings;
   settings.width = 200;
   settings.height = 200;
-  settings.overlay = {false, false, false};
+  settings.overlay = OverlayDef::none();
   Renderer renderer(settings);
   const Image image = renderer.render(s);
   const View view = makeView(settings.camera, s, 200, 200, 0, 0, 200, 200);
@@ -89,7 +89,7 @@ TEST(ForceContrast, LogScalePutsKnownForcesAtKnownEntries) {
     RenderSettings settings;
     settings.width = 160;
     settings.height = 40;
-    settings.overlay = {false, false, false};
+    settings.overlay = OverlayDef::none();
     settings.colormap = map;
     settings.colour_scale = "log";
     settings.range = std::pair{0.01, 10.0};

@@ -34,7 +34,7 @@ RenderSettings photoelastic200() {
   RenderSettings s;
   s.width = 200;
   s.height = 200;
-  s.overlay = {false, false, false};
+  s.overlay = OverlayDef::none();
   s.colour = "photoelastic";
   s.colormap = "auto";
   s.fringe_value = kFringe;

@@ -13,7 +13,7 @@ RenderSettings small(int width = 128, int height = 96) {
   RenderSettings s;
   s.width = width;
   s.height = height;
-  s.overlay = {false, false, false};
+  s.overlay = OverlayDef::none();
   return s;
 }
 

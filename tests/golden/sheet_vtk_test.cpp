@@ -35,7 +35,9 @@ TEST(FigureSheet, ThreePanelsOnOneScale) {
   panel.height = 128;
   panel.force_chains = true;
   panel.overlay = {};
-  const Image sheet = renderSheet(fallingProjectile(), panel, {4});
+  SheetOptions options;
+  options.gap = 4;
+  const Image sheet = renderSheet(fallingProjectile(), panel, options);
   // Three panels, two gaps and the colour bar's strip on the right.
   EXPECT_GT(sheet.width, 3 * 160 + 2 * 4);
   EXPECT_EQ(sheet.height, 128);
