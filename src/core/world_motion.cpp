@@ -1,7 +1,8 @@
 // The World's passes over the bodies and its step: the kicks and the drift of velocity
 // Verlet (or symplectic Euler), fused into one pass a step (advance()), the pending closing
 // half-kick that every full read of the state does first (settle()), and the tunnelling
-// check. The rest of the World is in world.cpp.
+// check. Its set-up, forces and energy are in world.cpp; its readers (the stored state,
+// the snapshot, the hash) in world_readout.cpp.
 #include <algorithm>
 #include <bit>
 #include <cmath>
