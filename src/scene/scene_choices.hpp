@@ -1,8 +1,8 @@
 // The scene settings that are one of a few named choices: an enum each, and one table per
-// enum giving each value its name in a scene file. The reader parses a name once
-// (scene_reader.cpp, with the table's names as the allowed ones, in this order); the writer,
-// the bed cache's key and summary.json write the name back with nameOf(); every other
-// consumer compares enums.
+// enum giving each value its name in a scene file. The reader parses a name once (enumChoice
+// in enum_choice.hpp, with the table's names as the allowed ones, in this order); the
+// writer, the bed cache's key and summary.json write the name back with nameOf(); every
+// other consumer compares enums.
 #pragma once
 
 #include <array>

@@ -1,5 +1,6 @@
 // Scene text -> SceneDef: load (syntax errors, binary files), apply --set, read every section
-// with its own checks, then the cross-field checks. Each section's keys are listed once here.
+// with its own checks, then the cross-field checks. Each section's keys are listed once: here,
+// or in the section's own reader (bed_reader.cpp, output_reader.cpp, material_reader.cpp).
 #include "scene/scene_reader.hpp"
 
 #include <cctype>
@@ -9,9 +10,12 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "scene/bed_reader.hpp"
 #include "scene/did_you_mean.hpp"
+#include "scene/enum_choice.hpp"
 #include "scene/material_reader.hpp"
 #include "scene/number_text.hpp"
+#include "scene/output_reader.hpp"
 #include "scene/scene_checks.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/yaml_documents.hpp"
@@ -31,50 +35,12 @@ const Keys kContactKeys{"model",          "kn",       "kt_ratio",     "restituti
                         "youngs_modulus", "poisson"};
 const Keys kDomainKeys{"width", "height"};
 const Keys kWallsKeys{"left", "right", "bottom", "top", "friction", "restitution", "kn"};
-const Keys kBedKeys{"size",        "density",       "count",           "seed",
-                    "preparation", "settle_energy", "settle_max_time", "cache",
-                    "file",        "format",        "overlap_tolerance", "relax",
-                    "material"};
-const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
 const Keys kProjectileKeys{"diameter",          "density",           "velocity", "omega",
                            "rotation",          "x",                 "y",        "gap",
                            "stop_speed",        "stop_hold",         "stop_depth_change",
                            "stop_depth_window", "end_at_stop",       "material"};
 const Keys kBodyKeys{"x", "y", "radius", "density", "vx", "vy", "omega", "fixed", "rotation", "material"};
 const Keys kTimeKeys{"end", "dt", "dt_fraction", "integrator", "max_overlap", "impact_speed"};
-const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
-const Keys kSheetKeys{"title"};
-const Keys kCheckpointKeys{"interval", "wall_interval"};
-const Keys kFramesKeys{"interval",     "width",        "height",       "colour", "colormap",
-                       "colour_scale", "force_chains", "fringe_value", "camera"};
-const Keys kMovieKeys{"fps",          "width",        "height",       "interval", "colour",
-                      "colormap",     "colour_scale", "force_chains", "fringe_value", "camera"};
-const Keys kCameraKeys{"mode", "window", "width", "splash"};
-
-const Keys kColours{"force", "speed", "size", "photoelastic", "order"};
-const Keys kColormaps{"viridis", "inferno", "magma", "cividis", "grey", "auto"};
-const Keys kCameraModes{"auto", "domain", "window", "follow"};
-const Keys kColourScales{"linear", "log"};
-const Keys kPackingFormats{"csv", "lammps-data", "lammps-dump"};
-
-constexpr std::int64_t kMaxGrains = 100000000;  // 1e8: beyond any run this code can do
-constexpr std::int64_t kMaxImageSize = 8192;    // px, per side
-constexpr double kFractionSumTolerance = 1.0e-6;
-
-/// map.choice for a setting that is an enum: the names of ChoiceNames<E>, in their order,
-/// are the allowed ones (and the error message lists them so); `out` keeps its default
-/// when the key is absent.
-template <class E>
-void enumChoice(const MapReader& map, std::string_view key, E& out) {
-  static const Keys names = [] {
-    Keys all;
-    for (const ChoiceName<E>& c : ChoiceNames<E>::kNames) all.push_back(c.name);
-    return all;
-  }();
-  std::string text(nameOf(out));
-  map.choice(key, text, names);
-  out = *choiceNamed<E>(text);
-}
 
 /// The run folder is runs/<name>, so the name must be a plain folder name.
 void readName(const MapReader& map, std::string& out) {
@@ -173,86 +139,6 @@ WallsDef readWalls(const NodeRef& ref) {
   return w;
 }
 
-/// The relations between a distribution's parameters, for the kinds that use them.
-void checkSize(const SizeDistributionDef& s, const MapReader& map) {
-  const NodeRef& self = map.self();
-  if (s.kind == SizeKind::kUniform || s.kind == SizeKind::kNormal) {
-    if (!(s.min < s.max)) {
-      const NodeRef at = map.get("max").value_or(map.get("min").value_or(self));
-      at.failHere(self.key() + ".min must be < " + self.key() + ".max for kind " + std::string(nameOf(s.kind)) +
-                  ", got min " + formatNumber(s.min) + " >= max " + formatNumber(s.max));
-    }
-  }
-  if (s.kind == SizeKind::kNormal && (s.mean < s.min || s.mean > s.max)) {
-    map.get("mean").value_or(self).failHere(self.key() + ".mean must be in [min, max] = [" +
-                                            formatNumber(s.min) + ", " + formatNumber(s.max) +
-                                            "], got " + formatNumber(s.mean));
-  }
-  if (s.kind != SizeKind::kDiscrete) return;
-  const NodeRef diameters = map.get("diameters").value_or(self);
-  if (s.diameters.empty()) {
-    diameters.failHere(self.key() +
-                       ".diameters: kind discrete needs a non-empty list of "
-                       "diameters [m] and one number fraction per diameter");
-  }
-  const NodeRef fractions = map.get("fractions").value_or(self);
-  if (s.fractions.size() != s.diameters.size()) {
-    fractions.failHere(self.key() + ".fractions: must have one entry per diameter (" +
-                       std::to_string(s.diameters.size()) + "), got " +
-                       std::to_string(s.fractions.size()));
-  }
-  double sum = 0.0;
-  for (const double f : s.fractions) sum += f;
-  if (std::abs(sum - 1.0) > kFractionSumTolerance) {
-    fractions.fail("must sum to 1 (within 1e-6), got a sum of " + formatNumber(sum));
-  }
-}
-
-SizeDistributionDef readSize(const NodeRef& ref) {
-  SizeDistributionDef s;
-  const MapReader map(ref, kSizeKeys);
-  enumChoice(map, "kind", s.kind);
-  map.number("diameter", s.diameter, Bound::positive());
-  map.number("min", s.min, Bound::positive());
-  map.number("max", s.max, Bound::positive());
-  map.number("mean", s.mean, Bound::positive());
-  map.number("sigma", s.sigma, Bound::positive());
-  if (const auto d = map.get("diameters")) s.diameters = readNumberList(*d, Bound::positive());
-  if (const auto f = map.get("fractions")) s.fractions = readNumberList(*f, Bound::unitClosed());
-  checkSize(s, map);
-  return s;
-}
-
-BedDef readBed(const NodeRef& ref, MaterialUse& use) {
-  BedDef b;
-  const MapReader map(ref, kBedKeys);
-  b.present = true;
-  use = readMaterialUse(map, b.material);
-  if (const auto size = map.get("size")) b.size = readSize(*size);
-  map.number("density", b.density, Bound::positive());
-  map.integer("count", b.count, 1, kMaxGrains);
-  if (const auto seed = map.get("seed")) b.seed = readUnsigned(*seed);
-  enumChoice(map, "preparation", b.preparation);
-  map.number("settle_energy", b.settle_energy, Bound::positive());
-  map.number("settle_max_time", b.settle_max_time, Bound::positive());
-  map.flag("cache", b.cache);
-  if (const auto file = map.get("file")) {
-    b.file = readText(*file);
-    if (b.file.empty()) file->fail("must be the path of a packing file, got ''");
-  }
-  // The given bed's own keys mean nothing to a deposited bed: refused there rather than
-  // ignored (and dropped when the scene is written back).
-  for (const char* key : {"format", "overlap_tolerance", "relax"}) {
-    if (b.file.empty() && map.has(key)) {
-      map.get(key)->fail(std::string("applies only to a given bed; add bed.file or remove bed.") + key);
-    }
-  }
-  map.choice("format", b.format, kPackingFormats);
-  map.number("overlap_tolerance", b.overlap_tolerance, Bound::unitOpenClosed());
-  map.number("relax", b.relax, Bound::nonNegative());
-  return b;
-}
-
 ProjectileDef readProjectile(const NodeRef& ref, std::vector<DiskNodes>& nodes, std::vector<MaterialUse>& uses) {
   ProjectileDef p;
   const MapReader map(ref, kProjectileKeys);
@@ -324,97 +210,6 @@ TimeDef readTime(const NodeRef& ref) {
   map.number("max_overlap", t.max_overlap, Bound::unitOpenClosed());
   map.optionalNumber("impact_speed", t.impact_speed, Bound::positive());
   return t;
-}
-
-/// Encoders and PNG writers take even sizes; 8192 bounds the memory of one frame.
-void readImageSize(const MapReader& map, std::string_view key, int& out) {
-  const auto ref = map.get(key);
-  if (!ref) return;
-  const YAML::Node& node = ref->node();
-  const auto value =
-      node.IsScalar() && node.Tag() != "!" ? parseInteger(node.Scalar()) : std::nullopt;
-  if (!value || *value <= 0 || *value > kMaxImageSize || *value % 2 != 0) {
-    ref->fail("must be a positive even integer up to 8192 [px], got " +
-              (node.IsScalar() ? node.Scalar() : ref->given()));
-  }
-  out = static_cast<int>(*value);
-}
-
-/// camera: {mode, window: [x0, y0, x1, y1], width, splash}; mode window needs a proper rectangle.
-CameraDef readCamera(const NodeRef& ref) {
-  CameraDef c;
-  const MapReader map(ref, kCameraKeys);
-  map.choice("mode", c.mode, kCameraModes);
-  if (const auto window = map.get("window")) {
-    const std::vector<double> w = readNumberList(*window, Bound::any());
-    const std::string rule = "must be [x0, y0, x1, y1] [m] with x0 < x1 and y0 < y1, got ";
-    if (w.size() != 4) window->fail(rule + window->given());
-    if (!(w[0] < w[2]) || !(w[1] < w[3])) {
-      window->fail(rule + "[" + formatNumber(w[0]) + ", " + formatNumber(w[1]) + ", " +
-                   formatNumber(w[2]) + ", " + formatNumber(w[3]) + "]");
-    }
-    c.window = std::array<double, 4>{w[0], w[1], w[2], w[3]};
-  }
-  map.number("width", c.width, Bound::positive());
-  map.number("splash", c.splash, Bound::nonNegative());
-  if (c.mode == "window" && !c.window) {
-    ref.fail("mode window needs window: [x0, y0, x1, y1] [m]");
-  }
-  return c;
-}
-
-/// The look both frames and movie have: colour map and scale, force chains, camera.
-template <class Def>
-void readLook(const MapReader& map, Def& def) {
-  map.choice("colormap", def.colormap, kColormaps);
-  map.choice("colour_scale", def.colour_scale, kColourScales);
-  map.flag("force_chains", def.force_chains);
-  map.optionalNumber("fringe_value", def.fringe_value, Bound::positive());
-  if (const auto camera = map.get("camera")) def.camera = readCamera(*camera);
-}
-
-FramesDef readFrames(const NodeRef& ref) {
-  FramesDef f;
-  const MapReader map(ref, kFramesKeys);
-  f.present = true;
-  map.number("interval", f.interval, Bound::positive());
-  readImageSize(map, "width", f.width);
-  readImageSize(map, "height", f.height);
-  map.choice("colour", f.colour, kColours);
-  readLook(map, f);
-  return f;
-}
-
-MovieDef readMovie(const NodeRef& ref) {
-  MovieDef m;
-  const MapReader map(ref, kMovieKeys);
-  m.present = true;
-  map.number("fps", m.fps, Bound::positive());
-  readImageSize(map, "width", m.width);
-  readImageSize(map, "height", m.height);
-  map.optionalNumber("interval", m.interval, Bound::positive());
-  map.choice("colour", m.colour, kColours);
-  readLook(map, m);
-  return m;
-}
-
-OutputDef readOutput(const NodeRef& ref) {
-  OutputDef o;
-  const MapReader map(ref, kOutputKeys);
-  map.number("interval", o.interval, Bound::positive());
-  map.flag("states", o.states);
-  if (const auto checkpoint = map.get("checkpoint")) {
-    const MapReader c(*checkpoint, kCheckpointKeys);
-    c.number("interval", o.checkpoint.interval, Bound::nonNegative());
-    c.number("wall_interval", o.checkpoint.wall_interval, Bound::nonNegative());
-  }
-  if (const auto frames = map.get("frames")) o.frames = readFrames(*frames);
-  if (const auto movie = map.get("movie")) o.movie = readMovie(*movie);
-  if (const auto sheet = map.get("sheet")) {
-    const MapReader s(*sheet, kSheetKeys);
-    if (const auto title = s.get("title")) o.sheet.title = readText(*title);
-  }
-  return o;
 }
 
 /// The keys outside `contact` that one contact model reads: walls.kn (linear), and
