@@ -16,8 +16,6 @@ namespace crater {
 
 namespace {
 
-using Keys = std::vector<std::string_view>;
-
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
                     "preparation", "settle_energy", "settle_max_time", "cache",
                     "file",        "format",        "overlap_tolerance", "relax",

@@ -16,8 +16,8 @@ namespace crater {
 /// when the key is absent.
 template <class E>
 void enumChoice(const MapReader& map, std::string_view key, E& out) {
-  static const std::vector<std::string_view> names = [] {
-    std::vector<std::string_view> all;
+  static const Keys names = [] {
+    Keys all;
     for (const ChoiceName<E>& c : ChoiceNames<E>::kNames) all.push_back(c.name);
     return all;
   }();

@@ -10,8 +10,6 @@
 namespace crater {
 namespace {
 
-using Keys = std::vector<std::string_view>;
-
 const Keys kMaterialKeys{"name", "density", "youngs_modulus", "poisson", "restitution", "friction"};
 const Keys kContactPairKeys{"pair", "restitution", "friction"};
 

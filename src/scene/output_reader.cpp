@@ -15,8 +15,6 @@ namespace crater {
 
 namespace {
 
-using Keys = std::vector<std::string_view>;
-
 const Keys kOutputKeys{"interval", "states", "frames", "movie", "checkpoint", "sheet"};
 const Keys kSheetKeys{"title"};
 const Keys kCheckpointKeys{"interval", "wall_interval"};

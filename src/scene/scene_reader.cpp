@@ -25,8 +25,6 @@ namespace crater {
 
 namespace {
 
-using Keys = std::vector<std::string_view>;
-
 const Keys kTopKeys{"name", "thickness",  "gravity", "contact", "materials", "contacts", "domain",
                     "walls", "bed",  "projectile", "bodies",  "time",    "output"};
 const Keys kContactKeys{"model",          "kn",       "kt_ratio",     "restitution",

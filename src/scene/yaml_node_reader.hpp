@@ -86,6 +86,10 @@ class NodeRef {
   const SceneSource* source_;
 };
 
+/// The allowed keys of a map, or the allowed names of a choice, in the order an error
+/// message lists them.
+using Keys = std::vector<std::string_view>;
+
 /// A map whose keys are checked against the allowed ones on construction (unknown and
 /// duplicate keys are errors); a null node reads as an empty map (section with defaults).
 class MapReader {
