@@ -362,25 +362,20 @@ inline ContactResult<V> contactLaw(const LawConstants<V, Q>& c, const ContactGeo
   return r;
 }
 
-/// One contact's normal force and dashpot dissipation, pair at a time (the snapshot's force
-/// query): overlap delta > 0 [m], approach speed vn [m/s]; onset_speed [m/s]: on a contact's
-/// first step, the drift speed that made the overlap (> 0), otherwise 0.
-struct ContactForce {
-  double normal = 0.0;             ///< F_n >= 0, repulsive [N]
-  double normal_dissipation = 0.0; ///< energy lost in the dashpot this step [J]
-};
-/// r_star: the pair's R* [m] (R on a wall), read by the Hertz law only.
-inline void normalForce(const ContactLaw& law, double gamma, double delta, double vn, double dt,
-                        double onset_speed, ContactForce& out, double r_star = 0.0) {
-  const ContactGeometry<double> g{.nx = 1.0, .ny = 0.0, .delta = delta, .approach = onset_speed,
-                                  .vn = vn, .vt = 0.0, .contact = delta > 0.0};
+/// One contact's normal force F_n >= 0 [N] as a step applied it, pair at a time (the
+/// snapshot's force query). g: the contact's geometry, with approach the drift speed along n
+/// that moved the bodies over the step and vn the predicted speed the dashpot reads [m/s];
+/// first_step: the pair was apart before the step, so the onset correction applies; r_star:
+/// the pair's R* [m] (R on a wall), read by the Hertz law only.
+inline double normalForce(const ContactLaw& law, double gamma, const ContactGeometry<double>& g,
+                          bool first_step, double dt, double r_star = 0.0) {
   const LawConstants<double, Quotients::kExact> c(law, dt, true, false);
-  const ContactState<double> state{.gamma = gamma, .xi = 0.0, .was = kPairApart, .r_star = r_star};
+  const double was = first_step ? kPairApart : kPairLoaded;
+  const ContactState<double> state{.gamma = gamma, .xi = 0.0, .was = was, .r_star = r_star};
   const ContactResult<double> r = law.hertz    ? contactLaw<ScalarBackend, false, HertzNormal>(c, g, state)
                                   : law.lammps ? contactLaw<ScalarBackend, false, LammpsNormal>(c, g, state)
                                                : contactLaw<ScalarBackend, false, LinearNormal>(c, g, state);
-  out.normal = r.normal;
-  out.normal_dissipation = r.normal_dissipation;
+  return r.normal;
 }
 
 /// Elastic energy stored in one contact [J]; r_star: the pair's R* [m] (R on a wall), read

@@ -51,7 +51,8 @@ struct Particles {
   AlignedVector<double> vx, vy;         ///< velocity [m/s] (half-step in velocity Verlet)
   /// Velocity predicted at the force evaluation time, v(t) + dt a(t) in velocity Verlet:
   /// the dashpot must see the velocity at the same instant as the positions, or it lags
-  /// by half a step and the restitution error becomes first order in dt [m/s].
+  /// by half a step and the restitution error becomes first order in dt [m/s]. Kept as the
+  /// latest forces used it until the next step predicts it again (snapshots read it).
   AlignedVector<double> vx_pred, vy_pred;
   AlignedVector<double> omega;          ///< angular velocity [rad/s]
   AlignedVector<double> angle;          ///< rotation since start [rad]

@@ -76,8 +76,8 @@ void World::setVelocity(std::uint32_t id, double vx, double vy) {
   if (!std::isfinite(vx) || !std::isfinite(vy)) throw InputError("setVelocity: the velocity must be finite");
   settle();
   const std::uint32_t k = index_of_id_.at(id);
-  particles_.vx[k] = particles_.vx_pred[k] = vx;
-  particles_.vy[k] = particles_.vy_pred[k] = vy;
+  particles_.vx[k] = vx;  // vx_pred stays the latest forces' (the next predict writes it)
+  particles_.vy[k] = vy;
 }
 
 StepChoice World::timeStep() const {
@@ -165,6 +165,7 @@ void World::start() {
                     config_.neighbours);
   started_ = true;
   computeForces(false);
+  forces_after_drift_ = false;
   resetEnergyAccounts();
 }
 
@@ -349,7 +350,11 @@ void World::scaleStiffness(double factor) {
     }
     neighbours_.start(particles_, config_.walls, config_.body_law, config_.wall_law,
                       config_.neighbours);
+    // The forces at time() with the dashpots at the settled velocity v(t).
+    particles_.vx_pred = particles_.vx;
+    particles_.vy_pred = particles_.vy;
     computeForces(false);
+    forces_after_drift_ = false;
     resetEnergyAccounts();
   }
 }

@@ -207,6 +207,10 @@ class World {
   std::int64_t steps_ = 0;
   bool started_ = false;
   bool kick_pending_ = false;  ///< advance() left the closing half-kick to do
+  /// Whether the latest forces were a step's, at the positions its drift reached (not after
+  /// start() or scaleStiffness(), which evaluate them where the bodies stand): the snapshot
+  /// rebuilds each contact's drift from it.
+  bool forces_after_drift_ = false;
   ForceStats last_stats_;
   int pair_threads_ = 0;
   double max_overlap_seen_ = 0.0;

@@ -171,10 +171,11 @@ void World::kickRange(std::size_t begin, std::size_t end, double h) {
   const double gx = config_.gravity.x(), gy = config_.gravity.y();
   const double c = config_.background_damping;  // 0 outside bed preparation
   for (std::size_t k = begin; k < end; ++k) {
-    // The dashpot's velocity v + h a is the new velocity itself (predict = h).
+    // vx_pred stays the velocity the latest forces' dashpots used, so that a snapshot's
+    // contact forces are the applied ones; the next predict writes it anew.
     const Velocity v = closingKick(p, k, h, gx, gy, c);
-    p.vx_pred[k] = p.vx[k] = v.vx;
-    p.vy_pred[k] = p.vy[k] = v.vy;
+    p.vx[k] = v.vx;
+    p.vy[k] = v.vy;
   }
   // Without torques and drag every spin is constant: nothing to add.
   if constexpr (kSpin) {
@@ -273,6 +274,7 @@ void World::advance() {
   time_ += dt_;
   ++steps_;
   computeForces(true);
+  forces_after_drift_ = true;
   // Velocity Verlet's closing half-kick; symplectic Euler has none (its kick and drift
   // used the forces of the end of the previous step).
   kick_pending_ = verlet;

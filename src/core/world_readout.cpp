@@ -3,6 +3,7 @@
 // (positions, velocities and each contact's forces, for frames and the Python module) and
 // the state hash (the bits of every body's position and velocity, for determinism tests).
 // Each reader does the pending half-kick first (settle), so it sees the state at time().
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -13,6 +14,52 @@
 #include "core/world.hpp"
 
 namespace crater {
+namespace {
+
+// The velocity u that drifted each body over the latest step, x(t) = x(t - dt) + dt u
+// [m/s]: velocity Verlet's half-step velocity, from its closing kick v(t) = u + (dt/2) a
+// with a = F/m + s g - s c u (s the body's gravity scale, c the background damping) solved
+// for u; symplectic Euler's v(t) itself, and v where the latest forces came without a drift.
+struct DriftVelocity {
+  std::vector<double> x, y;
+};
+DriftVelocity driftVelocity(const Particles& p, const WorldConfig& config, double dt, bool drifted) {
+  DriftVelocity u{{p.vx.begin(), p.vx.end()}, {p.vy.begin(), p.vy.end()}};
+  if (!drifted || config.integrator != Integrator::kVelocityVerlet) return u;
+  const double h = 0.5 * dt, gx = config.gravity.x(), gy = config.gravity.y();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double s = p.gravity_scale[k], keep = 1.0 - h * config.background_damping * s;
+    u.x[k] = (p.vx[k] - h * (p.sums[k].fx * p.inv_mass[k] + gx * s)) / keep;
+    u.y[k] = (p.vy[k] - h * (p.sums[k].fy * p.inv_mass[k] + gy * s)) / keep;
+  }
+  return u;
+}
+
+// A listed contact as the latest forces saw it: its geometry with the drift speed along n
+// (the predicted speed vn is the bodies' own), and whether the pair was apart before the
+// drift (from the positions x - dt u).
+struct StepContact {
+  ContactGeometry<double> g;
+  bool apart_before;
+};
+StepContact stepContact(const Particles& p, const Walls& w, const DriftVelocity& u, double dt,
+                        std::uint32_t a, std::uint32_t b, bool wall) {
+  if (wall) {
+    StepContact c{wallGeometry<false>(p, w, a, static_cast<int>(b)), false};
+    c.g.approach = u.x[a] * c.g.nx + u.y[a] * c.g.ny;
+    c.apart_before = p.radius[a] - w.distance(static_cast<int>(b), p.x[a] - dt * u.x[a], p.y[a] - dt * u.y[a]) <= 0.0;
+    return c;
+  }
+  StepContact c{pairGeometry<false>(p, a, b), false};
+  const double rvx = u.x[a] - u.x[b], rvy = u.y[a] - u.y[b];
+  c.g.approach = rvx * c.g.nx + rvy * c.g.ny;
+  const double dx = p.x[b] - p.x[a] + dt * rvx, dy = p.y[b] - p.y[a] + dt * rvy;
+  const double reach = p.radius[a] + p.radius[b];
+  c.apart_before = !(dx * dx + dy * dy < reach * reach);
+  return c;
+}
+
+}  // namespace
 
 WorldState World::exportState() const {
   if (!started_) throw std::logic_error("World::exportState before start()");
@@ -76,6 +123,7 @@ void World::restore(WorldState s) {
   torques_ = config_.body_law.frictional() || config_.wall_law.frictional();
   neighbours_.setThreads(config_.threads);
   started_ = true;
+  forces_after_drift_ = steps_ > 0;  // a checkpoint is taken between steps
 }
 
 Snapshot World::snapshot(bool with_contacts) const {
@@ -104,22 +152,24 @@ Snapshot World::snapshot(bool with_contacts) const {
   s.radius = to_float(p.radius);
   s.contact_force = to_float(p.sumColumn(&ContactSums::contact_force));
   if (!with_contacts || !started_) return s;
+  const DriftVelocity u = driftVelocity(p, config_, dt_, forces_after_drift_);
   auto add_pairs = [&](const PairList& list, const ContactLaw& law, bool walls) {
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::uint32_t a = list.i[k], b = list.j[k];
-      const ContactGeometry<double> g =
-          walls ? wallGeometry<false>(p, w, a, static_cast<int>(b)) : pairGeometry<false>(p, a, b);
+      const StepContact contact = stepContact(p, w, u, dt_, a, b, walls);
+      const ContactGeometry<double>& g = contact.g;
       if (g.delta <= 0.0) continue;
       const double r_star = walls ? p.radius[a] : p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
-      ContactForce f;
       const ContactLaw pair_law = walls ? law : lawOfBodies(law, p, a, b);
       const double gamma = walls ? list.gamma[k] : dashpotOfBodies(law, p, a, b, list.gamma[k]);
-      normalForce(pair_law, gamma, g.delta, g.approach, dt_, 0.0, f, r_star);
+      // After start() every listed pair is new; after a stiffness change the pairs keep
+      // their states, and one that touched for the first time then counts as touching.
+      const bool first_step = forces_after_drift_ ? contact.apart_before : steps_ == 0;
       const double kt = pair_law.hertz ? pair_law.mindlin * std::sqrt(r_star * g.delta) : pair_law.kt;
       SnapshotContact c;
       c.i = static_cast<std::int32_t>(a);
       c.j = walls ? -1 - static_cast<std::int32_t>(b) : static_cast<std::int32_t>(b);
-      c.normal_force = static_cast<float>(f.normal);
+      c.normal_force = static_cast<float>(normalForce(pair_law, gamma, g, first_step, dt_, r_star));
       c.tangential_force = static_cast<float>(-kt * list.history(k));
       s.contacts.push_back(c);
     }
