@@ -17,6 +17,7 @@
   X(GenTextures, decltype(&::glGenTextures)) X(GetError, decltype(&::glGetError)) \
   X(GetIntegerv, decltype(&::glGetIntegerv)) X(GetString, decltype(&::glGetString)) \
   X(PixelStorei, decltype(&::glPixelStorei)) X(ReadPixels, decltype(&::glReadPixels)) \
+  X(Scissor, decltype(&::glScissor)) \
   X(TexImage2D, decltype(&::glTexImage2D)) X(TexParameteri, decltype(&::glTexParameteri)) \
   X(Viewport, decltype(&::glViewport)) \
   X(ActiveTexture, PFNGLACTIVETEXTUREPROC) X(AttachShader, PFNGLATTACHSHADERPROC) \

@@ -146,6 +146,12 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
   // Colour blends over what is there; alpha stays 1 over the opaque background.
   gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
+  // The scene stays in its viewport: a camera window narrower than the bed would otherwise
+  // draw grains under the colour bar and its ticks. (GL's scissor box counts rows from the
+  // bottom.)
+  gl::Enable(GL_SCISSOR_TEST);
+  gl::Scissor(view.viewport_x, h - view.viewport_y - view.viewport_height, view.viewport_width,
+              view.viewport_height);
   g.walls.draw(view, s);
   if (mode == ColourMode::kPhotoelastic) {
     const double fringe = settings_.fringe_value ? *settings_.fringe_value
@@ -157,6 +163,7 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
   }
   if (settings_.force_chains) g.chains.draw(view, s, content.chain_force);
   g.projectile.draw(view, s);
+  gl::Disable(GL_SCISSOR_TEST);
   if (g.overlay) g.overlay->draw(view, parts, content, bg);
   gl::checkError("drawing a frame");
 

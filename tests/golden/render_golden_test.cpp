@@ -4,6 +4,7 @@
 
 #include "golden/golden_compare.hpp"
 #include "golden/golden_scenes.hpp"
+#include "render/camera.hpp"
 #include "render/renderer.hpp"
 
 namespace crater::golden {
@@ -69,6 +70,39 @@ TEST(GoldenImage, RenderingTwiceGivesTheSameImage) {
   const Image a = renderer.render(pile());
   const Image b = renderer.render(pile());
   EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// A camera window narrower than the bed: the grains right of it are drawn nowhere, the
+// colour bar's strip included, so the frame is the same without them.
+TEST(GoldenImage, WindowKeepsTheSceneOutOfTheColourBarStrip) {
+  Snapshot bed = emptyBox(0.040, 0.030);
+  addGrid(bed, 20, 5, 1.0e-3);
+  for (std::size_t k = 0; k < bed.size(); ++k) bed.contact_force[k] = 0.5f;
+  RenderSettings s = small(240, 120);
+  s.overlay.colour_bar = true;
+  s.range = std::pair{0.0, 1.0};  // N
+  s.camera.mode = Camera::Mode::kWindow;
+  s.camera.x0 = 0.0;
+  s.camera.x1 = 0.015;
+  s.camera.y0 = 0.0;
+  s.camera.y1 = 0.0075;
+  const int strip = colourBarStripWidth(s, bed);
+  ASSERT_GT(strip, 0);
+  const View view = makeView(s.camera, bed, s.width, s.height, 0, 0, s.width - strip, s.height);
+  const double visible_right = view.centre_x + 0.5 * view.viewport_width / view.pixels_per_metre;
+  Snapshot cut = emptyBox(0.040, 0.030);
+  for (std::size_t k = 0; k < bed.size(); ++k) {
+    if (bed.x[k] - bed.radius[k] < visible_right) addBody(cut, bed.x[k], bed.y[k], bed.radius[k]);
+  }
+  for (std::size_t k = 0; k < cut.size(); ++k) cut.contact_force[k] = 0.5f;
+  ASSERT_LT(cut.size(), bed.size());  // grains do lie right of the window
+  Renderer renderer(s);
+  const Image whole = renderer.render(bed), part = renderer.render(cut);
+  int differing = 0;
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) differing += whole.pixel(x, y) != part.pixel(x, y);
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 }  // namespace
