@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "render/auto_camera.hpp"
@@ -76,6 +79,29 @@ void drawText(Image& image, const TextAtlas& atlas, int x, int baseline, const s
   }
 }
 
+// The header band: the sheet's title centred, the colour bar's title right-aligned over
+// the bar's strip, on one line when they keep a gap between them, else on two.
+struct HeaderBand {
+  int height = 0;
+  int title_baseline = 0, bar_title_baseline = 0;
+};
+
+HeaderBand placeHeader(int sheet_width, const TextAtlas* title_font, const std::string& title,
+                       const TextAtlas& bar_font, const std::string& bar_title) {
+  HeaderBand band;
+  const int title_h = title_font ? title_font->lineHeight() * 3 / 2 : 0;
+  const int bar_h = bar_title.empty() ? 0 : bar_font.lineHeight() * 3 / 2;
+  const int gap = bar_font.lineHeight();
+  const int title_right = title_font ? (sheet_width + title_font->textWidth(title)) / 2 : 0;
+  const int bar_left = sheet_width - gap / 2 - bar_font.textWidth(bar_title);
+  const bool one_line = title_h == 0 || bar_h == 0 || title_right + gap <= bar_left;
+  band.height = one_line ? std::max(title_h, bar_h) : title_h + bar_h;
+  if (title_font) band.title_baseline = (title_h + title_font->ascender()) / 2;
+  const int bar_top = one_line ? (band.height - bar_h) / 2 : title_h;
+  band.bar_title_baseline = bar_top + (bar_h + bar_font.ascender()) / 2;
+  return band;
+}
+
 }  // namespace
 
 std::string panelLetter(int k) {
@@ -102,22 +128,9 @@ Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& 
   const int strip = colour_bar ? colourBarStripWidth(with_bar, snapshots.back()) : 0;
   with_bar.width = panel.width + strip;
 
-  const std::array<std::uint8_t, 3> background = backgroundOf(panel);
-  std::optional<TextAtlas> title_font;
-  int band = 0;
-  if (!options.title.empty()) {
-    title_font.emplace(panel.font.empty() ? TextAtlas::defaultFontPath() : panel.font,
-                       std::lround(1.25 * overlayFontSize(panel.height)));
-    band = title_font->lineHeight() * 3 / 2;
-  }
-  Image sheet(columns * panel.width + (columns - 1) * options.gap + strip,
-              band + rows * panel.height + (rows - 1) * options.gap);
-  for (std::size_t p = 0; p < sheet.rgba.size(); p += 4) {
-    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = background[c];
-    sheet.rgba[p + 3] = 255;
-  }
   Renderer renderer(panel);
-  Image image;
+  std::vector<Image> images(static_cast<std::size_t>(n));
+  std::string bar_title;
   for (int k = 0; k < n; ++k) {
     OverlayDef parts = OverlayDef::none();
     parts.time = true;
@@ -127,22 +140,44 @@ Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& 
       parts.time_prefix += options.captions[static_cast<std::size_t>(k)];
     }
     const Snapshot& snapshot = snapshots[static_cast<std::size_t>(k)];
+    Image& image = images[static_cast<std::size_t>(k)];
     if (k == columns - 1 && strip > 0) {
-      parts.colour_bar = true;
+      parts.colour_bar = true;  // its title goes in the header band
       Renderer bar_renderer(with_bar);  // wider: the same scale as the others plus the strip
       bar_renderer.render(snapshot, parts, image);
+      bar_title = bar_renderer.colourBarTitle();
     } else {
       renderer.render(snapshot, parts, image);
     }
-    blit(image, sheet, (k % columns) * (panel.width + options.gap),
-         band + (k / columns) * (panel.height + options.gap));
   }
+
+  const std::string font = panel.font.empty() ? TextAtlas::defaultFontPath() : panel.font;
+  std::optional<TextAtlas> title_font;
+  if (!options.title.empty()) title_font.emplace(font, std::lround(1.25 * overlayFontSize(panel.height)));
+  const TextAtlas bar_font(font, overlayFontSize(panel.height));
+  const int width = columns * panel.width + (columns - 1) * options.gap + strip;
+  const HeaderBand band =
+      placeHeader(width, title_font ? &*title_font : nullptr, options.title, bar_font, bar_title);
+  Image sheet(width, band.height + rows * panel.height + (rows - 1) * options.gap);
+  const std::array<std::uint8_t, 3> background = backgroundOf(panel);
+  for (std::size_t p = 0; p < sheet.rgba.size(); p += 4) {
+    for (std::size_t c = 0; c < 3; ++c) sheet.rgba[p + c] = background[c];
+    sheet.rgba[p + 3] = 255;
+  }
+  for (int k = 0; k < n; ++k) {
+    blit(images[static_cast<std::size_t>(k)], sheet, (k % columns) * (panel.width + options.gap),
+         band.height + (k / columns) * (panel.height + options.gap));
+  }
+  const double luma = 0.2126 * background[0] + 0.7152 * background[1] + 0.0722 * background[2];
+  const std::array<std::uint8_t, 3> ink =
+      luma > 128 ? std::array<std::uint8_t, 3>{25, 25, 28} : std::array<std::uint8_t, 3>{235, 235, 235};
   if (title_font) {
-    const double luma = 0.2126 * background[0] + 0.7152 * background[1] + 0.0722 * background[2];
-    const std::array<std::uint8_t, 3> ink =
-        luma > 128 ? std::array<std::uint8_t, 3>{25, 25, 28} : std::array<std::uint8_t, 3>{235, 235, 235};
     const int x = std::max(0, (sheet.width - title_font->textWidth(options.title)) / 2);
-    drawText(sheet, *title_font, x, (band + title_font->ascender()) / 2, options.title, ink);
+    drawText(sheet, *title_font, x, band.title_baseline, options.title, ink);
+  }
+  if (!bar_title.empty()) {
+    const int x = std::max(0, sheet.width - bar_font.lineHeight() / 2 - bar_font.textWidth(bar_title));
+    drawText(sheet, bar_font, x, band.bar_title_baseline, bar_title, ink);
   }
   return sheet;
 }

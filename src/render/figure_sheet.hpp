@@ -18,13 +18,14 @@ struct SheetOptions {
   bool letters = true;  ///< "(a) ", "(b) "... before each panel's time stamp
   /// Per panel, after the letter and before the time ("omega = -1000 rad/s, "); may be empty.
   std::vector<std::string> captions;
-  std::string title;  ///< centred in a band above the panels; empty: no band
+  std::string title;  ///< centred in a band above the panels (which the colour bar's title shares)
 };
 
 /// Renders each snapshot as a per_panel.width x height panel. Every panel has its letter and
 /// time stamp; the first panel alone the scale bar (when per_panel.overlay.scale_bar), and the
 /// sheet one colour bar (when per_panel.overlay.colour_bar), in a strip right of the top row's
-/// last panel, so every panel keeps the same scale. An auto camera is fixed to the first
+/// last panel, so every panel keeps the same scale; the bar's title goes in the band above
+/// the panels, right-aligned over the strip, where it covers no panel. An auto camera is fixed to the first
 /// snapshot's window (autoWindow), and automatic ranges (colour, chain force, fringe value)
 /// are taken over all the snapshots, so one colour means one value and one pixel one length
 /// across the sheet. Throws InputError for no snapshots or bad settings.

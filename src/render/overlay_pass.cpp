@@ -157,7 +157,8 @@ void OverlayPass::addScaleBar(const View& view, Rgba ink, Rgba box) {
           bottom - thickness - pad / 2 - (atlas_.lineHeight() - atlas_.ascender()), label, ink);
 }
 
-void OverlayPass::addColourBar(const View& view, const OverlayContent& content, Rgba ink, Rgba box) {
+void OverlayPass::addColourBar(const View& view, const OverlayContent& content, bool titled, Rgba ink,
+                               Rgba box) {
   if (content.colormap == nullptr) return;
   const int f = atlas_.lineHeight();
   const double pad = std::max(2, f / 2);
@@ -168,9 +169,10 @@ void OverlayPass::addColourBar(const View& view, const OverlayContent& content, 
   const double x0 = strip_x + pad, x1 = x0 + bar_w;
   // A title wider than the picture (a sheet's narrow panel) goes on two lines, split after
   // its last ", " or "; " that leaves a first line which fits.
-  std::vector<std::string> lines{content.colour_label};
+  std::vector<std::string> lines;
+  if (titled) lines.push_back(content.colour_label);
   const double room = view.image_width - 2 * pad;
-  if (atlas_.textWidth(content.colour_label) > room) {
+  if (titled && atlas_.textWidth(content.colour_label) > room) {
     for (std::size_t cut = content.colour_label.size(); cut-- > 1;) {
       const char c = content.colour_label[cut - 1];
       if ((c == ',' || c == ';') && content.colour_label[cut] == ' ' &&
@@ -186,13 +188,17 @@ void OverlayPass::addColourBar(const View& view, const OverlayContent& content, 
   // The title starts over the bar and runs right, or ends at the image's edge.
   const double title_x = std::max(pad, std::min(x0, view.image_width - pad - title_w));
   // The title shares the top line with the time stamp when both fit, else goes below it.
-  const double title_top = title_x < time_right_ + pad ? pad + f : 0.0;
-  const double top = title_top + pad * 2.5 + title_h, bottom = view.image_height - pad * 2 - f;
-  legend_top_ = title_top > 0.0 ? title_top + pad + title_h : pad * 1.5 + title_h;
+  // Untitled, the bar starts a line down (its top tick's label clears the image's edge).
+  const double title_top = titled && title_x < time_right_ + pad ? pad + f : 0.0;
+  const double top = titled ? title_top + pad * 2.5 + title_h : pad * 1.5 + f / 2.0;
+  const double bottom = view.image_height - pad * 2 - f;
+  legend_top_ = title_top > 0.0 ? title_top + pad + title_h : pad * 1.5 + (titled ? title_h : f);
   if (bottom - top < 16) return;
   const double height = bottom - top;
-  addRect(title_x - pad / 2, title_top + pad / 2, title_x + title_w + pad / 2,
-          title_top + pad * 1.5 + title_h, box);
+  if (titled) {
+    addRect(title_x - pad / 2, title_top + pad / 2, title_x + title_w + pad / 2,
+            title_top + pad * 1.5 + title_h, box);
+  }
   for (std::size_t k = 0; k < lines.size(); ++k) {
     addText(title_x, title_top + pad + atlas_.ascender() + f * static_cast<double>(k), lines[k],
             ink);
@@ -231,7 +237,7 @@ void OverlayPass::draw(const View& view, const OverlayDef& parts, const OverlayC
   time_right_ = 0.0;
   if (parts.time) addTimeStamp(view, parts, content, ink, box);
   if (parts.scale_bar) addScaleBar(view, ink, box);
-  if (parts.colour_bar) addColourBar(view, content, ink, box);
+  if (parts.colour_bar) addColourBar(view, content, parts.colour_bar_title, ink, box);
   if (parts.colour_bar && content.chain_force > 0.0) addChainLegend(view, content, ink, box);
   if (batch_.empty()) return;
   program_.use();

@@ -61,7 +61,8 @@ class OverlayPass {
   void addTimeStamp(const View& view, const OverlayDef& parts, const OverlayContent& content,
                     Rgba ink, Rgba box);
   void addScaleBar(const View& view, Rgba ink, Rgba box);
-  void addColourBar(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
+  /// The bar with its ticks, and its title over it when `titled`.
+  void addColourBar(const View& view, const OverlayContent& content, bool titled, Rgba ink, Rgba box);
   void addChainLegend(const View& view, const OverlayContent& content, Rgba ink, Rgba box);
 
   TextAtlas atlas_;

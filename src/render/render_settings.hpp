@@ -31,11 +31,16 @@ struct OverlayDef {
   bool time = true;        ///< "t = 1.250 ms" in the top-left corner
   bool scale_bar = true;   ///< a bar of round length in mm, bottom left
   bool colour_bar = true;  ///< the colour map with its range and unit, on the right
+  /// The colour bar's title over the bar; a sheet leaves it out and writes it in its
+  /// header band, where it covers no panel.
+  bool colour_bar_title = true;
   /// Text before the time stamp: a sheet panel's letter and caption, "(a) " [ASCII].
   std::string time_prefix;
   bool any() const { return time || scale_bar || colour_bar; }
   /// No overlay at all: the bare frame.
-  static OverlayDef none() { return {.time = false, .scale_bar = false, .colour_bar = false, .time_prefix = {}}; }
+  static OverlayDef none() {
+    return {.time = false, .scale_bar = false, .colour_bar = false, .colour_bar_title = false, .time_prefix = {}};
+  }
 };
 
 struct RenderSettings {

@@ -164,6 +164,7 @@ void Renderer::render(const Snapshot& s, const OverlayDef& parts, Image& image) 
   if (settings_.force_chains) g.chains.draw(view, s, content.chain_force);
   g.projectile.draw(view, s);
   gl::Disable(GL_SCISSOR_TEST);
+  colour_bar_title_ = content.colour_label;
   if (g.overlay) g.overlay->draw(view, parts, content, bg);
   gl::checkError("drawing a frame");
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "core/snapshot.hpp"
 #include "render/image.hpp"
@@ -33,6 +34,9 @@ class Renderer {
   void setSettings(RenderSettings settings);
 
   const RenderSettings& settings() const { return settings_; }
+  /// The colour bar's title of the latest frame, with its unit (the photoelastic one names
+  /// the fringe value and the frame's scale); empty before the first.
+  const std::string& colourBarTitle() const { return colour_bar_title_; }
   bool hasContext() const { return gpu_ != nullptr; }
 
  private:
@@ -41,6 +45,7 @@ class Renderer {
 
   RenderSettings settings_;
   std::unique_ptr<Gpu> gpu_;
+  std::string colour_bar_title_;
 };
 
 /// Width the colour bar strip takes on the right of a picture of this snapshot with these

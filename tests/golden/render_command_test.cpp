@@ -163,7 +163,9 @@ TEST_F(RenderCommand, SheetOfTheStatesNearestTheTimes) {
                                 " --set output.frames.height=96");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const Image sheet = readPng(out / "sheet.png");
-  EXPECT_EQ(sheet.height, 96);
+  // One row of panels under a band for the colour bar's title (one line of small text).
+  EXPECT_GT(sheet.height, 96);
+  EXPECT_LE(sheet.height, 96 + 24);
   EXPECT_GT(sheet.width, 3 * 160 + 2 * 8);  // three panels, two gaps, the colour bar strip
   // Nearest states: 0, 0.1 ms (states every 0.01 ms), and the last for a time past the end.
   EXPECT_NE(result.output.find("(t = 0 ms 0.1 ms 0.2 ms)"), std::string::npos) << result.output;

@@ -38,10 +38,45 @@ TEST(FigureSheet, ThreePanelsOnOneScale) {
   SheetOptions options;
   options.gap = 4;
   const Image sheet = renderSheet(fallingProjectile(), panel, options);
-  // Three panels, two gaps and the colour bar's strip on the right.
+  // Three panels, two gaps and the colour bar's strip on the right, under the band that
+  // holds the bar's title.
   EXPECT_GT(sheet.width, 3 * 160 + 2 * 4);
-  EXPECT_EQ(sheet.height, 128);
+  EXPECT_GT(sheet.height, 128);
+  EXPECT_LE(sheet.height, 128 + 24);
   EXPECT_TRUE(matchesGolden(sheet, "sheet_three_panels"));
+}
+
+// The colour bar's title sits in the band above the panels: every panel's pixels are those
+// of the same sheet without a colour bar, the last one's included, and the band's right end,
+// over the strip, has the title's ink.
+TEST(FigureSheet, ColourBarTitleCoversNoPanel) {
+  RenderSettings panel;
+  panel.width = 160;
+  panel.height = 128;
+  panel.overlay = {};
+  SheetOptions options;
+  options.gap = 4;
+  const Image with_bar = renderSheet(fallingProjectile(), panel, options);
+  panel.overlay.colour_bar = false;
+  const Image without = renderSheet(fallingProjectile(), panel, options);
+  const int band = with_bar.height - 128;
+  ASSERT_EQ(without.height, 128);  // no bar, no title: no band
+  ASSERT_GT(band, 0);
+  for (int k = 0; k < 3; ++k) {
+    int differing = 0;
+    for (int y = 0; y < 128; ++y) {
+      for (int x = k * (160 + 4); x < k * (160 + 4) + 160; ++x) {
+        if (with_bar.pixel(x, band + y) != without.pixel(x, y)) ++differing;
+      }
+    }
+    EXPECT_EQ(differing, 0) << "panel " << k;
+  }
+  const auto background = with_bar.pixel(0, 0);
+  int ink = 0;
+  for (int y = 0; y < band; ++y) {
+    for (int x = with_bar.width - 40; x < with_bar.width; ++x) ink += with_bar.pixel(x, y) != background;
+  }
+  EXPECT_GT(ink, 20);
 }
 
 TEST(FigureSheet, LetteredRowsWithATitleAndOneColourBar) {
