@@ -1,7 +1,11 @@
 #include "sweep/sweep_progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+
+#include "run/scene_check.hpp"
 
 namespace crater {
 
@@ -19,6 +23,20 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
+double timeLeft(double elapsed_s, double done, double total) {
+  if (!(done > 0.0)) return NAN;
+  return elapsed_s * std::max(0.0, total - done) / done;
+}
+
+double plannedWork(const SceneDef& scene) {
+  try {
+    const SceneCheck check = checkSceneFigures(scene);
+    return static_cast<double>(check.bodies) * check.steps;
+  } catch (const std::exception&) {
+    return 0.0;  // the run itself will say what is wrong
+  }
+}
+
 SweepProgress::SweepProgress(std::string prefix, std::size_t total, std::size_t skipped, bool quiet)
     : prefix_(std::move(prefix)), total_(total), done_(skipped), skipped_(skipped), quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
 
@@ -28,9 +46,10 @@ void SweepProgress::note(const std::string& text) {
   std::fprintf(stderr, "%s: %s\n", prefix_.c_str(), text.c_str());
 }
 
-void SweepProgress::startRuns() {
+void SweepProgress::startRuns(double work) {
   const std::lock_guard lock(mutex_);
   start_ = std::chrono::steady_clock::now();
+  work_ = std::isfinite(work) && work > 0.0 ? work : 0.0;
 }
 
 void SweepProgress::started() {
@@ -38,17 +57,19 @@ void SweepProgress::started() {
   ++running_;
 }
 
-void SweepProgress::finished(const std::string& name, const std::string& status, double wall_s) {
+void SweepProgress::finished(const std::string& name, const std::string& status, double wall_s,
+                             double work) {
   const std::lock_guard lock(mutex_);
   --running_;
   ++done_;
+  work_done_ += work;
   if (status != "done") ++failed_;
   if (quiet_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const std::size_t ran = done_ - skipped_;
-  // Runs end at a rate of ran/elapsed with every job busy; the rest go at the same rate.
-  const double eta = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : NAN;
+  const auto ran = static_cast<double>(done_ - skipped_);
+  const double eta = work_ > 0.0 ? timeLeft(elapsed, work_done_, work_)
+                                 : timeLeft(elapsed, ran, static_cast<double>(total_ - skipped_));
   std::fprintf(stderr, "%s: %zu/%zu runs done (%zu skipped, %zu failed), %zu running, %s of runs, ETA %s"
                " | %s %s in %s\n",
                prefix_.c_str(), done_, total_, skipped_, failed_, running_,

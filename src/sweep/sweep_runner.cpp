@@ -119,14 +119,20 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   comm.barrier();  // every bed is in the cache before any run loads one
 
   if (exit_code == 0) {
-    progress.startRuns();
+    std::vector<double> work(mine.size());
+    double total_work = 0.0;
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      work[i] = plannedWork(plan.runs[mine[i]].scene);
+      total_work = work[i] > 0.0 && total_work >= 0.0 ? total_work + work[i] : -1.0;
+    }
+    progress.startRuns(total_work > 0.0 ? total_work : 0.0);
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
       progress.started();
       const auto run_start = Clock::now();
       const std::string status = runOne(run, runFolder(options.out_dir, run), options);
-      progress.finished(run.name, status, since(run_start));
+      progress.finished(run.name, status, since(run_start), work[i]);
     });
     result.ran = mine.size();
     result.failed = progress.failed();
