@@ -29,6 +29,9 @@ double timeLeft(double elapsed_s, double done, double total) {
 }
 
 double plannedWork(const SceneDef& scene) {
+  // A given bed's figures need its file read: once per run before any starts is too dear
+  // for a large packing, so such a sweep's ETA counts runs.
+  if (scene.bed.present && !scene.bed.file.empty()) return 0.0;
   try {
     const SceneCheck check = checkSceneFigures(scene);
     return static_cast<double>(check.bodies) * check.steps;

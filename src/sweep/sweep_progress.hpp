@@ -52,7 +52,7 @@ std::string formatDuration(double seconds);
 double timeLeft(double elapsed_s, double done, double total);
 
 /// A run's planned work: its bodies times its steps to time.end (particle-steps); 0 if the
-/// scene's figures cannot be had.
+/// scene's figures cannot be had or its bed is read from a file (bed.file).
 double plannedWork(const SceneDef& scene);
 
 }  // namespace crater
