@@ -1,5 +1,5 @@
 """Statistics of a crater sweep: least-squares fits with Student-t intervals, a model
-comparison by AICc, and paired differences (numpy only; used by plot_sweep.py, tested by
+comparison by AICc, paired differences and unpaired (Welch) ones (numpy only; used by plot_sweep.py, tested by
 tests/python/test_sweep_stats.py).
 
 Every fit is least squares in the fitted quantity itself (a depth in m, not its log), so the
@@ -200,3 +200,26 @@ def paired_log_exponent(x_ref, x_other, reference, other):
     mean = float(n_i.mean())
     ci = float(t975(n - 1) * n_i.std(ddof=1) / math.sqrt(n))
     return {"n": n, "mean": mean, "ci": ci, "low": mean - ci, "high": mean + ci}
+
+
+def welch_difference(reference, other):
+    """The difference of the means, mean(other) - mean(reference), of two independent samples
+    (two sweeps on different beds: nothing pairs their runs), with Welch's standard error
+    sqrt(s_r^2 / n_r + s_o^2 / n_o) and 95 % half-width t_{0.975, nu} se, nu the
+    Welch-Satterthwaite degrees of freedom rounded down; `relative` and `relative_ci` are
+    both divided by mean(reference) (its own uncertainty left out)."""
+    ref, oth = np.asarray(reference, float), np.asarray(other, float)
+    ref, oth = ref[np.isfinite(ref)], oth[np.isfinite(oth)]
+    if len(ref) < 2 or len(oth) < 2:
+        return {"n_reference": len(ref), "n_other": len(oth), "difference": float("nan"),
+                "ci": float("nan"), "relative": float("nan"), "relative_ci": float("nan")}
+    vr, vo = ref.var(ddof=1) / len(ref), oth.var(ddof=1) / len(oth)
+    se = math.sqrt(vr + vo)
+    dof = (vr + vo) ** 2 / (vr ** 2 / (len(ref) - 1) + vo ** 2 / (len(oth) - 1)) if se > 0 else float("inf")
+    half = t975(int(dof)) * se if math.isfinite(dof) else 1.959964 * se
+    difference = float(oth.mean() - ref.mean())
+    base = float(ref.mean())
+    return {"n_reference": len(ref), "n_other": len(oth), "difference": difference, "se": se,
+            "dof": dof, "ci": half, "low": difference - half, "high": difference + half,
+            "relative": difference / base if base else float("nan"),
+            "relative_ci": half / abs(base) if base else float("nan")}
