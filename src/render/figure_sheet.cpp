@@ -142,7 +142,8 @@ Image renderSheet(const std::vector<Snapshot>& snapshots, const RenderSettings& 
     const Snapshot& snapshot = snapshots[static_cast<std::size_t>(k)];
     Image& image = images[static_cast<std::size_t>(k)];
     if (k == columns - 1 && strip > 0) {
-      parts.colour_bar = true;  // its title goes in the header band
+      parts.colour_bar = true;
+      parts.colour_bar_title = false;  // it goes in the header band
       Renderer bar_renderer(with_bar);  // wider: the same scale as the others plus the strip
       bar_renderer.render(snapshot, parts, image);
       bar_title = bar_renderer.colourBarTitle();

@@ -39,7 +39,7 @@ struct OverlayDef {
   bool any() const { return time || scale_bar || colour_bar; }
   /// No overlay at all: the bare frame.
   static OverlayDef none() {
-    return {.time = false, .scale_bar = false, .colour_bar = false, .colour_bar_title = false, .time_prefix = {}};
+    return {.time = false, .scale_bar = false, .colour_bar = false, .colour_bar_title = true, .time_prefix = {}};
   }
 };
 
