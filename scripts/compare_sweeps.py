@@ -32,9 +32,10 @@ def buried_count(rows, group_col, group, x_col=None, x=None):
 def group_table(reference, other, args, group):
     xs = sorted({r[args.x] for r in reference if r[args.group] == group} &
                 {r[args.x] for r in other if r[args.group] == group}, key=sort_key)
+    with_buried = buried_count(reference, args.group, group) is not None
     lines = [f"| {args.x} | reference [{args.unit}] | other [{args.unit}] | other − reference [95 %] | relative |"
-             + (" buried ref, other |" if buried_count(reference, args.group, group) else ""),
-             "|---|---|---|---|---|" + ("---|" if buried_count(reference, args.group, group) else "")]
+             + (" buried ref, other |" if with_buried else ""),
+             "|---|---|---|---|---|" + ("---|" if with_buried else "")]
     relatives, apart = [], 0
     for x in xs:
         a = values(reference, args.group, group, args.x, x, args.quantity)
@@ -47,8 +48,8 @@ def group_table(reference, other, args, group):
         k = args.scale
         row = (f"| {x} | {k * ma:.3g} ± {k * sa:.2g} | {k * mb:.3g} ± {k * sb:.2g} | "
                f"{k * d['difference']:+.3g} ± {k * d['ci']:.2g} | {100 * d['relative']:+.0f} % |")
-        counts = buried_count(reference, args.group, group, args.x, x)
-        if counts:
+        if with_buried:
+            counts = buried_count(reference, args.group, group, args.x, x)
             other_counts = buried_count(other, args.group, group, args.x, x)
             row += f" {counts[0]}/{counts[1]}, {other_counts[0]}/{other_counts[1]} |"
         lines.append(row)
