@@ -4,8 +4,9 @@
 the projectile's velocity at the first row of trajectory.csv --lag seconds or more after its
 first contact (rows are output.interval apart), in units of the impact speed v0, and whether
 the run ends buried (final depth > D/2). Prints, per diameter, the downward speed -vy/v0 and
-the sideways speed |vx|/v0 of each outcome, and the threshold on -vy/v0 that best separates
-the two outcomes with the runs it misclassifies.
+the sideways speed |vx|/v0 of each outcome, and the thresholds on -vy/v0 (buried above it)
+and on |vx|/v0 (buried below it) that best separate the two outcomes, each with the runs it
+misclassifies.
 
     /usr/bin/python3 scripts/penetration_outcome.py runs/penetration [--lag 2e-4] [--min-speed 20]
 """
@@ -25,14 +26,16 @@ def velocity_after(trajectory, time):
     return None if k >= len(trajectory) else tuple(float(trajectory[k, c]) for c in (0, 3, 4))
 
 
-def best_threshold(values, buried):
-    """The threshold c that best predicts buried = (value > c): the midpoint between two sorted
-    neighbours with the fewest misclassified runs (ties: the lowest c). Returns (c, errors)."""
+def best_threshold(values, buried, buried_above=True):
+    """The threshold c that best predicts buried = (value > c), or buried = (value < c) with
+    buried_above=False: the midpoint between two sorted neighbours with the fewest misclassified
+    runs (ties: the lowest c). Returns (c, errors)."""
     x = np.asarray(values, dtype=float)
     b = np.asarray(buried, dtype=bool)
     s = np.sort(x)
     candidates = np.concatenate([[s[0] - 1.0], (s[:-1] + s[1:]) / 2.0, [s[-1] + 1.0]])
-    errors = [int(np.sum((x > c) != b)) for c in candidates]
+    predicted = (lambda c: x > c) if buried_above else (lambda c: x < c)
+    errors = [int(np.sum(predicted(c) != b)) for c in candidates]
     k = int(np.argmin(errors))
     return float(candidates[k]), errors[k]
 
@@ -77,16 +80,20 @@ def main():
           f"({min(after):.3f}-{max(after):.3f} ms after it), runs at v >= {args.min_speed:g} m/s; "
           "median [range] in units of the impact speed")
     print("| D | runs | buried | -vy/v0 buried | -vy/v0 not buried | \\|vx\\|/v0 buried | "
-          "\\|vx\\|/v0 not buried | threshold on -vy/v0 | misclassified |")
+          "\\|vx\\|/v0 not buried | threshold on -vy/v0, misclassified | "
+          "threshold on \\|vx\\|/v0, misclassified |")
     print("|---|---|---|---|---|---|---|---|---|")
     for d in sorted({r["D"] for r in rows}):
         g = [r for r in rows if r["D"] == d]
         yes = [r for r in g if r["buried"]]
         no = [r for r in g if not r["buried"]]
-        c, errors = best_threshold([r["down"] for r in g], [r["buried"] for r in g])
+        buried = [r["buried"] for r in g]
+        c_down, errors_down = best_threshold([r["down"] for r in g], buried)
+        c_side, errors_side = best_threshold([r["vx"] for r in g], buried, buried_above=False)
         print(f"| {d * 1e3:g} mm | {len(g)} | {len(yes)} | {span([r['down'] for r in yes])} | "
               f"{span([r['down'] for r in no])} | {span([r['vx'] for r in yes])} | "
-              f"{span([r['vx'] for r in no])} | {c:.3f} | {errors} |")
+              f"{span([r['vx'] for r in no])} | {c_down:.3f}, {errors_down} | "
+              f"{c_side:.3f}, {errors_side} |")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """scripts/penetration_outcome.py on hand-built data: the velocity lookup after first contact,
-the threshold that separates buried from not-buried runs with its misclassified count, and
-the reading of a sweep folder (speed cut, buried = final depth > D/2, velocities in units
-of the impact speed)."""
+the thresholds (buried above or below them) that separate buried from not-buried runs with
+their misclassified counts, and the reading of a sweep folder (speed cut, buried = final
+depth > D/2, velocities in units of the impact speed)."""
 import csv
 import json
 import os
@@ -31,6 +31,19 @@ def test_an_overlap_counts_the_runs_on_the_wrong_side():
     c, errors = po.best_threshold([0.02, 0.05, 0.16, 0.20, 0.25, 0.30], [False, False, True, True, False, True])
     assert errors == 1
     assert 0.05 < c < 0.16
+
+
+def test_a_threshold_with_buried_below_it_counts_the_other_way():
+    # Sideways speeds: the buried runs are the slow ones. 0.12 is buried among the fast runs.
+    values = [0.01, 0.03, 0.05, 0.12, 0.15, 0.20, 0.30]
+    buried = [True, True, True, True, False, False, False]
+    c, errors = po.best_threshold(values, buried, buried_above=False)
+    assert errors == 0 and 0.12 < c < 0.15
+    c, errors = po.best_threshold(values, [True, True, False, True, False, False, False],
+                                  buried_above=False)
+    assert errors == 1 and 0.03 < c < 0.15
+    # Read as buried above the threshold, the best split calls every run buried: 3 errors.
+    assert po.best_threshold(values, buried)[1] == 3
 
 
 def test_all_one_outcome_puts_the_threshold_outside_the_values():
