@@ -1,7 +1,7 @@
 #!/bin/sh
 # The slow phase (docs/reproduction.md#the-slow-phase): the 9 mm glass disk of
 # scenes/reproduction/penetration.yaml on its 18 D x 15 D primary bed (10,163 grains), seed 5
-# (the bed that holds the 9 mm disk at every speed of the penetration sweep), at a slow
+# (one of the beds that hold the 9 mm disk at every speed of the penetration sweep), at a slow
 # (5 m/s) and a fast (65 m/s) impact, each at the scene's restitution e = 0.5 and at e = 0.1
 # and 0.9 (walls.restitution follows contact.restitution). Six runs into
 # runs/slow_phase/<case>, at the scene's set-up (k_n = 4e6 N/m, dt = t_c/50, its stop
