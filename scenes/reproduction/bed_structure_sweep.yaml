@@ -1,7 +1,8 @@
 # Bed structure against polydispersity (docs/reproduction.md, Bed structure): the penetration
-# study's bed (penetration.yaml: 8,030 grains of 1.5 mm mean diameter in a 0.144 m box, the
-# same deposition and settling) with mono grains, uniform diameters in [d(1-w), d(1+w)] for
-# w = 2, 5, 10 and 20 %, and a 50:50 by number mix of 1.25 and 1.75 mm (ratio 1.4, mean 1.5 mm).
+# study's grains (penetration.yaml: 1.5 mm mean diameter, the same deposition and settling),
+# 8,030 of them in a 0.144 m box (the 12 mm disk's 12 D x 10 D bed, pinned below), with mono
+# grains, uniform diameters in [d(1-w), d(1+w)] for w = 2, 5, 10 and 20 %, and a 50:50 by
+# number mix of 1.25 and 1.75 mm (ratio 1.4, mean 1.5 mm).
 #   crater sweep scenes/reproduction/bed_structure_sweep.yaml --out runs/bed-structure
 # Each run stops before the projectile reaches the bed (0.35 mm of its 0.5 mm gap): the table's
 # packing_fraction, coordination, rattler_fraction, psi6 and crystalline_fraction columns are
@@ -9,6 +10,8 @@
 name: bed-structure
 scene: penetration.yaml
 set:
+  domain.width: 0.144             # m: the 12 D x 10 D bed the table was measured on (8,030 grains)
+  bed.count: 8030
   contact.kn: 1.0e6               # N/m and t_c/10: the set-up the table was measured at
   time.dt_fraction: 0.1
   time.end: 1.0e-5

@@ -14,12 +14,14 @@ contact:
   kt_ratio: 0.2857                # k_t / k_n
   restitution: 0.5
   friction: 0.5
-domain: {width: 0.144, height: 0.25}   # 12 projectile diameters wide (12 mm)
+domain: {width: 0.216, height: 0.25}   # 18 projectile diameters wide (12 mm): the bed-width
+                                       # row failed at 12 D (docs/reproduction.md#convergence-of-the-set-up)
 walls: {left: true, right: true, bottom: true, top: false, friction: 0.5}
 bed:
   size: {kind: uniform, min: 1.35e-3, max: 1.65e-3}   # primary bed: w = 10 % around 1.5 mm
   density: 2500                   # kg/m^3 (glass)
-  count: 8030                     # 10 projectile diameters deep (12 mm)
+  count: 18068                    # 15 projectile diameters deep (12 mm): the bed-depth row
+                                  # failed at 10 D (the same section)
   seed: 1
 projectile:
   diameter: 12.0e-3               # m

@@ -1,9 +1,11 @@
 # The seed's figure 2 on the seed-literal mono-sized beds (penetration_mono.yaml, 34 %
-# crystalline): depth against impact speed, three diameters, five beds each; the same runs as
-# penetration_sweep.yaml on the primary 10 % uniform beds.
+# crystalline): depth against impact speed, three diameters, five beds each; the runs of
+# penetration_sweep.yaml with mono-sized grains in smaller boxes.
 #   crater sweep scenes/reproduction/penetration_mono_sweep.yaml --out runs/penetration-mono
 # The box width and grain count follow the diameter (12 D wide, 10 D deep), so that each
-# projectile sees the same walls and floor in its own units at the least cost.
+# projectile sees the same walls and floor in its own units. The primary study runs on
+# 18 D x 15 D, since 12 D x 10 D failed the bed-size rows; these beds stay 12 D x 10 D, and
+# their verdicts hold for that size (docs/reproduction.md#are-12-d-x-10-d-beds-large-enough).
 name: penetration-mono
 scene: penetration_mono.yaml
 vary:

@@ -120,9 +120,18 @@ SceneDef withBedSizeOf(SceneDef scene, const SceneDef& like) {
   return scene;
 }
 
-// The penetration study runs on the primary bed (uniform, w = 10 % around 1.5 mm) with the
-// depth rest criterion, k_n = 4e6 N/m and dt = t_c/50; the seed-literal mono-sized bed is a separate sweep whose runs are the
-// primary ones with only the bed's size distribution changed.
+// The same scene on another bed: the grain sizes, the grain count and the box width of `like`.
+SceneDef withBedAndBoxOf(SceneDef scene, const SceneDef& like) {
+  scene = withBedSizeOf(scene, like);
+  scene.bed.count = like.bed.count;
+  scene.domain.width = like.domain.width;
+  return scene;
+}
+
+// The penetration study runs on the primary bed (uniform, w = 10 % around 1.5 mm), 18 D wide
+// and 15 D deep, with the depth rest criterion, k_n = 4e6 N/m and dt = t_c/50; the
+// seed-literal mono-sized bed is a separate sweep whose runs are the primary ones with the
+// bed's size distribution and its box (12 D wide, 10 D deep) changed.
 TEST(SweepPlan, ShippedStudies) {
   const RunPlan pen = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_sweep.yaml"));
   EXPECT_EQ(pen.runs.size(), 3u * 13u * 5u);
@@ -139,19 +148,25 @@ TEST(SweepPlan, ShippedStudies) {
     EXPECT_DOUBLE_EQ(primary.projectiles.front().stop_depth_window, 5.0e-3) << k;
     EXPECT_DOUBLE_EQ(primary.contact.kn, 4.0e6) << k;  // the finer set-up of the convergence rows
     EXPECT_DOUBLE_EQ(primary.time.dt_fraction, 0.02) << k;
+    const double diameter = primary.projectiles.front().diameter;
+    EXPECT_NEAR(primary.domain.width, 18.0 * diameter, 1e-12) << k;
+    EXPECT_NEAR(pen_mono.runs[k].scene.domain.width, 12.0 * diameter, 1e-12) << k;
+    // 1.5 times as deep as well as 1.5 times as wide: 2.25 times the grains, to a grain.
+    EXPECT_NEAR(primary.bed.count, 2.25 * pen_mono.runs[k].scene.bed.count, 1.0) << k;
     EXPECT_EQ(pen_mono.runs[k].scene.bed.size, monoSize(1.5e-3)) << k;
-    EXPECT_EQ(withBedSizeOf(pen_mono.runs[k].scene, primary), primary) << k;
+    EXPECT_EQ(withBedAndBoxOf(pen_mono.runs[k].scene, primary), primary) << k;
   }
-  // The structure sweep: the penetration study's bed, 1.5 mm mean diameter in every case:
-  // mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50 mix in ratio 1.4.
+  // The structure sweep: the 12 mm disk's 12 D x 10 D bed (the mono study's), 1.5 mm mean
+  // diameter in every case: mono, uniform with half-widths w = 2, 5, 10, 20 %, and a 50:50
+  // mix in ratio 1.4.
   const RunPlan structure = buildRunPlan(readSweep(kScenes + "/reproduction/bed_structure_sweep.yaml"));
   ASSERT_EQ(structure.runs.size(), 6u * 3u);
   const double half_width[] = {0.02, 0.05, 0.10, 0.20};
   for (std::size_t b = 0; b < 6; ++b) {
     const BedDef& bed = structure.runs[3 * b].scene.bed;
     EXPECT_NEAR(meanDiameter(bed.size), 1.5e-3, 1e-15) << b;
-    EXPECT_EQ(bed.count, pen.runs.back().scene.bed.count);
-    EXPECT_DOUBLE_EQ(structure.runs[3 * b].scene.domain.width, pen.runs.back().scene.domain.width);
+    EXPECT_EQ(bed.count, pen_mono.runs.back().scene.bed.count);
+    EXPECT_DOUBLE_EQ(structure.runs[3 * b].scene.domain.width, pen_mono.runs.back().scene.domain.width);
     if (b >= 1 && b <= 4) {
       EXPECT_NEAR(halfWidth(bed.size), half_width[b - 1], 1e-12);
     }

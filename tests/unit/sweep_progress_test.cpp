@@ -23,8 +23,8 @@ TEST(SweepProgress, TimeLeftGoesAtTheRateOfTheWorkDone) {
 }
 
 TEST(SweepProgress, PlannedWorkIsBodiesTimesStepsToTheEnd) {
-  // The penetration sweep's three diameters: the same grains and step, 2,008 to 8,030
-  // grains, so the work goes as the bodies (grains and the projectile).
+  // Two of the mono penetration sweep's diameters on the primary grains: the same step,
+  // 2,008 and 8,030 grains, so the work goes as the bodies (grains and the projectile).
   const RunPlan plan = buildRunPlan(parseSweep(R"(scene: reproduction/penetration.yaml
 vary:
   - keys: [projectile.diameter, domain.width, bed.count]
