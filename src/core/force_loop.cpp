@@ -13,9 +13,8 @@ namespace {
 // Frictionless scenes take the kFriction = false instance: no tangential work at all.
 template <bool kFriction>
 void pairLoop(Particles& particles, PairList& pairs, const ContactLaw& law, double dt,
-              ForceStats& stats, BodyRecordWindow* window) {
-  if (window != nullptr) window->invalidate();  // the bodies have moved
-  const BodyArrays p(particles, window);
+              ForceStats& stats) {
+  const BodyArrays p(particles);
   const PairArrays q(pairs);
   const std::size_t n = pairs.size();
   PairBatch batch;
@@ -117,36 +116,22 @@ void addWallResultStats(const PairList& pairs, const WallPairResult* results, Fo
   }
 }
 
-template <bool kFriction>
-void wallLoop(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law, double dt,
-              ForceStats& stats, std::vector<WallPairResult>& results) {
-  results.resize(pairs.size());
-  evaluateWallPairs<kFriction>(p, pairs, walls, law, dt, 0, pairs.size(), results.data());
-  // The forces and the statistics touch nothing in common: two loops give one loop's bits.
-  addWallResultsToBodies<kFriction>(p, pairs, results.data(), 0, pairs.size());
-  addWallResultStats<kFriction>(pairs, results.data(), stats);
-}
-
 }  // namespace
 
-void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                   ForceStats& stats, BodyRecordWindow* window) {
+void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt, ForceStats& stats) {
   if (law.frictional()) {
-    pairLoop<true>(p, pairs, law, dt, stats, window);
+    pairLoop<true>(p, pairs, law, dt, stats);
   } else {
-    pairLoop<false>(p, pairs, law, dt, stats, window);
+    pairLoop<false>(p, pairs, law, dt, stats);
   }
 }
 
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats, std::vector<WallPairResult>* scratch) {
-  std::vector<WallPairResult> own;
-  std::vector<WallPairResult>& results = scratch != nullptr ? *scratch : own;
-  if (law.frictional()) {
-    wallLoop<true>(p, pairs, walls, law, dt, stats, results);
-  } else {
-    wallLoop<false>(p, pairs, walls, law, dt, stats, results);
-  }
+                   double dt, ForceStats& stats, std::vector<WallPairResult>& results) {
+  // The forces and the statistics touch nothing in common: two loops give one loop's bits.
+  results.resize(pairs.size());
+  addWallForcesOfBodies(p, pairs, walls, law, dt, 0, p.size(), results);
+  addWallStats(pairs, law, results, stats);
 }
 
 void addWallForcesOfBodies(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,

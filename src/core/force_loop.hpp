@@ -32,10 +32,8 @@ struct ForceStats {
 };
 
 /// Adds the forces of every touching pair of `pairs` to p.sums; erases the history of pairs
-/// that are apart. With a `window`, the bodies are read through their records (the same
-/// bits, faster where pairs join bodies close in index: a list of grains sorted in space).
-void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt,
-                   ForceStats& stats, BodyRecordWindow* window = nullptr);
+/// that are apart.
+void addPairForces(Particles& p, PairList& pairs, const ContactLaw& law, double dt, ForceStats& stats);
 
 /// What one body-wall pair adds to its body and to the statistics (addWallForces holds one
 /// a pair between its two halves).
@@ -53,10 +51,9 @@ struct WallPairResult {
 /// The step does this for the small bodies on its team instead (addWallForcesOfBodies), each
 /// worker the pairs of its own bodies within the pair-forces stage: a team of their own
 /// would cost a wake-up, a join and the reads of bodies another worker has just moved, more
-/// than the wall pairs themselves take. `scratch` keeps the per-pair results between calls
-/// (else they are allocated).
+/// than the wall pairs themselves take. `results` keeps the per-pair results between calls.
 void addWallForces(Particles& p, PairList& pairs, const Walls& walls, const ContactLaw& law,
-                   double dt, ForceStats& stats, std::vector<WallPairResult>* scratch = nullptr);
+                   double dt, ForceStats& stats, std::vector<WallPairResult>& results);
 
 /// addWallForces in two halves, for a caller that runs the pairs on threads of its own (the
 /// threaded pair forces, each thread on the wall pairs of its own bodies). First, for the

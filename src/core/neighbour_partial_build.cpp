@@ -1,6 +1,6 @@
 // The partial build of the small bodies' lists. In an impact a few hundred grains near the
-// projectile move fast while the rest of the bed barely moves, yet the fastest grain alone
-// used to trigger a search of every body. Here only the bodies that moved are searched again.
+// projectile move fast while the rest of the bed barely moves, yet in a full build the fastest
+// grain alone triggers a search of every body. Here only the bodies that moved are searched again.
 //
 // Why the lists stay complete (the rule is in neighbour_search.hpp). A pair that is not in
 // the list had a gap (distance - r_a - r_b) of at least `skin` when it was last checked: at

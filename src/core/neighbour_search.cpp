@@ -22,27 +22,10 @@ void requireFinite(const Particles& p, const std::vector<std::uint32_t>& members
   }
 }
 
-// takeHistoryFrom by blocks, on up to `threads` threads: each block of `fresh` looks up
-// where its first key lies in `old` (both sorted by key) and merges from there, so each pair
-// finds the same old pair as in the one merge.
+// takeHistoryFrom by blocks of pairs, on up to `threads` threads.
 void takeHistoryInBlocks(PairList& fresh, const PairList& old, int threads) {
-  const bool with_xi = !fresh.xi.empty() && !old.xi.empty();
   forEachChunk(threads, fresh.size(), kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
-    const std::uint64_t first = PairList::key(fresh.i[begin], fresh.j[begin]);
-    std::size_t lo = 0, hi = old.size();
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (PairList::key(old.i[mid], old.j[mid]) < first) lo = mid + 1; else hi = mid;
-    }
-    std::size_t m = lo;
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint64_t want = PairList::key(fresh.i[k], fresh.j[k]);
-      while (m < old.size() && PairList::key(old.i[m], old.j[m]) < want) ++m;
-      if (m < old.size() && PairList::key(old.i[m], old.j[m]) == want) {
-        if (with_xi) fresh.xi[k] = old.xi[m];
-        fresh.touching[k] = old.touching[m];
-      }
-    }
+    fresh.takeHistoryFrom(old, begin, end);
   });
 }
 

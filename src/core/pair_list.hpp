@@ -3,6 +3,7 @@
 // every touching pair's tangential displacement over to the new list in one merge.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -66,12 +67,21 @@ struct PairList {
     return (std::uint64_t{a} << 32) | b;
   }
 
-  /// Copies xi and touching of every pair present in `old` (both lists sorted by key). A pair missing
-  /// from the new list was beyond the cut-off, so it had no history to keep.
-  void takeHistoryFrom(const PairList& old) {
+  /// Copies xi and touching of every pair of [begin, end) present in `old` (both lists sorted
+  /// by key), merging from where the range's first key lies in `old`, so that a range finds the
+  /// same old pairs as the whole list's one merge. A pair missing from the new list was beyond
+  /// the cut-off, so it had no history to keep.
+  void takeHistoryFrom(const PairList& old, std::size_t begin = 0, std::size_t end = SIZE_MAX) {
+    end = std::min(end, size());
+    if (begin >= end) return;
     const bool with_xi = !xi.empty() && !old.xi.empty();
-    std::size_t m = 0;
-    for (std::size_t k = 0; k < size(); ++k) {
+    const std::uint64_t first = key(i[begin], j[begin]);
+    std::size_t m = 0, hi = old.size();
+    while (m < hi) {
+      const std::size_t mid = m + (hi - m) / 2;
+      if (key(old.i[mid], old.j[mid]) < first) m = mid + 1; else hi = mid;
+    }
+    for (std::size_t k = begin; k < end; ++k) {
       const std::uint64_t want = key(i[k], j[k]);
       while (m < old.size() && key(old.i[m], old.j[m]) < want) ++m;
       if (m < old.size() && key(old.i[m], old.j[m]) == want) {

@@ -233,7 +233,7 @@ void World::addLargeBodyForces(ForceStats& stats) {
   // (the large bodies' walls last), the statistics in that order too.
   Particles& p = particles_;
   addPairForces(p, neighbours_.largePairs(), config_.body_law, dt_, stats);
-  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, &large_wall_results_);
+  addWallForces(p, neighbours_.largeWallPairs(), config_.walls, config_.wall_law, dt_, stats, large_wall_results_);
 }
 
 void World::finishForceStatistics(const ForceStats& stats) {

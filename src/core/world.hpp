@@ -220,8 +220,8 @@ class World {
   ThreadedPairForces threaded_pairs_;  ///< the pair-forces stage and its team's scratch
   std::vector<PassMaxima> chunk_maxima_;  ///< scratch of the pass over the bodies, a chunk each
   std::vector<WallPairResult> wall_results_;  ///< scratch of the small bodies' wall forces
-  /// The large bodies' own: one scratch for both lists was resized between their lengths,
-  /// and the small list's entries written anew, twice a step.
+  /// The large bodies' own: one scratch for both lists would be resized between their
+  /// lengths, and the small list's entries written anew, twice a step.
   std::vector<WallPairResult> large_wall_results_;
 };
 

@@ -153,15 +153,12 @@ World::Motion World::motion(std::uint32_t k) const {
 void World::kick(double h) {
   const std::size_t n = particles_.size();
   const bool spin = torques_ || config_.background_damping != 0.0;
-  auto range = [&](std::size_t begin, std::size_t end) {
+  forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     if (spin) {
       kickRange<true>(begin, end, h);
     } else {
       kickRange<false>(begin, end, h);
     }
-  };
-  forEachChunk(config_.threads, n, kBodyChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    range(begin, end);
   });
 }
 

@@ -152,7 +152,7 @@ TEST(SweepPlan, ShippedStudies) {
     EXPECT_NEAR(primary.domain.width, 18.0 * diameter, 1e-12) << k;
     EXPECT_NEAR(pen_mono.runs[k].scene.domain.width, 12.0 * diameter, 1e-12) << k;
     // 1.5 times as deep as well as 1.5 times as wide: 2.25 times the grains, to a grain.
-    EXPECT_NEAR(primary.bed.count, 2.25 * pen_mono.runs[k].scene.bed.count, 1.0) << k;
+    EXPECT_NEAR(static_cast<double>(primary.bed.count), 2.25 * static_cast<double>(pen_mono.runs[k].scene.bed.count), 1.0) << k;
     EXPECT_EQ(pen_mono.runs[k].scene.bed.size, monoSize(1.5e-3)) << k;
     EXPECT_EQ(withBedAndBoxOf(pen_mono.runs[k].scene, primary), primary) << k;
   }
