@@ -33,6 +33,9 @@ void printBedStructure(const SceneDef& scene, bool prepare) {
               s.packing_fraction, s.coordination, 100.0 * s.rattler_fraction);
   std::printf("    |psi6| = %.3f, crystalline fraction %.1f %% (%s), surface roughness %.3g mm\n", s.psi6,
               100.0 * s.crystalline_fraction, s.neighbour_rule.c_str(), 1e3 * s.surface_roughness);
+  std::printf("    surface: median height %.5g m, lowest column top %.5g m (a bed.level at or below it "
+              "levels the surface)\n",
+              bed->surface_height, bed->lowest_column_top);
 }
 
 /// The Hertz law's constants, and its lightest pair's undamped collision at the impact speed

@@ -10,6 +10,8 @@
 #include "analysis/free_surface.hpp"
 #include "bed/ballistic_deposition.hpp"
 #include "bed/bed_cache.hpp"
+#include "bed/bed_levelling.hpp"
+#include "bed/pile_settler.hpp"
 #include "bed/random.hpp"
 #include "bed/size_distribution.hpp"
 #include "io/binary_codec.hpp"
@@ -17,10 +19,8 @@
 namespace crater {
 namespace {
 
-constexpr int kCheckEvery = 100;  // steps between kinetic-energy checks
 constexpr double kMaxSoftening = 100.0;
 constexpr double kRampPerCrossing = 0.3;  // relative growth of k_n per sound crossing
-constexpr double kRestCrossings = 400.0;  // bound on the final rest, in sound crossings
 
 std::vector<double> gather(const std::vector<BedGrain>& g, double BedGrain::*field) {
   std::vector<double> out;
@@ -80,6 +80,8 @@ std::string bedCacheKey(const BedDef& bed, const WorldConfig& c, double width) {
   k << ' ' << c.walls.width << ' ' << c.walls.height << " box " << width << " g " << c.gravity.x()
     << ' ' << c.gravity.y() << " t " << c.thickness << " dt " << c.dt << ' ' << c.dt_fraction
     << " int " << static_cast<int>(c.integrator);
+  // Only on a levelled bed, so that every other bed keeps its key.
+  if (bed.level > 0) k << " level " << bed.level;
   return k.str();
 }
 
@@ -111,13 +113,11 @@ std::optional<PreparedBed> cachedBed(const BedDef& def, const WorldConfig& confi
   return loadBed(bedCacheFile(key, cache_dir), key);
 }
 
-PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double width,
-                       const std::filesystem::path& cache_dir, const SettleProgress& progress) {
-  const std::string key = bedCacheKey(def, config, width);
-  const std::filesystem::path file = bedCacheFile(key, cache_dir);
-  if (def.cache) {
-    if (auto cached = loadBed(file, key)) return *cached;
-  }
+namespace {
+
+/// Deposits the bed of `def` and settles it (the three stages below); not cached here.
+PreparedBed depositAndSettle(const BedDef& def, const WorldConfig& config, double width,
+                             const SettleProgress& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   Rng rng(def.seed);
   std::vector<double> radii = sampleDiameters(def.size, def.count, rng);
@@ -126,7 +126,6 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
 
   PreparedBed bed;
   bed.density = def.density;
-  bed.cache_file = file.string();
   const double d = meanDiameter(def.size);
   const double m = def.density * std::numbers::pi * 0.25 * d * d * config.thickness;
   const double g = config.gravity.norm();
@@ -163,41 +162,24 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
                .kind = BodyKind::kGrain});
   }
   world.start();
-  const double scale = m * g * d;
-  const auto n = static_cast<double>(disks.size());
-  auto ratio = [&] {
-    const EnergyReport e = world.energy();
-    return (e.kinetic + e.rotational) / n / scale;
-  };
-  auto crossing = [&] { return top / (d * std::sqrt(world.config().body_law.kn / m)); };
-  auto run_until = [&](double min_time, double threshold, double max_time) {
-    const double start = world.time();
-    for (;;) {
-      for (int k = 0; k < kCheckEvery; ++k) world.step();
-      const double r = ratio();
-      if (progress) progress(world.time(), r);
-      if (world.time() - start >= min_time && r < threshold) return r;
-      if (world.time() - start >= max_time) return r;
-    }
-  };
+  PileSettler pile(world, disks.size(), m, d, g, top, progress);
   if (g > 0 && !disks.empty()) {
-    run_until(std::max(compaction_time, 5 * crossing()), def.settle_energy, def.settle_max_time);
+    pile.runUntilCalm(std::max(compaction_time, 5 * pile.soundCrossing()), def.settle_energy,
+                      def.settle_max_time);
     bed.softening = alpha;
     bed.soft_steps = world.steps();
-    // Compacted, the pile only has to relax elastically: damp harder (terminal speed
-    // 1 cm/s, rattling gone in a few ms).
-    world.setBackgroundDamping(1000.0);
+    // Compacted, the pile only has to relax elastically: damp harder.
+    world.setBackgroundDamping(kRestDamping);
     while (world.config().body_law.kn < config.body_law.kn * (1 - 1e-12)) {
-      const double grow = std::exp(kRampPerCrossing * kCheckEvery * world.dt() / crossing());
+      const double grow = std::exp(kRampPerCrossing * kCheckEvery * world.dt() / pile.soundCrossing());
       world.scaleStiffness(std::min(grow, config.body_law.kn / world.config().body_law.kn));
-      for (int k = 0; k < kCheckEvery; ++k) world.step();
-      if (progress) progress(world.time(), ratio());
+      pile.stepBlock();
     }
     bed.ramp_steps = world.steps() - bed.soft_steps;
     // At the scene's stiffness the pile still creeps a little as the contacts the soft
     // stage had closed open again; the rest is bounded, and its ratio reported.
-    bed.kinetic_ratio = run_until(5 * crossing(), def.settle_energy,
-                                  std::min(def.settle_max_time, kRestCrossings * crossing()));
+    bed.kinetic_ratio = pile.runUntilCalm(5 * pile.soundCrossing(), def.settle_energy,
+                                          std::min(def.settle_max_time, kRestCrossings * pile.soundCrossing()));
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();
@@ -205,6 +187,30 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
   measureBed(bed, width);
   bed.preparation_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return bed;
+}
+
+}  // namespace
+
+PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double width,
+                       const std::filesystem::path& cache_dir, const SettleProgress& progress) {
+  const std::string key = bedCacheKey(def, config, width);
+  const std::filesystem::path file = bedCacheFile(key, cache_dir);
+  if (def.cache) {
+    if (auto cached = loadBed(file, key)) return *cached;
+  }
+  PreparedBed bed;
+  if (def.level > 0) {
+    // A levelled bed is the deposited one (itself cached) scraped flat and rested again.
+    BedDef deposited = def;
+    deposited.level = 0.0;
+    bed = prepareBed(deposited, config, width, cache_dir, progress);
+    levelBed(bed, def, config, width, progress);
+    bed.from_cache = false;
+  } else {
+    bed = depositAndSettle(def, config, width, progress);
+  }
+  bed.cache_file = file.string();
   if (def.cache) saveBed(file, key, bed);
   return bed;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "bed/bed_levelling.hpp"
 #include "bed/bed_preparation.hpp"
 #include "bed/given_bed.hpp"
 #include "core/hertz_model.hpp"
@@ -155,7 +156,8 @@ std::optional<CheckedBedStructure> checkBedStructure(const SceneDef& scene, bool
   if (!bed) return std::nullopt;
   const double impact_x = scene.projectiles.empty() ? 0.5 * scene.domain.width
                                                     : scene.projectiles.front().x.value_or(0.5 * scene.domain.width);
-  return CheckedBedStructure{structureOfBed(*bed, scene, impact_x), bed->from_cache, given};
+  return CheckedBedStructure{structureOfBed(*bed, scene, impact_x), bed->surface_height,
+                             lowestColumnTop(bed->grains, scene.domain.width), bed->from_cache, given};
 }
 
 }  // namespace crater

@@ -71,6 +71,8 @@ SceneCheck checkSceneFigures(const SceneDef& scene);
 /// a bed or a bed not ready. `from_cache` and `given` say which.
 struct CheckedBedStructure {
   BedStructure structure;
+  double surface_height = 0.0;     ///< median column top across the box [m]
+  double lowest_column_top = 0.0;  ///< the highest bed.level that levels the surface [m]
   bool from_cache = false;
   bool given = false;
 };

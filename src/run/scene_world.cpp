@@ -19,7 +19,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json bedJson(const PreparedBed& bed, std::size_t count) {
+Json bedJson(const PreparedBed& bed, const BedDef& def) {
+  const std::size_t count = bed.grains.size();
   Json out{{"grains", count},
               {"packing_fraction", bed.packing_fraction},
               {"surface_height", bed.surface_height},
@@ -32,6 +33,10 @@ Json bedJson(const PreparedBed& bed, std::size_t count) {
               {"preparation_wall_s", bed.preparation_wall_s},
               {"from_cache", bed.from_cache},
               {"cache_file", bed.cache_file}};
+  if (def.level > 0) {
+    out["level"] = def.level;
+    out["levelled_off"] = def.count - static_cast<std::int64_t>(count);
+  }
   if (!bed.source_file.empty()) {
     out["source_file"] = bed.source_file;
     out["skipped_bodies"] = bed.skipped_bodies;
@@ -151,7 +156,7 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     out.projectile_ids.push_back(world.add(spec));
   }
   if (scene.bed.present) {
-    Json json = bedJson(bed, bed.grains.size());
+    Json json = bedJson(bed, scene.bed);
     json["structure"] = bedStructureJson(structureOfBed(bed, scene, impact_x));
     out.bed_json = json.dump();
   } else {

@@ -19,7 +19,7 @@ namespace {
 const Keys kBedKeys{"size",        "density",       "count",           "seed",
                     "preparation", "settle_energy", "settle_max_time", "cache",
                     "file",        "format",        "overlap_tolerance", "relax",
-                    "material"};
+                    "material",    "level"};
 const Keys kSizeKeys{"kind", "diameter", "min", "max", "mean", "sigma", "diameters", "fractions"};
 const Keys kPackingFormats{"csv", "lammps-data", "lammps-dump"};
 
@@ -91,6 +91,7 @@ BedDef readBed(const NodeRef& ref, MaterialUse& use) {
   map.number("settle_energy", b.settle_energy, Bound::positive());
   map.number("settle_max_time", b.settle_max_time, Bound::positive());
   map.flag("cache", b.cache);
+  map.number("level", b.level, Bound::nonNegative());
   if (const auto file = map.get("file")) {
     b.file = readText(*file);
     if (b.file.empty()) file->fail("must be the path of a packing file, got ''");
@@ -101,6 +102,10 @@ BedDef readBed(const NodeRef& ref, MaterialUse& use) {
     if (b.file.empty() && map.has(key)) {
       map.get(key)->fail(std::string("applies only to a given bed; add bed.file or remove bed.") + key);
     }
+  }
+  if (!b.file.empty() && b.level > 0) {
+    map.get("level")->fail("applies only to a deposited bed; a given bed (bed.file) is used as it "
+                           "is: remove bed.level or bed.file");
   }
   map.choice("format", b.format, kPackingFormats);
   map.number("overlap_tolerance", b.overlap_tolerance, Bound::unitOpenClosed());

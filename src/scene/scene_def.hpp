@@ -120,6 +120,9 @@ struct BedDef {
   double settle_energy = 1.0e-6;
   double settle_max_time = 0.3;      ///< bed.settle_max_time: upper bound on each settling stage [s]
   bool cache = true;                 ///< bed.cache: reuse a prepared bed with the same parameters
+  /// bed.level: height above the floor [m] at which a deposited bed is scraped flat (grains
+  /// whose centre lies above it removed, the rest settled again); 0: not levelled.
+  double level = 0.0;
   /// bed.file: a given packing instead of a deposited one; relative to the scene file's
   /// folder in the scene, absolute once read. Empty: deposit. A given bed is never cached.
   std::string file;

@@ -144,6 +144,7 @@ void writeBed(YAML::Emitter& out, const BedDef& b) {
   putNumber(out, "settle_energy", b.settle_energy);
   putNumber(out, "settle_max_time", b.settle_max_time);
   putFlag(out, "cache", b.cache);
+  if (b.level > 0) putNumber(out, "level", b.level);
   if (!b.file.empty()) {
     putText(out, "file", b.file);
     putText(out, "format", b.format);

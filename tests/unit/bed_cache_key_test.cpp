@@ -81,6 +81,8 @@ const std::vector<KeyCase> kCases = {
     {"bed.density", {}, {"bed.density=2600"}, true},
     {"bed.count", {}, {"bed.count=201"}, true},
     {"bed.seed", {}, {"bed.seed=5"}, true},
+    {"bed.level", {}, {"bed.level=0.01"}, true},
+    {"bed.level after another", {"bed.level=0.01"}, {"bed.level=0.012"}, true},
     {"bed.settle_energy", {}, {"bed.settle_energy=1e-5"}, true},
     {"bed.settle_max_time", {}, {"bed.settle_max_time=0.2"}, true},
     // What happens after the bed is made, or only decides whether a run stops.
