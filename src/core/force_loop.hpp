@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/body_record_window.hpp"
 #include "core/contact_law.hpp"
 #include "core/pair_list.hpp"
 #include "core/particles.hpp"

@@ -358,17 +358,4 @@ void NeighbourSearch::buildWalls(const Particles& p, const std::vector<std::uint
   }
 }
 
-std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double skin) {
-  std::vector<std::uint64_t> keys;
-  for (std::uint32_t a = 0; a < p.size(); ++a) {
-    for (std::uint32_t b = a + 1; b < p.size(); ++b) {
-      const double dx = p.x[b] - p.x[a];
-      const double dy = p.y[b] - p.y[a];
-      const double cut = p.radius[a] + p.radius[b] + skin;
-      if (dx * dx + dy * dy < cut * cut) keys.push_back(PairList::key(a, b));
-    }
-  }
-  return keys;
-}
-
 }  // namespace crater

@@ -214,8 +214,4 @@ class NeighbourSearch {
   std::vector<double> chunk_max_;
 };
 
-/// Every pair within distance r_i + r_j + skin, by brute force O(N^2), sorted by (i, j):
-/// the reference the tests compare the fast lists with.
-std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double skin);
-
 }  // namespace crater

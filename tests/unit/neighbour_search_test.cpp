@@ -14,6 +14,20 @@
 namespace crater {
 namespace {
 
+/// Every pair within distance r_i + r_j + skin, by brute force O(N^2), sorted by (i, j).
+std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double skin) {
+  std::vector<std::uint64_t> keys;
+  for (std::uint32_t a = 0; a < p.size(); ++a) {
+    for (std::uint32_t b = a + 1; b < p.size(); ++b) {
+      const double dx = p.x[b] - p.x[a];
+      const double dy = p.y[b] - p.y[a];
+      const double cut = p.radius[a] + p.radius[b] + skin;
+      if (dx * dx + dy * dy < cut * cut) keys.push_back(PairList::key(a, b));
+    }
+  }
+  return keys;
+}
+
 std::set<std::uint64_t> listed(const NeighbourSearch& search) {
   std::set<std::uint64_t> keys;
   for (const PairList* list : {&search.bodyPairs(), &search.largePairs()}) {
