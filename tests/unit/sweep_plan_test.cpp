@@ -208,9 +208,8 @@ TEST(SweepPlan, ShippedSpinStudies) {
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
-// bed seeds (paired: 1-3, 1-8 for the finer time-step and the glass bed-size rows, 1-12 for
-// the levelled glass bed-size row), and each (set-up, seed) has its own bed where the set-up
-// shapes it.
+// bed seeds (paired: 1-3, or 1-8 for the finer time-step and the glass bed-size rows), and
+// each (set-up, seed) has its own bed where the set-up shapes it.
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
     const char* file;
@@ -220,7 +219,8 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"time_step_fine_steel_sweep.yaml", 2 * 8, 2 * 8, 8}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"bed_width_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_size_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
-                {"bed_size_levelled_glass_sweep.yaml", 2 * 12, 2 * 12, 12},
+                {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
+                {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
                 {"spin_perturbation_sweep.yaml", 2 * 2 * 3, 3}};

@@ -17,5 +17,5 @@ vary:
     column: bed_size
     values: [[0.216, 0.25, 18068, 0.168], [0.324, 0.4, 40653, 0.258]]
     labels: [study, larger]
-  - {key: bed.seed, column: seed, values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]}
+  - {key: bed.seed, column: seed, values: [1, 2, 3, 4, 5, 6, 7, 8]}
 plot: {kind: convergence, x: bed_size, ensemble: seed}
