@@ -220,7 +220,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"time_step_fine_steel_sweep.yaml", 2 * 8, 2 * 8, 8}, {"bed_depth_steel_sweep.yaml", 2 * 3, 2 * 3},
                 {"bed_width_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_size_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
-                {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
+                {"bed_size_levelled_split_glass_sweep.yaml", 3 * 2, 3 * 2, 2},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
                 {"spin_perturbation_sweep.yaml", 2 * 2 * 3, 3}};
