@@ -44,8 +44,10 @@ struct PreparedBed {
 using SettleProgress = std::function<void(double settle_time, double kinetic_ratio)>;
 
 /// Prepares (or loads from `cache_dir`) the bed of `bed` in a box of `width` [m] under
-/// `config` (contact law, walls, gravity, thickness, step). Throws InputError for a bad
-/// or corrupt cache file, NumericalFailure if settling blows up.
+/// `config` (contact law, walls, gravity, thickness, step). With bed.level > 0 it is the
+/// poured bed (prepared or loaded the same way, and cached apart) levelled by levelBed
+/// (bed_levelling.hpp). Throws InputError for a bad or corrupt cache file or a level that
+/// does not cut every column, NumericalFailure if settling blows up.
 PreparedBed prepareBed(const BedDef& bed, const WorldConfig& config, double width,
                        const std::filesystem::path& cache_dir, const SettleProgress& progress = {});
 
