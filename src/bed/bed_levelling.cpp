@@ -80,8 +80,7 @@ void levelBed(PreparedBed& bed, const BedDef& def, const WorldConfig& config, do
   const double g = config.gravity.norm();
   if (g > 0) {
     PileSettler pile(world, kept.size(), m, d, g, top, progress);
-    bed.kinetic_ratio = pile.runUntilCalm(5 * pile.soundCrossing(), def.settle_energy,
-                                          std::min(def.settle_max_time, kRestCrossings * pile.soundCrossing()));
+    bed.kinetic_ratio = pile.finalRest(def.settle_energy, def.settle_max_time);
   }
   bed.settle_time += world.time();
   bed.settle_steps += world.steps();

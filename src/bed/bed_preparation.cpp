@@ -178,8 +178,7 @@ PreparedBed depositAndSettle(const BedDef& def, const WorldConfig& config, doubl
     bed.ramp_steps = world.steps() - bed.soft_steps;
     // At the scene's stiffness the pile still creeps a little as the contacts the soft
     // stage had closed open again; the rest is bounded, and its ratio reported.
-    bed.kinetic_ratio = pile.runUntilCalm(5 * pile.soundCrossing(), def.settle_energy,
-                                          std::min(def.settle_max_time, kRestCrossings * pile.soundCrossing()));
+    bed.kinetic_ratio = pile.finalRest(def.settle_energy, def.settle_max_time);
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();

@@ -1,5 +1,6 @@
 #include "bed/pile_settler.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crater {
@@ -37,6 +38,10 @@ double PileSettler::runUntilCalm(double min_time, double threshold, double max_t
     if (world_.time() - start >= min_time && r < threshold) return r;
     if (world_.time() - start >= max_time) return r;
   }
+}
+
+double PileSettler::finalRest(double threshold, double max_time) {
+  return runUntilCalm(5 * soundCrossing(), threshold, std::min(max_time, kRestCrossings * soundCrossing()));
 }
 
 }  // namespace crater

@@ -39,6 +39,10 @@ class PileSettler {
   /// `threshold`, or until `max_time` [s] has passed; returns the last ratio.
   double runUntilCalm(double min_time, double threshold, double max_time);
 
+  /// The last rest of a pile at the scene's stiffness: runUntilCalm for at least 5 sound
+  /// crossings, until `threshold`, at most min(`max_time`, kRestCrossings crossings).
+  double finalRest(double threshold, double max_time);
+
  private:
   World& world_;
   double grains_;
