@@ -208,7 +208,7 @@ TEST(SweepPlan, ShippedSpinStudies) {
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
-// bed seeds (paired: 1-3 unless the row lists its count: 8, 4 or 2), and
+// bed seeds (paired: 1-3 unless the row lists its count: 8 or 2), and
 // each (set-up, seed) has its own bed where the set-up shapes it.
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
@@ -222,7 +222,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 2, 3 * 2, 2},
                 {"bed_width_levelled_glass_sweep.yaml", 2 * 3, 2 * 3},
-                {"wall_friction_levelled_glass_sweep.yaml", 2 * 4, 2 * 4, 4},
+                {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
                 {"spin_perturbation_sweep.yaml", 2 * 2 * 3, 3}};
