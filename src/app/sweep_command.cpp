@@ -29,7 +29,9 @@ mpirun -np N crater sweep SWEEP.yaml [--jobs N] [--out DIR]
 Runs the cartesian product of the sweep file's values over its base scene (docs/sweeps.md):
 each distinct bed is prepared once first, then the runs go N at a time (--jobs, default:
 the cores; 1 per rank under mpirun). Runs whose summary.json says "done" for the same
-scene are skipped, so a killed sweep resumes where it stopped. Writes DIR (default
+scene are skipped, and a run stopped part-way continues from its checkpoint.bin (written
+at its start, every output.checkpoint.wall_interval, default 300 s, and on Ctrl-C), so a
+stopped or killed sweep resumes where it stopped. Writes DIR (default
 runs/<sweep name>): runs/<run>/ (one run folder each), sweep.csv (every run's swept values
 and summary), sweep.json (wall time, counts) and plots/ (PNG, from scripts/plot_sweep.py).
 

@@ -103,6 +103,10 @@ bool runIsComplete(const std::filesystem::path& folder, const PlannedRun& run) {
   return readText(folder / "scene.yaml") == run.scene_yaml;
 }
 
+bool runCanResume(const std::filesystem::path& folder, const PlannedRun& run) {
+  return std::filesystem::exists(folder / "checkpoint.bin") && readText(folder / "scene.yaml") == run.scene_yaml;
+}
+
 std::string tableHeader(const std::vector<std::string>& swept_columns) {
   std::string header = "run";
   for (const std::string& c : swept_columns) header += "," + c;

@@ -1,5 +1,6 @@
 // What a sweep knows about one run folder: whether it is complete (so a resumed sweep
-// skips it) and its row of the sweep table, read from summary.json.
+// skips it) or stopped part-way (so it continues from its checkpoint), and its row of the
+// sweep table, read from summary.json.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +17,10 @@ std::filesystem::path runFolder(const std::filesystem::path& out_dir, const Plan
 /// True when the folder's summary.json says status "done" and its scene.yaml is the
 /// planned one (a run of an edited sweep with other values is not complete).
 bool runIsComplete(const std::filesystem::path& folder, const PlannedRun& run);
+
+/// True when the folder holds a checkpoint.bin and its scene.yaml is the planned one: the
+/// run was stopped part-way (Ctrl-C, SIGTERM, a kill) and continues from its checkpoint.
+bool runCanResume(const std::filesystem::path& folder, const PlannedRun& run);
 
 /// The table's header: run, the swept columns, then kSummaryColumns.
 std::string tableHeader(const std::vector<std::string>& swept_columns);

@@ -59,18 +59,27 @@ void prepareBeds(const RunPlan& plan, const std::vector<std::size_t>& first_runs
   });
 }
 
-/// Runs one planned run into its folder; returns its status.
+/// Runs one planned run into its folder, or continues it from the checkpoint a stopped
+/// sweep left there (bit-identical to a run never stopped); returns its status.
 std::string runOne(const PlannedRun& run, const std::filesystem::path& folder,
                    const SweepOptions& options) {
-  std::error_code error;
-  std::filesystem::remove_all(folder, error);  // a run killed half-way leaves a partial folder
   RunOptions run_options;
   run_options.out_dir = folder;
   run_options.bed_cache_dir = options.bed_cache_dir;
   run_options.resolved_scene_yaml = run.scene_yaml;
   run_options.quiet = true;
   run_options.interrupted = options.interrupted;
+  run_options.resume = runCanResume(folder, run);
   try {
+    if (run_options.resume) {
+      try {
+        return runSimulation(run.scene, run_options).status;
+      } catch (const InputError&) {
+        run_options.resume = false;  // a checkpoint this build cannot read: start again
+      }
+    }
+    std::error_code error;
+    std::filesystem::remove_all(folder, error);  // killed before its first checkpoint, or a bad one
     return runSimulation(run.scene, run_options).status;
   } catch (const Interrupted&) {
     return "interrupted";
@@ -92,8 +101,12 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   std::filesystem::create_directories(options.out_dir / "runs");
 
   std::vector<std::size_t> pending;
+  std::size_t resumable = 0;
   for (const PlannedRun& run : plan.runs) {
-    if (!runIsComplete(runFolder(options.out_dir, run), run)) pending.push_back(run.index);
+    const std::filesystem::path folder = runFolder(options.out_dir, run);
+    if (runIsComplete(folder, run)) continue;
+    pending.push_back(run.index);
+    if (runCanResume(folder, run)) ++resumable;
   }
   result.skipped = plan.runs.size() - pending.size();
   comm.barrier();  // every rank has looked before any run starts
@@ -106,7 +119,8 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
                          comm.rank() == 0 ? result.skipped : 0, options.quiet);
   if (comm.rank() == 0 && !options.quiet) {
     progress.note(std::to_string(plan.runs.size()) + " runs, " + std::to_string(result.skipped) +
-                  " complete already, " + std::to_string(pending.size()) + " to run on " +
+                  " complete already, " + std::to_string(pending.size()) + " to run (" +
+                  std::to_string(resumable) + " from their checkpoints) on " +
                   std::to_string(comm.size()) + " process(es) x " + std::to_string(options.jobs) + " job(s)");
   }
 

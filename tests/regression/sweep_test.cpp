@@ -1,5 +1,6 @@
 // crater sweep end to end, on tiny beds and short runs: the table and the plots, beds
-// prepared once before the runs, resuming a killed sweep, and MPI against threads.
+// prepared once before the runs, resuming a killed sweep, continuing an interrupted run
+// from its checkpoint, and MPI against threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,6 +70,40 @@ std::string withoutTimings(const std::string& table) {
 
 std::filesystem::file_time_type mtime(const std::filesystem::path& p) {
   return std::filesystem::last_write_time(p);
+}
+
+/// Starts `crater sweep tiny_sweep.yaml --jobs 1 --out out` in DIR in the background,
+/// its output in DIR/first.log; returns crater's own pid (in braces, so that $! is not a
+/// shell's and a signal hits the sweep).
+pid_t startTinySweep(const std::filesystem::path& dir) {
+  const std::string start = "cd '" + dir.string() + "' && { CRATER_CACHE_DIR='" + (dir / "cache").string() +
+                            "' '" + CRATER_BINARY + "' sweep tiny_sweep.yaml --jobs 1 --out out > first.log 2>&1 & "
+                            "echo $! > pid; }";
+  EXPECT_EQ(std::system(start.c_str()), 0);
+  return std::stoi(readFile(dir / "pid"));
+}
+
+/// The folders under RUNS whose summary.json has the given status.
+std::vector<std::filesystem::path> runsWithStatus(const std::filesystem::path& runs, const std::string& status) {
+  std::vector<std::filesystem::path> found;
+  if (!std::filesystem::exists(runs)) return found;
+  for (const auto& e : std::filesystem::directory_iterator(runs)) {
+    const auto summary = e.path() / "summary.json";
+    if (std::filesystem::exists(summary) &&
+        readFile(summary).find("\"status\": \"" + status + "\"") != std::string::npos) {
+      found.push_back(e.path());
+    }
+  }
+  return found;
+}
+
+/// Waits (at most two minutes) until `ready` holds.
+template <typename Ready>
+void waitFor(Ready ready) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!ready() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
@@ -162,29 +197,14 @@ plot: {kind: convergence, x: dt_fraction, ensemble: seed}
 TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
   const auto dir = test::freshDirectory("sweep-resume");
   writeTinySweep(dir, 0.02);  // about a second per run
-  // In braces, so that $! is crater's own pid (the kill must hit the sweep, not a shell).
-  const std::string start = "cd '" + dir.string() + "' && { CRATER_CACHE_DIR='" + (dir / "cache").string() +
-                            "' '" + CRATER_BINARY + "' sweep tiny_sweep.yaml --jobs 1 --out out > first.log 2>&1 & "
-                            "echo $! > pid; }";
-  ASSERT_EQ(std::system(start.c_str()), 0);
-  const pid_t pid = std::stoi(readFile(dir / "pid"));
+  const pid_t pid = startTinySweep(dir);
   const auto runs = dir / "out" / "runs";
   auto completed = [&] {
     std::vector<std::filesystem::path> done;
-    if (!std::filesystem::exists(runs)) return done;
-    for (const auto& e : std::filesystem::directory_iterator(runs)) {
-      const auto summary = e.path() / "summary.json";
-      if (std::filesystem::exists(summary) &&
-          readFile(summary).find("\"status\": \"done\"") != std::string::npos) {
-        done.push_back(summary);
-      }
-    }
+    for (const auto& run : runsWithStatus(runs, "done")) done.push_back(run / "summary.json");
     return done;
   };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (completed().empty() && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  waitFor([&] { return !completed().empty(); });
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto before = completed();
@@ -205,6 +225,59 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
   // A third call runs nothing.
   const auto again = sweepIn(dir, "sweep tiny_sweep.yaml --out out");
   EXPECT_NE(again.output.find("4 complete already"), std::string::npos) << again.output;
+}
+
+// Ctrl-C stops the run in flight after its step and checkpoints it; the next call
+// continues that run from its checkpoint, and the table is the one of a sweep never stopped.
+TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
+  const auto dir = test::freshDirectory("sweep-continue");
+  writeTinySweep(dir, 0.04);  // about two seconds per run
+  const auto reference = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out reference");
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+
+  const pid_t pid = startTinySweep(dir);
+  const auto runs = dir / "out" / "runs";
+  waitFor([&] { return !runsWithStatus(runs, "done").empty(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the next run's stepping
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  waitFor([&] { return readFile(dir / "first.log").find("sweep interrupted") != std::string::npos; });
+  const auto stopped = runsWithStatus(runs, "interrupted");
+  ASSERT_EQ(stopped.size(), 1u) << readFile(dir / "first.log");
+  ASSERT_TRUE(std::filesystem::exists(stopped.front() / "checkpoint.bin"));
+
+  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(1 from their checkpoints)"), std::string::npos) << r.output;
+  const auto summary = nlohmann::json::parse(readFile(stopped.front() / "summary.json"));
+  EXPECT_EQ(summary.value("resumes", 0), 1) << "the run started again instead of continuing";
+  const auto same_run = dir / "reference" / "runs" / stopped.front().filename() / "summary.json";
+  EXPECT_EQ(summary["state_hash"], nlohmann::json::parse(readFile(same_run))["state_hash"]);
+  EXPECT_FALSE(std::filesystem::exists(stopped.front() / "checkpoint.bin")) << "a done run keeps none";
+  EXPECT_EQ(withoutTimings(readFile(dir / "out" / "sweep.csv")),
+            withoutTimings(readFile(dir / "reference" / "sweep.csv")));
+}
+
+// A folder with the planned scene.yaml but a checkpoint that does not decode (another
+// build's, a damaged file) is cleared and its run starts again, to the same result.
+TEST(Sweep, ACheckpointThatDoesNotReadIsRunAgainFromTheStart) {
+  const auto dir = test::freshDirectory("sweep-bad-checkpoint");
+  writeTinySweep(dir, 0.004);
+  const auto reference = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out reference");
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+  const std::string name = "speed=5_seed=2";
+  const auto run = dir / "out" / "runs" / name;
+  std::filesystem::create_directories(run);
+  std::filesystem::copy_file(dir / "reference" / "runs" / name / "scene.yaml", run / "scene.yaml");
+  writeFile(run / "checkpoint.bin", "not a checkpoint");
+
+  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(1 from their checkpoints)"), std::string::npos) << r.output;
+  const auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
+  EXPECT_EQ(summary.value("status", ""), "done");
+  EXPECT_EQ(summary.value("resumes", -1), 0);
+  EXPECT_EQ(withoutTimings(readFile(dir / "out" / "sweep.csv")),
+            withoutTimings(readFile(dir / "reference" / "sweep.csv")));
 }
 
 TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
