@@ -100,13 +100,12 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   result.total = plan.runs.size();
   std::filesystem::create_directories(options.out_dir / "runs");
 
-  std::vector<std::size_t> pending;
-  std::size_t resumable = 0;
+  std::vector<std::size_t> pending, fresh;  // fresh: pending runs that start from their bed
   for (const PlannedRun& run : plan.runs) {
     const std::filesystem::path folder = runFolder(options.out_dir, run);
     if (runIsComplete(folder, run)) continue;
     pending.push_back(run.index);
-    if (runCanResume(folder, run)) ++resumable;
+    if (!runCanResume(folder, run)) fresh.push_back(run.index);
   }
   result.skipped = plan.runs.size() - pending.size();
   comm.barrier();  // every rank has looked before any run starts
@@ -120,13 +119,14 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   if (comm.rank() == 0 && !options.quiet) {
     progress.note(std::to_string(plan.runs.size()) + " runs, " + std::to_string(result.skipped) +
                   " complete already, " + std::to_string(pending.size()) + " to run (" +
-                  std::to_string(resumable) + " from their checkpoints) on " +
+                  std::to_string(pending.size() - fresh.size()) + " from their checkpoints) on " +
                   std::to_string(comm.size()) + " process(es) x " + std::to_string(options.jobs) + " job(s)");
   }
 
   int exit_code = 0;
   try {
-    prepareBeds(plan, share(firstRunOfEachBed(plan, pending), comm.rank(), comm.size()), options, progress);
+    // A run that continues from its checkpoint needs no bed.
+    prepareBeds(plan, share(firstRunOfEachBed(plan, fresh), comm.rank(), comm.size()), options, progress);
   } catch (const Interrupted&) {
     exit_code = 130;
   }

@@ -72,12 +72,12 @@ std::filesystem::file_time_type mtime(const std::filesystem::path& p) {
   return std::filesystem::last_write_time(p);
 }
 
-/// Starts `crater sweep tiny_sweep.yaml --jobs 1 --out out` in DIR in the background,
-/// its output in DIR/first.log; returns crater's own pid (in braces, so that $! is not a
-/// shell's and a signal hits the sweep).
-pid_t startTinySweep(const std::filesystem::path& dir) {
+/// Starts `crater sweep SWEEP --jobs 1 --out out` in DIR in the background, its output in
+/// DIR/first.log; returns crater's own pid (in braces, so that $! is not a shell's and a
+/// signal hits the sweep).
+pid_t startSweep(const std::filesystem::path& dir, const std::string& sweep = "tiny_sweep.yaml") {
   const std::string start = "cd '" + dir.string() + "' && { CRATER_CACHE_DIR='" + (dir / "cache").string() +
-                            "' '" + CRATER_BINARY + "' sweep tiny_sweep.yaml --jobs 1 --out out > first.log 2>&1 & "
+                            "' '" + CRATER_BINARY + "' sweep " + sweep + " --jobs 1 --out out > first.log 2>&1 & "
                             "echo $! > pid; }";
   EXPECT_EQ(std::system(start.c_str()), 0);
   return std::stoi(readFile(dir / "pid"));
@@ -197,7 +197,7 @@ plot: {kind: convergence, x: dt_fraction, ensemble: seed}
 TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
   const auto dir = test::freshDirectory("sweep-resume");
   writeTinySweep(dir, 0.02);  // about a second per run
-  const pid_t pid = startTinySweep(dir);
+  const pid_t pid = startSweep(dir);
   const auto runs = dir / "out" / "runs";
   auto completed = [&] {
     std::vector<std::filesystem::path> done;
@@ -228,25 +228,34 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
 }
 
 // Ctrl-C stops the run in flight after its step and checkpoints it; the next call
-// continues that run from its checkpoint, and the table is the one of a sweep never stopped.
+// continues that run from its checkpoint, without its bed, and the table is the one of a
+// sweep never stopped.
 TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto dir = test::freshDirectory("sweep-continue");
   writeTinySweep(dir, 0.04);  // about two seconds per run
-  const auto reference = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out reference");
+  writeFile(dir / "seeds_sweep.yaml", R"(name: seeds
+scene: tiny.yaml
+vary:
+  - {key: bed.seed, column: seed, values: [1, 2]}
+plot: {kind: none}
+)");
+  const auto reference = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out reference");
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
-  const pid_t pid = startTinySweep(dir);
+  const pid_t pid = startSweep(dir, "seeds_sweep.yaml");
   const auto runs = dir / "out" / "runs";
   waitFor([&] { return !runsWithStatus(runs, "done").empty(); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the next run's stepping
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the last run's stepping
   ASSERT_EQ(kill(pid, SIGINT), 0);
   waitFor([&] { return readFile(dir / "first.log").find("sweep interrupted") != std::string::npos; });
   const auto stopped = runsWithStatus(runs, "interrupted");
   ASSERT_EQ(stopped.size(), 1u) << readFile(dir / "first.log");
   ASSERT_TRUE(std::filesystem::exists(stopped.front() / "checkpoint.bin"));
+  std::filesystem::remove_all(dir / "cache");  // the checkpoint holds the bed
 
-  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out out");
+  const auto r = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("bed 1/"), std::string::npos) << "a bed was prepared:\n" << r.output;
   EXPECT_NE(r.output.find("(1 from their checkpoints)"), std::string::npos) << r.output;
   const auto summary = nlohmann::json::parse(readFile(stopped.front() / "summary.json"));
   EXPECT_EQ(summary.value("resumes", 0), 1) << "the run started again instead of continuing";
