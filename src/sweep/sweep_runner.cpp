@@ -59,9 +59,9 @@ void prepareBeds(const RunPlan& plan, const std::vector<std::size_t>& first_runs
   });
 }
 
-/// Runs one planned run into its folder, or continues it from the checkpoint a stopped
-/// sweep left there (bit-identical to a run never stopped); returns its status.
-std::string runOne(const PlannedRun& run, const std::filesystem::path& folder,
+/// Runs one planned run into its folder, or with `resume` continues it from the checkpoint
+/// a stopped sweep left there (bit-identical to a run never stopped); returns its status.
+std::string runOne(const PlannedRun& run, const std::filesystem::path& folder, bool resume,
                    const SweepOptions& options) {
   RunOptions run_options;
   run_options.out_dir = folder;
@@ -69,7 +69,7 @@ std::string runOne(const PlannedRun& run, const std::filesystem::path& folder,
   run_options.resolved_scene_yaml = run.scene_yaml;
   run_options.quiet = true;
   run_options.interrupted = options.interrupted;
-  run_options.resume = runCanResume(folder, run);
+  run_options.resume = resume;
   try {
     if (run_options.resume) {
       try {
@@ -101,11 +101,13 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   std::filesystem::create_directories(options.out_dir / "runs");
 
   std::vector<std::size_t> pending, fresh;  // fresh: pending runs that start from their bed
+  std::vector<bool> resumes(plan.runs.size(), false);
   for (const PlannedRun& run : plan.runs) {
     const std::filesystem::path folder = runFolder(options.out_dir, run);
     if (runIsComplete(folder, run)) continue;
     pending.push_back(run.index);
-    if (!runCanResume(folder, run)) fresh.push_back(run.index);
+    resumes[run.index] = runCanResume(folder, run);
+    if (!resumes[run.index]) fresh.push_back(run.index);
   }
   result.skipped = plan.runs.size() - pending.size();
   comm.barrier();  // every rank has looked before any run starts
@@ -145,7 +147,7 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       const PlannedRun& run = plan.runs[mine[i]];
       progress.started();
       const auto run_start = Clock::now();
-      const std::string status = runOne(run, runFolder(options.out_dir, run), options);
+      const std::string status = runOne(run, runFolder(options.out_dir, run), resumes[run.index], options);
       progress.finished(run.name, status, since(run_start), work[i]);
     });
     result.ran = mine.size();
