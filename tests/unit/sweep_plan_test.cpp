@@ -208,7 +208,7 @@ TEST(SweepPlan, ShippedSpinStudies) {
 }
 
 // The convergence sweeps read, plan and pass every scene check; each set-up runs on the same
-// bed seeds (paired: 1-3, or 1-8 where the row says 8), and
+// bed seeds (paired: 1-3 unless the row gives the count), and
 // each (set-up, seed) has its own bed where the set-up shapes it.
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
@@ -221,7 +221,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_width_steel_sweep.yaml", 2 * 3, 2 * 3}, {"bed_size_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
-                {"bed_width_levelled_glass_sweep.yaml", 2 * 3, 2 * 3},
+                {"bed_width_levelled_glass_sweep.yaml", 2 * 5, 2 * 5, 5},
                 {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
