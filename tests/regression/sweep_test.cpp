@@ -232,7 +232,7 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
 // sweep never stopped.
 TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto dir = test::freshDirectory("sweep-continue");
-  writeTinySweep(dir, 0.04);  // about two seconds per run
+  writeTinySweep(dir, 0.2);  // a few seconds per run
   writeFile(dir / "seeds_sweep.yaml", R"(name: seeds
 scene: tiny.yaml
 vary:
@@ -244,8 +244,8 @@ plot: {kind: none}
 
   const pid_t pid = startSweep(dir, "seeds_sweep.yaml");
   const auto runs = dir / "out" / "runs";
-  waitFor([&] { return !runsWithStatus(runs, "done").empty(); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the last run's stepping
+  // The last run's first checkpoint is written as its stepping starts.
+  waitFor([&] { return std::filesystem::exists(runs / "seed=2" / "checkpoint.bin"); });
   ASSERT_EQ(kill(pid, SIGINT), 0);
   waitFor([&] { return readFile(dir / "first.log").find("sweep interrupted") != std::string::npos; });
   const auto stopped = runsWithStatus(runs, "interrupted");
