@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "run/projectile_summary.hpp"
+#include "run/run_checkpoint.hpp"
 #include "scene/number_text.hpp"
 
 namespace crater {
@@ -104,7 +105,7 @@ bool runIsComplete(const std::filesystem::path& folder, const PlannedRun& run) {
 }
 
 bool runCanResume(const std::filesystem::path& folder, const PlannedRun& run) {
-  return std::filesystem::exists(folder / "checkpoint.bin") && readText(folder / "scene.yaml") == run.scene_yaml;
+  return std::filesystem::exists(checkpointPath(folder)) && readText(folder / "scene.yaml") == run.scene_yaml;
 }
 
 std::string tableHeader(const std::vector<std::string>& swept_columns) {
