@@ -27,8 +27,9 @@ constexpr const char* kSweepHelp = R"(crater sweep SWEEP.yaml [--jobs N] [--out 
 mpirun -np N crater sweep SWEEP.yaml [--jobs N] [--out DIR]
 
 Runs the cartesian product of the sweep file's values over its base scene (docs/sweeps.md):
-each distinct bed is prepared once first, then the runs go N at a time (--jobs, default:
-the cores; 1 per rank under mpirun). Runs whose summary.json says "done" for the same
+the runs go N at a time (--jobs, default: the cores; 1 per rank under mpirun), and each
+distinct bed is prepared once, just before the first run that needs it (under mpirun, all
+before the runs). Runs whose summary.json says "done" for the same
 scene are skipped, and a run stopped part-way continues from its checkpoint.bin (written
 at its start, every output.checkpoint.wall_interval, default 300 s, and on Ctrl-C), so a
 stopped or killed sweep resumes where it stopped. Writes DIR (default

@@ -4,7 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
@@ -38,25 +41,73 @@ std::filesystem::path cacheDir(const SweepOptions& options) {
   return options.bed_cache_dir.empty() ? defaultBedCacheDir() : options.bed_cache_dir;
 }
 
-/// Prepares (or finds in the cache) the beds of `first_runs`; throws Interrupted.
-void prepareBeds(const RunPlan& plan, const std::vector<std::size_t>& first_runs,
-                 const SweepOptions& options, SweepProgress& progress) {
-  std::atomic<std::size_t> ready{0};
-  runWorkPool(first_runs.size(), options.jobs, [&](std::size_t i) {
-    const SceneDef& scene = plan.runs[first_runs[i]].scene;
+/// The beds a sweep prepares (or finds in the cache): each once, under a lock of its own, so
+/// that a job whose run needs a bed another job is making waits for it instead of making it
+/// again. A bed not listed (the run continues from its checkpoint, or another MPI rank
+/// prepares it) is left to the run.
+class SweepBeds {
+ public:
+  /// `first_runs`: the first run of each bed to prepare (firstRunOfEachBed).
+  SweepBeds(const RunPlan& plan, const std::vector<std::size_t>& first_runs, const SweepOptions& options,
+            SweepProgress& progress)
+      : options_(options), progress_(progress) {
+    for (std::size_t k : first_runs) beds_.try_emplace(plan.runs[k].bed_key);
+  }
+
+  /// Makes the bed of `run` ready in the cache unless it is already; throws Interrupted, or
+  /// std::runtime_error with the message of a preparation that failed (once per bed: the
+  /// bed's later runs get the same message without trying again).
+  void prepareFor(const PlannedRun& run) {
+    const auto bed = beds_.find(run.bed_key);
+    if (bed == beds_.end()) return;
+    const std::lock_guard lock(bed->second.mutex);
+    if (!bed->second.error.empty()) throw std::runtime_error(bed->second.error);
+    if (bed->second.ready) return;
+    try {
+      prepare(run.scene);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      bed->second.error = std::string("its bed could not be prepared: ") + e.what();
+      throw std::runtime_error(bed->second.error);
+    }
+    bed->second.ready = true;
+  }
+
+ private:
+  struct Bed {
+    std::mutex mutex;
+    bool ready = false;
+    std::string error;  ///< why its preparation failed
+  };
+
+  void prepare(const SceneDef& scene) {
     const PreparedBed bed = prepareBed(scene.bed, bedConfigFor(scene, worldConfigFor(scene)), scene.domain.width,
-                                       cacheDir(options), [&](double, double) {
-                                         if (options.interrupted && options.interrupted()) {
+                                       cacheDir(options_), [&](double, double) {
+                                         if (options_.interrupted && options_.interrupted()) {
                                            throw Interrupted("interrupted while preparing a bed");
                                          }
                                        });
     char text[160];
     std::snprintf(text, sizeof text, "bed %zu/%zu ready (%zu grains, seed %llu, %s %.1f s)",
-                  ++ready, first_runs.size(), bed.grains.size(),
+                  ++ready_, beds_.size(), bed.grains.size(),
                   static_cast<unsigned long long>(scene.bed.seed),
                   bed.from_cache ? "from the cache, made in" : "prepared in", bed.preparation_wall_s);
-    progress.note(text);
-  });
+    progress_.note(text);
+  }
+
+  const SweepOptions& options_;
+  SweepProgress& progress_;
+  std::map<std::string, Bed> beds_;  ///< by bed key; no entry is added once jobs run
+  std::atomic<std::size_t> ready_{0};
+};
+
+/// Writes the summary of a run that could not run, with `message`; returns its status.
+std::string failRun(const std::filesystem::path& folder, const std::string& message) {
+  std::filesystem::create_directories(folder);
+  writeFileAtomically(folder / "summary.json",
+                      nlohmann::json{{"status", "failed"}, {"message", message}}.dump(2) + "\n");
+  return "failed";
 }
 
 /// Runs one planned run into its folder, or with `resume` continues it from the checkpoint
@@ -85,10 +136,7 @@ std::string runOne(const PlannedRun& run, const std::filesystem::path& folder, b
     return "interrupted";
   } catch (const InputError& e) {
     // A value only the world can check (a step above its limit): the run fails, the sweep goes on.
-    std::filesystem::create_directories(folder);
-    writeFileAtomically(folder / "summary.json",
-                        nlohmann::json{{"status", "failed"}, {"message", e.what()}}.dump(2) + "\n");
-    return "failed";
+    return failRun(folder, e.what());
   }
 }
 
@@ -125,14 +173,23 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
                   std::to_string(comm.size()) + " process(es) x " + std::to_string(options.jobs) + " job(s)");
   }
 
+  // One process prepares each bed just before the first run that needs it, so that a stopped
+  // sweep leaves finished runs rather than beds no run has used. The ranks of an MPI sweep
+  // share out the beds and prepare them all before any run starts, since one rank's run may
+  // need a bed another rank makes. A run that continues from its checkpoint needs no bed.
+  const bool beds_first = comm.size() > 1;
+  std::vector<std::size_t> bed_runs = firstRunOfEachBed(plan, fresh);
+  if (beds_first) bed_runs = share(bed_runs, comm.rank(), comm.size());
+  SweepBeds beds(plan, bed_runs, options, progress);
   int exit_code = 0;
-  try {
-    // A run that continues from its checkpoint needs no bed.
-    prepareBeds(plan, share(firstRunOfEachBed(plan, fresh), comm.rank(), comm.size()), options, progress);
-  } catch (const Interrupted&) {
-    exit_code = 130;
+  if (beds_first) {
+    try {
+      runWorkPool(bed_runs.size(), options.jobs, [&](std::size_t i) { beds.prepareFor(plan.runs[bed_runs[i]]); });
+    } catch (const Interrupted&) {
+      exit_code = 130;
+    }
+    comm.barrier();  // every bed is in the cache before any run loads one
   }
-  comm.barrier();  // every bed is in the cache before any run loads one
 
   if (exit_code == 0) {
     std::vector<double> work(mine.size());
@@ -145,9 +202,18 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
-      progress.started();
+      const std::filesystem::path folder = runFolder(options.out_dir, run);
       const auto run_start = Clock::now();
-      const std::string status = runOne(run, runFolder(options.out_dir, run), resumes[run.index], options);
+      progress.started();
+      std::string status;
+      try {
+        if (!resumes[run.index]) beds.prepareFor(run);
+        status = runOne(run, folder, resumes[run.index], options);
+      } catch (const Interrupted&) {
+        status = "interrupted";  // while preparing its bed: the run stays pending
+      } catch (const std::runtime_error& e) {
+        status = failRun(folder, e.what());
+      }
       progress.finished(run.name, status, since(run_start), work[i]);
     });
     result.ran = mine.size();

@@ -1,9 +1,11 @@
 // One sweep, start to finish, on one process or on every rank of an MPI job:
 //   1. find the runs not complete yet (resuming: a run whose summary.json says "done" for
 //      the planned scene is skipped);
-//   2. prepare each distinct bed they need once, before any run starts, spread over the
-//      ranks and jobs (no two jobs ever prepare the same bed);
-//   3. run them, `jobs` at a time per process, ranks taking every size-th pending run;
+//   2. prepare each distinct bed they need once (no two jobs ever prepare the same bed): one
+//      process just before the first run that needs it, the ranks of an MPI job all of
+//      them, shared out, before any run starts;
+//   3. run them, `jobs` at a time per process, ranks taking every size-th pending run (a
+//      run whose bed cannot be prepared fails, and the sweep goes on);
 //   4. gather the rows on rank 0, which writes OUT/sweep.csv.
 #pragma once
 

@@ -1,6 +1,6 @@
-// crater sweep end to end, on tiny beds and short runs: the table and the plots, beds
-// prepared once before the runs, resuming a killed sweep, continuing an interrupted run
-// from its checkpoint, and MPI against threads.
+// crater sweep end to end, on tiny beds and short runs: the table and the plots, each bed
+// prepared once just before its first run, resuming a killed sweep, continuing an
+// interrupted run from its checkpoint, and MPI against threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -149,7 +149,7 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
     }
     EXPECT_GT(structure["packing_fraction"].get<double>(), 0.5);
     EXPECT_LT(structure["packing_fraction"].get<double>(), 0.91);
-    // Both beds were made before the parallel phase, so every run found its bed cached.
+    // Each bed was made before the first run that needs it, so every run found it cached.
     EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << row[0];
   }
   EXPECT_EQ(seen, (std::map<std::string, int>{{"10/1", 1}, {"10/2", 1}, {"5/1", 1}, {"5/2", 1}}));
@@ -159,6 +159,75 @@ TEST(Sweep, TwoByTwoWritesTheTableAndPlotsWithEachBedPreparedOnce) {
   ASSERT_GT(png.size(), 5000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_NE(readFile(dir / "out" / "plots" / "analysis.md").find("4 of 4 runs done"), std::string::npos);
+}
+
+/// Where `text` first appears in `output`, failing the test if it does not.
+std::size_t positionOf(const std::string& output, const std::string& text) {
+  const std::size_t at = output.find(text);
+  EXPECT_NE(at, std::string::npos) << "no '" << text << "' in:\n" << output;
+  return at;
+}
+
+// One job: the second bed is made after the first bed's run, so a sweep stopped there keeps
+// that run rather than a bed no run has used.
+TEST(Sweep, EachBedIsPreparedJustBeforeTheFirstRunThatNeedsIt) {
+  const auto dir = test::freshDirectory("sweep-bed-order");
+  writeTinySweep(dir, 0.004);
+  const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::size_t first_bed = positionOf(r.output, "bed 1/2 ready (150 grains, seed 1, prepared in");
+  const std::size_t first_run = positionOf(r.output, "| speed=5_seed=1 done");
+  const std::size_t second_bed = positionOf(r.output, "bed 2/2 ready (150 grains, seed 2, prepared in");
+  const std::size_t second_run = positionOf(r.output, "| speed=5_seed=2 done");
+  EXPECT_LT(first_bed, first_run);
+  EXPECT_LT(first_run, second_bed) << r.output;
+  EXPECT_LT(second_bed, second_run);
+  EXPECT_EQ(r.output.find("bed 3/"), std::string::npos) << r.output;
+}
+
+// Two jobs start two runs on the same bed: one prepares it while the other waits, then
+// loads it from the cache.
+TEST(Sweep, RunsOnOneBedWaitForItsOnePreparation) {
+  const auto dir = test::freshDirectory("sweep-bed-shared");
+  writeTinySweep(dir, 0.004);
+  writeFile(dir / "speeds_sweep.yaml", R"(name: speeds
+scene: tiny.yaml
+vary:
+  - {key: projectile.velocity, column: speed, values: ["[0, -5]", "[0, -10]"], labels: [5, 10]}
+plot: {kind: none}
+)");
+  const auto r = sweepIn(dir, "sweep speeds_sweep.yaml --jobs 2 --out out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  positionOf(r.output, "bed 1/1 ready (150 grains, seed 1, prepared in");
+  EXPECT_EQ(r.output.find("bed 2/"), std::string::npos) << "the bed was prepared twice:\n" << r.output;
+  for (const char* run : {"speed=5", "speed=10"}) {
+    const auto s = nlohmann::json::parse(readFile(dir / "out" / "runs" / run / "summary.json"));
+    EXPECT_EQ(s["status"], "done") << run;
+    EXPECT_TRUE(s["bed"]["from_cache"].get<bool>()) << run;
+  }
+}
+
+// A bed that only its preparation can refuse (levelled above its own surface) fails its
+// run, with the reason in its summary; the sweep runs the others and exits 3.
+TEST(Sweep, ABedThatCannotBePreparedFailsItsRunsAndTheSweepGoesOn) {
+  const auto dir = test::freshDirectory("sweep-bed-fails");
+  writeTinySweep(dir, 0.004);
+  writeFile(dir / "levels_sweep.yaml", R"(name: levels
+scene: tiny.yaml
+vary:
+  - {key: bed.level, column: level, values: [0.05, 0.006]}
+plot: {kind: none}
+)");
+  const auto r = sweepIn(dir, "sweep levels_sweep.yaml --jobs 1 --out out");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  const auto failed = nlohmann::json::parse(readFile(dir / "out" / "runs" / "level=0.05" / "summary.json"));
+  EXPECT_EQ(failed["status"], "failed");
+  EXPECT_NE(failed["message"].get<std::string>().find("its bed could not be prepared: bed.level = 0.05 m lies above"),
+            std::string::npos) << failed.dump();
+  const auto rows = csvRows(readFile(dir / "out" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][2], "failed");
+  EXPECT_EQ(rows[2][2], "done");
 }
 
 // A tiny convergence sweep end to end: two time steps on the same three bed seeds; the
