@@ -277,7 +277,7 @@ std::string RunLoop::keptCheckpoint() const {
          checkpoint_file_.string() + ")";
 }
 
-// summary.json (INTERFACES.md). `loop_s`: wall time of the stepping over all sessions [s].
+// summary.json (docs/run-folder.md). `loop_s`: wall time of the stepping over all sessions [s].
 Json RunLoop::summary(double loop_s) const {
   const auto steps = world_.steps();
   const double n = static_cast<double>(world_.particles().size());

@@ -1,4 +1,4 @@
-// The files of a run folder (INTERFACES.md): trajectory.csv and energy.csv streamed while
+// The files of a run folder (docs/run-folder.md): trajectory.csv and energy.csv streamed while
 // the run goes (as .part files, moved into place when it ends), stored states, and
 // final_state.csv, written whole at the end.
 #pragma once

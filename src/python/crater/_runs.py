@@ -1,4 +1,4 @@
-"""crater.run() and crater.open_run(): run folders (../shared/INTERFACES.md) as Python objects.
+"""crater.run() and crater.open_run(): run folders (docs/run-folder.md) as Python objects.
 
 A Run reads what a run wrote: summary.json as a dict, trajectory.csv and energy.csv as numpy
 structured arrays (pandas DataFrames through .dataframe() where pandas is installed), the
