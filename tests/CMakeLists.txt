@@ -83,11 +83,13 @@ else()
   crater_family_not_built(browser ${crater_no_view})
 endif()
 
-# The sweep statistics of scripts/sweep_stats.py, plot_sweep.py and penetration_outcome.py,
+# The sweep statistics of scripts/sweep_stats.py, plot_sweep.py, penetration_outcome.py and
+# compare_sweeps.py, and scripts/bed_displacement.py,
 # by pytest (tests/python/):
 # skipped (exit 77) where pytest is missing, failed then under CI=true.
 add_test(NAME python.sweep_stats
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh test_sweep_stats.py test_penetration_outcome.py test_compare_sweeps.py)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh test_sweep_stats.py test_penetration_outcome.py test_compare_sweeps.py
+                 test_bed_displacement.py)
 set_tests_properties(python.sweep_stats PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The Python module crater (cmake/python.cmake) by pytest, imported from build/python, against
