@@ -42,6 +42,13 @@ plot: {kind: generic, x: speed, ensemble: seed}
 )");
 }
 
+/// DIR/NAME_sweep.yaml: a sweep named NAME of tiny.yaml over one axis (`axis`, one `vary`
+/// entry), without plots.
+void writeOneAxisSweep(const std::filesystem::path& dir, const std::string& name, const std::string& axis) {
+  writeFile(dir / (name + "_sweep.yaml"),
+            "name: " + name + "\nscene: tiny.yaml\nvary:\n  - " + axis + "\nplot: {kind: none}\n");
+}
+
 /// "cd DIR && CRATER_CACHE_DIR=DIR/cache crater ARGS 2>&1"
 test::ProgramResult sweepIn(const std::filesystem::path& dir, const std::string& args,
                             const std::string& launcher = "") {
@@ -190,12 +197,8 @@ TEST(Sweep, EachBedIsPreparedJustBeforeTheFirstRunThatNeedsIt) {
 TEST(Sweep, RunsOnOneBedWaitForItsOnePreparation) {
   const auto dir = test::freshDirectory("sweep-bed-shared");
   writeTinySweep(dir, 0.004);
-  writeFile(dir / "speeds_sweep.yaml", R"(name: speeds
-scene: tiny.yaml
-vary:
-  - {key: projectile.velocity, column: speed, values: ["[0, -5]", "[0, -10]"], labels: [5, 10]}
-plot: {kind: none}
-)");
+  writeOneAxisSweep(dir, "speeds",
+                    R"({key: projectile.velocity, column: speed, values: ["[0, -5]", "[0, -10]"], labels: [5, 10]})");
   const auto r = sweepIn(dir, "sweep speeds_sweep.yaml --jobs 2 --out out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   positionOf(r.output, "bed 1/1 ready (150 grains, seed 1, prepared in");
@@ -212,12 +215,7 @@ plot: {kind: none}
 TEST(Sweep, ABedThatCannotBePreparedFailsItsRunsAndTheSweepGoesOn) {
   const auto dir = test::freshDirectory("sweep-bed-fails");
   writeTinySweep(dir, 0.004);
-  writeFile(dir / "levels_sweep.yaml", R"(name: levels
-scene: tiny.yaml
-vary:
-  - {key: bed.level, column: level, values: [0.05, 0.006]}
-plot: {kind: none}
-)");
+  writeOneAxisSweep(dir, "levels", R"({key: bed.level, column: level, values: [0.05, 0.006]})");
   const auto r = sweepIn(dir, "sweep levels_sweep.yaml --jobs 1 --out out");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   const auto failed = nlohmann::json::parse(readFile(dir / "out" / "runs" / "level=0.05" / "summary.json"));
@@ -302,12 +300,7 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
 TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto dir = test::freshDirectory("sweep-continue");
   writeTinySweep(dir, 0.2);  // a few seconds per run
-  writeFile(dir / "seeds_sweep.yaml", R"(name: seeds
-scene: tiny.yaml
-vary:
-  - {key: bed.seed, column: seed, values: [1, 2]}
-plot: {kind: none}
-)");
+  writeOneAxisSweep(dir, "seeds", R"({key: bed.seed, column: seed, values: [1, 2]})");
   const auto reference = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out reference");
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
