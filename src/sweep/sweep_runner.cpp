@@ -140,6 +140,21 @@ std::string runOne(const PlannedRun& run, const std::filesystem::path& folder, b
   }
 }
 
+/// The bed of `run` unless it continues from its checkpoint (`resume`), then the run;
+/// returns its status. A bed that cannot be prepared fails the run; a signal while it is
+/// prepared leaves the run pending.
+std::string prepareAndRun(const PlannedRun& run, const std::filesystem::path& folder, bool resume, SweepBeds& beds,
+                          const SweepOptions& options) {
+  try {
+    if (!resume) beds.prepareFor(run);
+  } catch (const Interrupted&) {
+    return "interrupted";
+  } catch (const std::runtime_error& e) {
+    return failRun(folder, e.what());
+  }
+  return runOne(run, folder, resume, options);
+}
+
 }  // namespace
 
 SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepCommunicator& comm) {
@@ -184,7 +199,16 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   int exit_code = 0;
   if (beds_first) {
     try {
-      runWorkPool(bed_runs.size(), options.jobs, [&](std::size_t i) { beds.prepareFor(plan.runs[bed_runs[i]]); });
+      runWorkPool(bed_runs.size(), options.jobs, [&](std::size_t i) {
+        try {
+          beds.prepareFor(plan.runs[bed_runs[i]]);
+        } catch (const Interrupted&) {
+          throw;
+        } catch (const std::runtime_error&) {
+          // Kept with the bed: its runs on this rank fail with it, other ranks' runs of it
+          // fail as their runs try to prepare it.
+        }
+      });
     } catch (const Interrupted&) {
       exit_code = 130;
     }
@@ -202,18 +226,9 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
-      const std::filesystem::path folder = runFolder(options.out_dir, run);
       const auto run_start = Clock::now();
       progress.started();
-      std::string status;
-      try {
-        if (!resumes[run.index]) beds.prepareFor(run);
-        status = runOne(run, folder, resumes[run.index], options);
-      } catch (const Interrupted&) {
-        status = "interrupted";  // while preparing its bed: the run stays pending
-      } catch (const std::runtime_error& e) {
-        status = failRun(folder, e.what());
-      }
+      const std::string status = prepareAndRun(run, runFolder(options.out_dir, run), resumes[run.index], beds, options);
       progress.finished(run.name, status, since(run_start), work[i]);
     });
     result.ran = mine.size();
