@@ -64,18 +64,23 @@ void SweepProgress::finished(const std::string& name, const std::string& status,
                              double work) {
   const std::lock_guard lock(mutex_);
   --running_;
-  ++done_;
-  work_done_ += work;
-  if (status != "done") ++failed_;
+  if (status == "interrupted") {
+    ++interrupted_;  // still to do: the next sweep continues it
+  } else {
+    ++done_;
+    work_done_ += work;
+    if (status != "done") ++failed_;
+  }
   if (quiet_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const auto ran = static_cast<double>(done_ - skipped_);
   const double eta = work_ > 0.0 ? timeLeft(elapsed, work_done_, work_)
                                  : timeLeft(elapsed, ran, static_cast<double>(total_ - skipped_));
-  std::fprintf(stderr, "%s: %zu/%zu runs done (%zu skipped, %zu failed), %zu running, %s of runs, ETA %s"
+  const std::string stopped = interrupted_ > 0 ? ", " + std::to_string(interrupted_) + " interrupted" : "";
+  std::fprintf(stderr, "%s: %zu/%zu runs done (%zu skipped, %zu failed%s), %zu running, %s of runs, ETA %s"
                " | %s %s in %s\n",
-               prefix_.c_str(), done_, total_, skipped_, failed_, running_,
+               prefix_.c_str(), done_, total_, skipped_, failed_, stopped.c_str(), running_,
                formatDuration(elapsed).c_str(), formatDuration(eta).c_str(), name.c_str(),
                status.c_str(), formatDuration(wall_s).c_str());
 }

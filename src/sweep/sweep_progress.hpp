@@ -29,15 +29,17 @@ class SweepProgress {
   /// known, and the ETA then counts runs.
   void startRuns(double work = 0.0);
   void started();
-  /// A run ended (`status` not "done": failed); `name`, `status` and `wall_s` go on the
+  /// A run ended: "done", "interrupted" (stopped by a signal: it stays to do, neither done
+  /// nor failed) or any other status (failed). `name`, `status` and `wall_s` go on the
   /// line, `work` is its planned work.
   void finished(const std::string& name, const std::string& status, double wall_s, double work = 0.0);
 
   std::size_t failed() const { return failed_; }
+  std::size_t interrupted() const { return interrupted_; }
 
  private:
   std::string prefix_;
-  std::size_t total_, done_, skipped_, running_ = 0, failed_ = 0;
+  std::size_t total_, done_, skipped_, running_ = 0, failed_ = 0, interrupted_ = 0;
   double work_ = 0.0, work_done_ = 0.0;
   bool quiet_;
   std::chrono::steady_clock::time_point start_;

@@ -233,6 +233,7 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
     });
     result.ran = mine.size();
     result.failed = progress.failed();
+    result.interrupted = progress.interrupted();
     if (options.interrupted && options.interrupted()) exit_code = 130;
     else if (result.failed > 0) exit_code = 3;
   }

@@ -31,7 +31,8 @@ struct SweepResult {
   std::size_t total = 0;      ///< runs in the plan
   std::size_t skipped = 0;    ///< complete before this sweep started
   std::size_t ran = 0;        ///< run by this process
-  std::size_t failed = 0;     ///< of those, not done
+  std::size_t failed = 0;     ///< of those, ended but not done
+  std::size_t interrupted = 0;  ///< of those, stopped by a signal: still to do
   double wall_s = 0.0;        ///< this process, beds included [s]
   std::filesystem::path table;  ///< OUT/sweep.csv (rank 0)
 };

@@ -294,9 +294,9 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
   EXPECT_NE(again.output.find("4 complete already"), std::string::npos) << again.output;
 }
 
-// Ctrl-C stops the run in flight after its step and checkpoints it; the next call
-// continues that run from its checkpoint, without its bed, and the table is the one of a
-// sweep never stopped.
+// Ctrl-C stops the run in flight after its step and checkpoints it, and the progress line
+// counts it as interrupted, not failed; the next call continues that run from its
+// checkpoint, without its bed, and the table is the one of a sweep never stopped.
 TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto dir = test::freshDirectory("sweep-continue");
   writeTinySweep(dir, 0.2);  // a few seconds per run
@@ -313,6 +313,9 @@ TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto stopped = runsWithStatus(runs, "interrupted");
   ASSERT_EQ(stopped.size(), 1u) << readFile(dir / "first.log");
   ASSERT_TRUE(std::filesystem::exists(stopped.front() / "checkpoint.bin"));
+  // The stopped run is still to do, not a failure.
+  EXPECT_NE(readFile(dir / "first.log").find("1/2 runs done (0 skipped, 0 failed, 1 interrupted)"), std::string::npos)
+      << readFile(dir / "first.log");
   std::filesystem::remove_all(dir / "cache");  // the checkpoint holds the bed
 
   const auto r = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out out");
