@@ -43,8 +43,7 @@ std::filesystem::path cacheDir(const SweepOptions& options) {
 
 /// The beds a sweep prepares (or finds in the cache): each once, under a lock of its own, so
 /// that a job whose run needs a bed another job is making waits for it instead of making it
-/// again. A bed not listed (the run continues from its checkpoint, or another MPI rank
-/// prepares it) is left to the run.
+/// again. A bed not listed (the run continues from its checkpoint) is left to the run.
 class SweepBeds {
  public:
   /// `first_runs`: the first run of each bed to prepare (firstRunOfEachBed).
@@ -192,21 +191,22 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
   // sweep leaves finished runs rather than beds no run has used. The ranks of an MPI sweep
   // share out the beds and prepare them all before any run starts, since one rank's run may
   // need a bed another rank makes. A run that continues from its checkpoint needs no bed.
+  // A bed another rank made is then loaded from the cache; one it could not make is tried
+  // once more here, and its runs on this rank fail with that error.
   const bool beds_first = comm.size() > 1;
-  std::vector<std::size_t> bed_runs = firstRunOfEachBed(plan, fresh);
-  if (beds_first) bed_runs = share(bed_runs, comm.rank(), comm.size());
+  const std::vector<std::size_t> bed_runs = firstRunOfEachBed(plan, fresh);
   SweepBeds beds(plan, bed_runs, options, progress);
   int exit_code = 0;
   if (beds_first) {
+    const std::vector<std::size_t> my_beds = share(bed_runs, comm.rank(), comm.size());
     try {
-      runWorkPool(bed_runs.size(), options.jobs, [&](std::size_t i) {
+      runWorkPool(my_beds.size(), options.jobs, [&](std::size_t i) {
         try {
-          beds.prepareFor(plan.runs[bed_runs[i]]);
+          beds.prepareFor(plan.runs[my_beds[i]]);
         } catch (const Interrupted&) {
           throw;
         } catch (const std::runtime_error&) {
-          // Kept with the bed: its runs on this rank fail with it, other ranks' runs of it
-          // fail as their runs try to prepare it.
+          // Kept with the bed: its runs on this rank fail with it.
         }
       });
     } catch (const Interrupted&) {

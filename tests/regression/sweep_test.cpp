@@ -354,19 +354,26 @@ TEST(Sweep, ACheckpointThatDoesNotReadIsRunAgainFromTheStart) {
             withoutTimings(readFile(dir / "reference" / "sweep.csv")));
 }
 
-TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
 #if defined(CRATER_MPI_SWITCHED_OFF)
-  GTEST_SKIP() << "MPI is switched off in this build (CMAKE_DISABLE_FIND_PACKAGE_MPI, as scripts/sanitize.sh does)";
+#define CRATER_NEEDS_MPI() \
+  GTEST_SKIP() << "MPI is switched off in this build (CMAKE_DISABLE_FIND_PACKAGE_MPI, as scripts/sanitize.sh does)"
 #elif !defined(CRATER_HAVE_MPI)
-  CRATER_NEEDS(false, "crater was built without MPI (Debian: libopenmpi-dev openmpi-bin)");
+#define CRATER_NEEDS_MPI() CRATER_NEEDS(false, "crater was built without MPI (Debian: libopenmpi-dev openmpi-bin)")
 #else
+#define CRATER_NEEDS_MPI() (void)0
+#endif
+
+/// The launcher of a two-rank sweep (as root, oversubscribed on a one-core machine).
+const char* const kTwoRanks =
+    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np 2 ";
+
+TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
+  CRATER_NEEDS_MPI();
   const auto dir = test::freshDirectory("sweep-mpi");
   writeTinySweep(dir, 0.004);
   const auto threads = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 2 --out threads");
   ASSERT_EQ(threads.exit_code, 0) << threads.output;
-  const auto mpi = sweepIn(dir, "sweep tiny_sweep.yaml --out mpi",
-                           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-                           "mpirun -np 2 ");
+  const auto mpi = sweepIn(dir, "sweep tiny_sweep.yaml --out mpi", kTwoRanks);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
   EXPECT_NE(mpi.output.find("[rank 1/2]"), std::string::npos) << "rank 1 ran nothing:\n" << mpi.output;
   EXPECT_NE(mpi.output.find("[rank 0/2]"), std::string::npos) << mpi.output;
@@ -375,7 +382,35 @@ TEST(Sweep, MpiWithTwoRanksGivesTheSameTableAsTwoJobs) {
   EXPECT_EQ(csvRows(b).size(), 5u);
   EXPECT_EQ(withoutTimings(a), withoutTimings(b));
   EXPECT_NE(a, b) << "the wall-time columns should differ; is the comparison looking at anything?";
-#endif
+}
+
+// Under MPI each rank prepares its share of the beds before any run. Rank 0's bed (level
+// 0.05 m, above the surface) cannot be made: rank 0's run on it fails with the bed's
+// error, rank 1's run on it fails as it tries the bed itself, and both runs on rank 1's bed
+// are done.
+TEST(Sweep, UnderMpiABedThatCannotBePreparedFailsItsRunsOnEveryRank) {
+  CRATER_NEEDS_MPI();
+  const auto dir = test::freshDirectory("sweep-mpi-bed-fails");
+  writeTinySweep(dir, 0.004);
+  writeFile(dir / "levels_sweep.yaml", R"(name: levels
+scene: tiny.yaml
+vary:
+  - {key: bed.level, column: level, values: [0.05, 0.006]}
+  - {key: projectile.velocity, column: speed, values: [5, 10], template: "[0, -{}]"}
+plot: {kind: none}
+)");
+  const auto r = sweepIn(dir, "sweep levels_sweep.yaml --out out", kTwoRanks);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  for (const char* run : {"level=0.05_speed=5", "level=0.05_speed=10"}) {
+    const auto summary = nlohmann::json::parse(readFile(dir / "out" / "runs" / run / "summary.json"));
+    EXPECT_EQ(summary["status"], "failed") << run;
+    EXPECT_NE(summary["message"].get<std::string>().find("its bed could not be prepared: bed.level = 0.05 m"),
+              std::string::npos) << run << ": " << summary.dump();
+  }
+  const auto rows = csvRows(readFile(dir / "out" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u) << r.output;
+  EXPECT_EQ(rows[3][3], "done") << r.output;
+  EXPECT_EQ(rows[4][3], "done") << r.output;
 }
 
 }  // namespace
