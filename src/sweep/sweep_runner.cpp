@@ -63,7 +63,7 @@ class SweepBeds {
     if (!bed->second.error.empty()) throw std::runtime_error(bed->second.error);
     if (bed->second.ready) return;
     try {
-      prepare(run.scene);
+      prepare(run);
     } catch (const Interrupted&) {
       throw;
     } catch (const std::exception& e) {
@@ -80,13 +80,26 @@ class SweepBeds {
     std::string error;  ///< why its preparation failed
   };
 
-  void prepare(const SceneDef& scene) {
+  /// Prepares the bed of `run`, or loads it from the cache. While it settles (never for a
+  /// cached bed), a note names the run and the settling's state at once and then every
+  /// kNoteEvery_s of wall time, so that a bed of minutes is not a silent log.
+  void prepare(const PlannedRun& run) {
+    const SceneDef& scene = run.scene;
+    const auto start = Clock::now();
+    double next_note_s = 0.0;
+    const auto settling = [&](double t, double ratio) {
+      if (options_.interrupted && options_.interrupted()) throw Interrupted("interrupted while preparing a bed");
+      const double wall_s = since(start);
+      if (wall_s < next_note_s) return;
+      next_note_s = wall_s + kNoteEvery_s;
+      char text[200];
+      std::snprintf(text, sizeof text, "bed of %s (seed %llu): settling, t = %.3g s, KE/(m g d) = %.2e, %s so far",
+                    run.name.c_str(), static_cast<unsigned long long>(scene.bed.seed), t, ratio,
+                    formatDuration(wall_s).c_str());
+      progress_.note(text);
+    };
     const PreparedBed bed = prepareBed(scene.bed, bedConfigFor(scene, worldConfigFor(scene)), scene.domain.width,
-                                       cacheDir(options_), [&](double, double) {
-                                         if (options_.interrupted && options_.interrupted()) {
-                                           throw Interrupted("interrupted while preparing a bed");
-                                         }
-                                       });
+                                       cacheDir(options_), settling);
     char text[160];
     std::snprintf(text, sizeof text, "bed %zu/%zu ready (%zu grains, seed %llu, %s %.1f s)",
                   ++ready_, beds_.size(), bed.grains.size(),
@@ -95,6 +108,7 @@ class SweepBeds {
     progress_.note(text);
   }
 
+  static constexpr double kNoteEvery_s = 60.0;
   const SweepOptions& options_;
   SweepProgress& progress_;
   std::map<std::string, Bed> beds_;  ///< by bed key; no entry is added once jobs run

@@ -182,7 +182,9 @@ TEST(Sweep, EachBedIsPreparedJustBeforeTheFirstRunThatNeedsIt) {
   writeTinySweep(dir, 0.004);
   const auto r = sweepIn(dir, "sweep tiny_sweep.yaml --jobs 1 --out out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::size_t first_note = positionOf(r.output, "bed of speed=5_seed=1 (seed 1): settling, t = ");
   const std::size_t first_bed = positionOf(r.output, "bed 1/2 ready (150 grains, seed 1, prepared in");
+  EXPECT_LT(first_note, first_bed) << "no note while the bed settled:\n" << r.output;
   const std::size_t first_run = positionOf(r.output, "| speed=5_seed=1 done");
   const std::size_t second_bed = positionOf(r.output, "bed 2/2 ready (150 grains, seed 2, prepared in");
   const std::size_t second_run = positionOf(r.output, "| speed=5_seed=2 done");
@@ -203,6 +205,9 @@ TEST(Sweep, RunsOnOneBedWaitForItsOnePreparation) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   positionOf(r.output, "bed 1/1 ready (150 grains, seed 1, prepared in");
   EXPECT_EQ(r.output.find("bed 2/"), std::string::npos) << "the bed was prepared twice:\n" << r.output;
+  // A settling note at the start, the next a minute later: one for a bed of seconds.
+  const std::size_t note = positionOf(r.output, ": settling, t = ");
+  EXPECT_EQ(r.output.find(": settling, t = ", note + 1), std::string::npos) << r.output;
   for (const char* run : {"speed=5", "speed=10"}) {
     const auto s = nlohmann::json::parse(readFile(dir / "out" / "runs" / run / "summary.json"));
     EXPECT_EQ(s["status"], "done") << run;
