@@ -216,9 +216,11 @@ def plot_convergence(rows, args):
     md = ["## Paired relative differences against the reference set-up", "",
           f"Reference: {args.x} = {reference}. Per {args.ensemble or 'run'}: r = (other − reference) / "
           "reference; mean ± 95 % half-width (Student's t, n − 1 degrees of freedom). Pass: the "
-          "interval lies within ±5 %.", "",
-          f"| {args.group or 'group'} | {args.x} | quantity | n | mean [%] | 95 % interval [%] | pass |",
-          "|---|---|---|---|---|---|---|"]
+          "interval lies within ±5 %. Pairs for ±5 %: how many pairs would pass if more kept this "
+          "mean and spread (none: the mean itself is 5 % or more).", "",
+          f"| {args.group or 'group'} | {args.x} | quantity | n | mean [%] | 95 % interval [%] | pass "
+          "| pairs for ±5 % |",
+          "|---|---|---|---|---|---|---|---|"]
     results = {}
     fig, ax = plt.subplots(figsize=(max(5.0, 1.4 * len(others) * len(groups_of(rows, args.group))), 4))
     labels, k = [], 0
@@ -236,8 +238,9 @@ def plot_convergence(rows, args):
                 results.setdefault(str(g), {}).setdefault(other, {})[quantity] = p
                 interval = (f"[{p['low'] * 100:.1f}, {p['high'] * 100:.1f}]" if p["n"] > 1 else "–")
                 verdict = ("pass" if p["passes"] else "FAIL") if p["n"] > 1 else "– (fewer than 2 pairs)"
+                needed = p["pairs_needed"] if p["pairs_needed"] is not None else "none"
                 md.append(f"| {g if g is not None else 'all'} | {other} | {name} | {p['n']} | "
-                          f"{p['mean'] * 100:.2f} | {interval} | {verdict} |")
+                          f"{p['mean'] * 100:.2f} | {interval} | {verdict} | {needed if p['n'] > 1 else '–'} |")
                 if p["n"] > 1 and math.isfinite(p["ci"]):
                     ax.errorbar([k + 0.15 * j], [p["mean"] * 100], yerr=[p["ci"] * 100], fmt="o", capsize=3,
                                 color=plt.rcParams["axes.prop_cycle"].by_key()["color"][j],

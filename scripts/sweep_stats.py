@@ -163,19 +163,34 @@ def compare_models(fits):
                         f"<= {DELTA_AICC_SIGNIFICANT:g}): not significant")}
 
 
+def pairs_needed(mean, sd, tolerance=0.05, most=10000):
+    """The fewest pairs n >= 2 whose 95 % interval, mean +- t_{0.975, n-1} sd / sqrt(n), would
+    lie within +-tolerance if more pairs kept this mean and spread: a plan for the next
+    seeds, not a result. None where |mean| >= tolerance (a shift no count of pairs removes)
+    or more than `most` would be needed."""
+    if not (math.isfinite(mean) and math.isfinite(sd)) or abs(mean) >= tolerance:
+        return None
+    for n in range(2, most + 1):
+        if abs(mean) + t975(n - 1) * sd / math.sqrt(n) <= tolerance:
+            return n
+    return None
+
+
 def paired_relative_difference(reference, other, tolerance=0.05):
     """Per pair (same seed) r_i = (other_i - reference_i) / reference_i; the mean, its 95 %
-    half-width t_{0.975, n-1} s / sqrt(n), and whether the interval lies within +-tolerance."""
+    half-width t_{0.975, n-1} s / sqrt(n), whether the interval lies within +-tolerance, and
+    the pairs that would fit it there at this mean and spread (pairs_needed)."""
     ref, oth = np.asarray(reference, float), np.asarray(other, float)
     keep = np.isfinite(ref) & np.isfinite(oth) & (ref != 0)
     r = (oth[keep] - ref[keep]) / ref[keep]
     n = len(r)
     if n < 2:
-        return {"n": n, "mean": float(r.mean()) if n else float("nan"), "ci": float("nan"), "passes": False}
-    mean = float(r.mean())
-    ci = float(t975(n - 1) * r.std(ddof=1) / math.sqrt(n))
+        return {"n": n, "mean": float(r.mean()) if n else float("nan"), "ci": float("nan"), "passes": False,
+                "pairs_needed": None}
+    mean, sd = float(r.mean()), float(r.std(ddof=1))
+    ci = float(t975(n - 1) * sd / math.sqrt(n))
     return {"n": n, "mean": mean, "ci": ci, "low": mean - ci, "high": mean + ci,
-            "passes": bool(abs(mean) + ci <= tolerance)}
+            "passes": bool(abs(mean) + ci <= tolerance), "pairs_needed": pairs_needed(mean, sd, tolerance)}
 
 
 def mean_se(values):

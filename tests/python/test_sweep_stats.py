@@ -156,6 +156,23 @@ def test_paired_relative_difference_by_hand():
     assert not q["passes"]
 
 
+def test_pairs_needed_by_hand():
+    # mean 2 %, s = 1 %: 3 pairs give 2 + 4.303 / sqrt(3) = 4.48 % <= 5 %, 2 give 10.98 %.
+    assert st.pairs_needed(0.02, 0.01) == 3
+    # mean 4 %, s = 2 %: t_{n-1} / sqrt(n) <= 0.5 first at n = 18 (2.110 / 4.243 = 0.497;
+    # n = 17: 2.120 / 4.123 = 0.514).
+    assert st.pairs_needed(0.04, 0.02) == 18
+    assert st.pairs_needed(-0.04, 0.02) == 18  # the sign of the shift does not matter
+    assert st.pairs_needed(0.05, 0.001) is None  # a shift of 5 %: no count of pairs passes
+    assert st.pairs_needed(0.0, 1.0, most=100) is None  # more than `most`
+    # The paired difference reports it from its own mean and spread, and a passing row
+    # needs no more pairs than it has.
+    p = st.paired_relative_difference([1.0, 2.0, 4.0], [1.01, 2.06, 4.08])
+    assert p["pairs_needed"] == 3
+    q = st.paired_relative_difference([1.0, 2.0, 4.0], [1.02, 2.12, 4.16])
+    assert q["pairs_needed"] == 18
+
+
 def test_pairing_removes_the_bed_to_bed_spread():
     # Beds differ by +-20 % from one another; the finer set-up adds 1 % +- 0.2 % to each.
     rng = np.random.default_rng(3)
@@ -246,7 +263,10 @@ def test_plot_sweep_convergence_pairs_each_set_up_with_the_reference_by_seed(tmp
         deep = fits["paired"][speed]["deep"]["max_depth"]
         assert wide["n"] == 3 and wide["passes"] and wide["low"] <= 0.01 <= wide["high"]
         assert deep["n"] == 3 and not deep["passes"] and deep["low"] <= 0.10 <= deep["high"]
+        assert wide["pairs_needed"] <= 3  # it passes with its own pairs
+        assert deep["pairs_needed"] is None  # a 10 % shift: no count of pairs passes
     assert "FAIL" in (tmp_path / "plots" / "analysis.md").read_text()
+    assert "| FAIL | none |" in (tmp_path / "plots" / "analysis.md").read_text()
 
 
 def test_plot_sweep_convergence_pairs_the_spin_drift_of_each_seed(tmp_path):
