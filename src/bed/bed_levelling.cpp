@@ -1,7 +1,6 @@
 #include "bed/bed_levelling.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <limits>
@@ -10,6 +9,7 @@
 
 #include "analysis/free_surface.hpp"
 #include "bed/pile_settler.hpp"
+#include "bed/settle_checkpoint.hpp"
 #include "bed/size_distribution.hpp"
 #include "core/errors.hpp"
 
@@ -58,36 +58,43 @@ void checkLevel(const PreparedBed& bed, double level, double width) {
 }  // namespace
 
 void levelBed(PreparedBed& bed, const BedDef& def, const WorldConfig& config, double width,
-              const SettleProgress& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
+              const SettleProgress& progress, const std::filesystem::path& checkpoint) {
   checkLevel(bed, def.level, width);
   const std::vector<BedGrain> kept = grainsAtOrBelow(bed.grains, def.level);
   if (kept.empty()) {
     throw InputError("bed.level = " + formatShort(def.level) + " m removes every grain of the bed");
   }
+  SettleRecorder recorder(checkpoint, bedCacheKey(def, config, width), progress);
+  recorder.mark.stage = SettleStage::kLevelRest;
   WorldConfig rest = config;
   rest.background_damping = kRestDamping;
   World world(rest);
   double top = 0.0;
   for (const BedGrain& g : kept) {
-    world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
-               .density = def.density, .kind = BodyKind::kGrain});
+    if (!recorder.resumed()) {
+      world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
+                 .density = def.density, .kind = BodyKind::kGrain});
+    }
     top = std::max(top, g.y + g.radius);
   }
-  world.start();
+  if (recorder.resumed()) {
+    world.restore(recorder.resumed()->world);
+  } else {
+    world.start();
+  }
+  recorder.watch(world);
   const double d = meanDiameter(def.size);
   const double m = def.density * std::numbers::pi * 0.25 * d * d * config.thickness;
   const double g = config.gravity.norm();
   if (g > 0) {
-    PileSettler pile(world, kept.size(), m, d, g, top, progress);
-    bed.kinetic_ratio = pile.finalRest(def.settle_energy, def.settle_max_time);
+    PileSettler pile(world, kept.size(), m, d, g, top, recorder.progress());
+    bed.kinetic_ratio = pile.finalRest(0.0, def.settle_energy, def.settle_max_time);
   }
   bed.settle_time += world.time();
   bed.settle_steps += world.steps();
   bed.grains = grainsOf(world);
   measureBed(bed, width);
-  bed.preparation_wall_s +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  bed.preparation_wall_s += recorder.wallSeconds();
 }
 
 }  // namespace crater

@@ -4,6 +4,7 @@
 // presents the same flat surface to a projectile in a box of any width.
 #pragma once
 
+#include <filesystem>
 #include <vector>
 
 #include "bed/bed_preparation.hpp"
@@ -24,8 +25,9 @@ double lowestColumnTop(const std::vector<BedGrain>& grains, double width);
 /// min(def.settle_max_time, kRestCrossings crossings). Adds the rest's steps and time to
 /// the bed's settle_steps and settle_time, its wall time to preparation_wall_s, and
 /// measures the bed again. Throws InputError when the level lies above the lowest column
-/// top (it would leave that column unlevelled) or leaves no grain.
+/// top (it would leave that column unlevelled) or leaves no grain. With a `checkpoint`
+/// file, the rest is checkpointed there and continues from it (settle_checkpoint.hpp).
 void levelBed(PreparedBed& bed, const BedDef& def, const WorldConfig& config, double width,
-              const SettleProgress& progress);
+              const SettleProgress& progress, const std::filesystem::path& checkpoint = {});
 
 }  // namespace crater

@@ -1,9 +1,9 @@
 #include "bed/bed_preparation.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -13,6 +13,7 @@
 #include "bed/bed_levelling.hpp"
 #include "bed/pile_settler.hpp"
 #include "bed/random.hpp"
+#include "bed/settle_checkpoint.hpp"
 #include "bed/size_distribution.hpp"
 #include "io/binary_codec.hpp"
 
@@ -115,10 +116,29 @@ std::optional<PreparedBed> cachedBed(const BedDef& def, const WorldConfig& confi
 
 namespace {
 
-/// Deposits the bed of `def` and settles it (the three stages below); not cached here.
+/// The world a preparation settles in: the deposit under `config`, or, when `recorder`
+/// resumes a checkpoint, that world as it stood under the settings it had reached.
+std::unique_ptr<World> settlingWorld(const std::vector<PlacedDisk>& disks, double density,
+                                     WorldConfig config, const SettleRecorder& recorder) {
+  const std::optional<SettleCheckpoint>& resumed = recorder.resumed();
+  if (resumed) applySettings(resumed->settings, config);
+  auto world = std::make_unique<World>(config);
+  if (resumed) {
+    world->restore(resumed->world);
+    return world;
+  }
+  for (const PlacedDisk& disk : disks) {
+    world->add({.x = disk.x, .y = disk.y, .radius = disk.r, .density = density,
+                .kind = BodyKind::kGrain});
+  }
+  world->start();
+  return world;
+}
+
+/// Deposits the bed of `def` and settles it (the three stages below), continuing from the
+/// checkpoint `recorder` resumes, if any; not cached here.
 PreparedBed depositAndSettle(const BedDef& def, const WorldConfig& config, double width,
-                             const SettleProgress& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
+                             SettleRecorder& recorder) {
   Rng rng(def.seed);
   std::vector<double> radii = sampleDiameters(def.size, def.count, rng);
   for (double& r : radii) r *= 0.5;
@@ -152,40 +172,47 @@ PreparedBed depositAndSettle(const BedDef& def, const WorldConfig& config, doubl
   // not slow the compaction: a free grain's terminal speed g / c is 0.3 m/s.
   soft.background_damping = g / 0.3;
   const double compaction_time = g > 0 ? 0.5 * std::sqrt(top / g) : 0.0;
-  // Stage 2: stiffen to the scene's own law slowly, by 30 % per crossing of the pile by
-  // sound, so that the overlaps relax quasi-statically: a jump in k_n stores that much
-  // more elastic energy at once, and even doublings set the pile rattling and slipping
-  // again. Then settle.
-  World world(soft);
-  for (const PlacedDisk& disk : disks) {
-    world.add({.x = disk.x, .y = disk.y, .radius = disk.r, .density = def.density,
-               .kind = BodyKind::kGrain});
-  }
-  world.start();
-  PileSettler pile(world, disks.size(), m, d, g, top, progress);
+  const std::unique_ptr<World> settling = settlingWorld(disks, def.density, soft, recorder);
+  World& world = *settling;
+  recorder.watch(world);
+  SettleCheckpoint& mark = recorder.mark;
+  PileSettler pile(world, disks.size(), m, d, g, top, recorder.progress());
   if (g > 0 && !disks.empty()) {
-    pile.runUntilCalm(std::max(compaction_time, 5 * pile.soundCrossing()), def.settle_energy,
-                      def.settle_max_time);
-    bed.softening = alpha;
-    bed.soft_steps = world.steps();
-    // Compacted, the pile only has to relax elastically: damp harder.
-    world.setBackgroundDamping(kRestDamping);
-    while (world.config().body_law.kn < config.body_law.kn * (1 - 1e-12)) {
-      const double grow = std::exp(kRampPerCrossing * kCheckEvery * world.dt() / pile.soundCrossing());
-      world.scaleStiffness(std::min(grow, config.body_law.kn / world.config().body_law.kn));
-      pile.stepBlock();
+    if (mark.stage == SettleStage::kSoft) {
+      pile.runUntilCalm(mark.stage_start, std::max(compaction_time, 5 * pile.soundCrossing()),
+                        def.settle_energy, def.settle_max_time);
+      // Compacted, the pile only has to relax elastically: damp harder.
+      world.setBackgroundDamping(kRestDamping);
+      mark.soft_steps = world.steps();
+      mark.stage = SettleStage::kRamp;
+      mark.stage_start = world.time();
     }
-    bed.ramp_steps = world.steps() - bed.soft_steps;
+    // Stage 2: stiffen to the scene's own law slowly, by 30 % per crossing of the pile by
+    // sound, so that the overlaps relax quasi-statically: a jump in k_n stores that much
+    // more elastic energy at once, and even doublings set the pile rattling and slipping
+    // again. Then settle.
+    if (mark.stage == SettleStage::kRamp) {
+      while (world.config().body_law.kn < config.body_law.kn * (1 - 1e-12)) {
+        const double grow = std::exp(kRampPerCrossing * kCheckEvery * world.dt() / pile.soundCrossing());
+        world.scaleStiffness(std::min(grow, config.body_law.kn / world.config().body_law.kn));
+        pile.stepBlock();
+      }
+      mark.ramp_steps = world.steps() - mark.soft_steps;
+      mark.stage = SettleStage::kFinalRest;
+      mark.stage_start = world.time();
+    }
     // At the scene's stiffness the pile still creeps a little as the contacts the soft
     // stage had closed open again; the rest is bounded, and its ratio reported.
-    bed.kinetic_ratio = pile.finalRest(def.settle_energy, def.settle_max_time);
+    bed.kinetic_ratio = pile.finalRest(mark.stage_start, def.settle_energy, def.settle_max_time);
+    bed.softening = alpha;
+    bed.soft_steps = mark.soft_steps;
+    bed.ramp_steps = mark.ramp_steps;
   }
   bed.settle_time = world.time();
   bed.settle_steps = world.steps();
   bed.grains = grainsOf(world);
   measureBed(bed, width);
-  bed.preparation_wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  bed.preparation_wall_s = recorder.wallSeconds();
   return bed;
 }
 
@@ -195,6 +222,7 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
                        const std::filesystem::path& cache_dir, const SettleProgress& progress) {
   const std::string key = bedCacheKey(def, config, width);
   const std::filesystem::path file = bedCacheFile(key, cache_dir);
+  const std::filesystem::path checkpoint = settleCheckpointPath(file);
   if (def.cache) {
     if (auto cached = loadBed(file, key)) return *cached;
   }
@@ -204,13 +232,18 @@ PreparedBed prepareBed(const BedDef& def, const WorldConfig& config, double widt
     BedDef deposited = def;
     deposited.level = 0.0;
     bed = prepareBed(deposited, config, width, cache_dir, progress);
-    levelBed(bed, def, config, width, progress);
+    levelBed(bed, def, config, width, progress, def.cache ? checkpoint : std::filesystem::path());
     bed.from_cache = false;
   } else {
-    bed = depositAndSettle(def, config, width, progress);
+    SettleRecorder recorder(def.cache ? checkpoint : std::filesystem::path(), key, progress);
+    bed = depositAndSettle(def, config, width, recorder);
   }
   bed.cache_file = file.string();
-  if (def.cache) saveBed(file, key, bed);
+  if (def.cache) {
+    saveBed(file, key, bed);
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint, ignored);
+  }
   return bed;
 }
 

@@ -29,19 +29,25 @@ void PileSettler::stepBlock() {
   if (progress_) progress_(world_.time(), kineticRatio());
 }
 
-double PileSettler::runUntilCalm(double min_time, double threshold, double max_time) {
-  const double start = world_.time();
+double PileSettler::runUntilCalm(double since, double min_time, double threshold, double max_time) {
+  const auto calm = [&](double r) {
+    const double elapsed = world_.time() - since;
+    return (elapsed >= min_time && r < threshold) || elapsed >= max_time;
+  };
+  if (world_.time() > since) {
+    if (const double r = kineticRatio(); calm(r)) return r;
+  }
   for (;;) {
     for (int k = 0; k < kCheckEvery; ++k) world_.step();
     const double r = kineticRatio();
     if (progress_) progress_(world_.time(), r);
-    if (world_.time() - start >= min_time && r < threshold) return r;
-    if (world_.time() - start >= max_time) return r;
+    if (calm(r)) return r;
   }
 }
 
-double PileSettler::finalRest(double threshold, double max_time) {
-  return runUntilCalm(5 * soundCrossing(), threshold, std::min(max_time, kRestCrossings * soundCrossing()));
+double PileSettler::finalRest(double since, double threshold, double max_time) {
+  return runUntilCalm(since, 5 * soundCrossing(), threshold,
+                      std::min(max_time, kRestCrossings * soundCrossing()));
 }
 
 }  // namespace crater

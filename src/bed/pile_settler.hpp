@@ -35,13 +35,16 @@ class PileSettler {
   /// Steps kCheckEvery steps and reports progress (when there is a progress callback).
   void stepBlock();
 
-  /// Steps blocks until at least `min_time` [s] has passed and the kinetic ratio is below
-  /// `threshold`, or until `max_time` [s] has passed; returns the last ratio.
-  double runUntilCalm(double min_time, double threshold, double max_time);
+  /// Steps blocks until at least `min_time` [s] has passed since the stage began at world
+  /// time `since` and the kinetic ratio is below `threshold`, or until `max_time` [s] has
+  /// passed; returns the last ratio. A stage resumed from a checkpoint (the world's time past
+  /// `since`) is first checked as it stands, as the block that was saved had been.
+  double runUntilCalm(double since, double min_time, double threshold, double max_time);
 
-  /// The last rest of a pile at the scene's stiffness: runUntilCalm for at least 5 sound
-  /// crossings, until `threshold`, at most min(`max_time`, kRestCrossings crossings).
-  double finalRest(double threshold, double max_time);
+  /// The last rest of a pile at the scene's stiffness, begun at world time `since`:
+  /// runUntilCalm for at least 5 sound crossings, until `threshold`, at most
+  /// min(`max_time`, kRestCrossings crossings).
+  double finalRest(double since, double threshold, double max_time);
 
  private:
   World& world_;

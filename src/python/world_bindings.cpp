@@ -64,9 +64,9 @@ constexpr double kSignalCheckSeconds = 0.05;
 /// The scene's world, built (the bed prepared where the cache has none) and started, with
 /// the GIL released. At its looks (every 100 settling steps), at most every
 /// kSignalCheckSeconds, the preparation runs Python's signal handlers (on the main thread,
-/// with the GIL); when one raises, it stops (Interrupted: the cache is written only
-/// at the end, so nothing is). KeyboardInterrupt (Ctrl-C) comes out as the CLI's message
-/// ("interrupted while preparing the bed; nothing was written"), another exception as raised.
+/// with the GIL); when one raises, it stops (Interrupted: the cache keeps the settling so
+/// far, bed-HASH.settling, which the next preparation continues). KeyboardInterrupt (Ctrl-C)
+/// comes out as the CLI's message, another exception as raised.
 SceneWorld buildWorld(const SceneDef& scene, const std::string& bed_cache, bool quiet, int threads) {
   std::optional<py::error_already_set> raised;
   auto last = std::chrono::steady_clock::now();

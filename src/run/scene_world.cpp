@@ -107,7 +107,10 @@ SceneWorld buildSceneWorld(const SceneDef& scene, const std::filesystem::path& b
     Progress progress(scene.bed.file.empty() ? "preparing bed" : "reading bed", quiet);
     const SettleProgress note = [&](double t, double ratio) {
       if (interrupted && interrupted()) {
-        throw Interrupted("interrupted while preparing the bed; nothing was written");
+        throw Interrupted(scene.bed.cache && scene.bed.file.empty()
+                              ? "interrupted while preparing the bed; its settling so far is kept in "
+                                "the bed cache, and the next run continues it"
+                              : "interrupted while preparing the bed; nothing was written");
       }
       char text[96];
       std::snprintf(text, sizeof text, "settling, t = %.3g s, KE/(m g d) = %.2e", t, ratio);

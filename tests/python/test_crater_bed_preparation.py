@@ -1,12 +1,13 @@
 """crater.World(scene) preparing a bed the cache does not hold: the CLI's progress line on a
 terminal, none where Python's stderr is not one (a notebook), and Ctrl-C during the
-preparation raising KeyboardInterrupt with nothing written to the cache.
+preparation raising KeyboardInterrupt with only the settling's checkpoint in the cache.
 
 Each case is a child Python whose stderr is a pseudo-terminal (the progress line prints
 after 2 s there, every second), on a bed of 4,000 grains that takes some 20 s to
 prepare, interrupted by SIGINT from this process."""
 import os
 import pty
+import re
 import select
 import signal
 import subprocess
@@ -81,8 +82,9 @@ def test_preparation_shows_progress_on_a_terminal_and_ctrl_c_stops_it(crater_mod
     assert b"preparing bed: settling, t = " in shown, shown
     first_line = time.monotonic() - start
     out, took = child.interrupt()
-    assert out.startswith("interrupted: interrupted while preparing the bed; nothing was written"), out
-    assert out.endswith("| cache: []"), out  # no entry, whole or partial
+    assert out.startswith("interrupted: interrupted while preparing the bed; its settling so far is kept"), out
+    # No bed, whole or partial: only the settling's checkpoint, which the next preparation continues.
+    assert re.search(r"\| cache: \['bed-[0-9a-f]{16}\.settling'\]$", out), out
     assert took < 5.0  # the preparation looks at the signals every 100 steps, 50 ms at most
     assert child.process.returncode == 0
 
