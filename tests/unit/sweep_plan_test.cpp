@@ -222,7 +222,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
                 {"bed_width_levelled_glass_sweep.yaml", 2 * 5, 2 * 5, 5},
-                {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 10, 2 * 10, 10},
+                {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
                 {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},

@@ -1,7 +1,7 @@
 # Whether 40.5 D wide is wide enough, where 27 D is not (bed_width_levelled_glass_sweep.yaml):
 # the 12 mm glass disk at 65 m/s on a levelled bed at the study's depth (levelled at 168 mm,
 # 14 D of grains) 40.5 D wide (40,653 grains) against 60.75 D wide (60,980 grains, 1.5x
-# wider again), bed seeds 1-10. A seed deposits a different bed in each box, so the pairs
+# wider again), bed seeds 1-13. A seed deposits a different bed in each box, so the pairs
 # share the seed. Its 40.5 D runs are those of bed_width_levelled_glass_sweep.yaml.
 # Pass: the 95 % interval of the paired relative difference in depth within +-5 %.
 #   crater sweep scenes/reproduction/convergence/bed_width_wider_levelled_glass_sweep.yaml --jobs 2 --out runs/convergence-bed-width-wider-levelled
@@ -18,5 +18,5 @@ vary:
     column: bed_width
     values: [[0.486, 40653], [0.729, 60980]]
     labels: [40.5D, 60.75D]
-  - {key: bed.seed, column: seed, values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}
+  - {key: bed.seed, column: seed, values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]}
 plot: {kind: convergence, x: bed_width, ensemble: seed}
