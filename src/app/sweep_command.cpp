@@ -54,8 +54,14 @@ int jobsOption(const CommandLine& line, int fallback) {
 }
 
 void writeSweepFacts(const SweepResult& r, const std::filesystem::path& out, int ranks, int jobs) {
-  const nlohmann::json facts{{"runs", r.total},      {"skipped", r.skipped}, {"ran_on_rank0", r.ran},
-                             {"ranks", ranks},       {"jobs_per_rank", jobs}, {"wall_time_s", r.wall_s},
+  const nlohmann::json facts{{"runs", r.total},
+                             {"skipped", r.skipped},
+                             {"ran_on_rank0", r.ran},
+                             {"failed_on_rank0", r.failed},
+                             {"interrupted_on_rank0", r.interrupted},
+                             {"ranks", ranks},
+                             {"jobs_per_rank", jobs},
+                             {"wall_time_s", r.wall_s},
                              {"exit_code", r.exit_code}};
   writeFileAtomically(out / "sweep.json", facts.dump(2) + "\n");
 }

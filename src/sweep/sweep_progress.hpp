@@ -36,6 +36,8 @@ class SweepProgress {
 
   std::size_t failed() const { return failed_; }
   std::size_t interrupted() const { return interrupted_; }
+  /// Runs that started and ended in this sweep: done, failed or interrupted.
+  std::size_t ran() const { return done_ - skipped_ + interrupted_; }
 
  private:
   std::string prefix_;

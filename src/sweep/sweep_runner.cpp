@@ -245,7 +245,7 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       const std::string status = prepareAndRun(run, runFolder(options.out_dir, run), resumes[run.index], beds, options);
       progress.finished(run.name, status, since(run_start), work[i]);
     });
-    result.ran = mine.size();
+    result.ran = progress.ran();
     result.failed = progress.failed();
     result.interrupted = progress.interrupted();
     if (options.interrupted && options.interrupted()) exit_code = 130;

@@ -30,7 +30,7 @@ struct SweepResult {
   int exit_code = 0;          ///< 0 all done, 3 a run failed, 130 interrupted (every rank)
   std::size_t total = 0;      ///< runs in the plan
   std::size_t skipped = 0;    ///< complete before this sweep started
-  std::size_t ran = 0;        ///< run by this process
+  std::size_t ran = 0;        ///< started and ended by this process (not those a signal kept from starting)
   std::size_t failed = 0;     ///< of those, ended but not done
   std::size_t interrupted = 0;  ///< of those, stopped by a signal: still to do
   double wall_s = 0.0;        ///< this process, beds included [s]

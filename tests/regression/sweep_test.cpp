@@ -300,12 +300,13 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
 }
 
 // Ctrl-C stops the run in flight after its step and checkpoints it, and the progress line
-// counts it as interrupted, not failed; the next call continues that run from its
-// checkpoint, without its bed, and the table is the one of a sweep never stopped.
+// and sweep.json count it as interrupted, not failed, and the run after it as not run; the
+// next call continues that run from its checkpoint, without its bed, and the table is the
+// one of a sweep never stopped.
 TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   const auto dir = test::freshDirectory("sweep-continue");
   writeTinySweep(dir, 0.2);  // a few seconds per run
-  writeOneAxisSweep(dir, "seeds", R"({key: bed.seed, column: seed, values: [1, 2]})");
+  writeOneAxisSweep(dir, "seeds", R"({key: bed.seed, column: seed, values: [1, 2, 3]})");
   const auto reference = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out reference");
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
@@ -319,13 +320,20 @@ TEST(Sweep, AnInterruptedRunContinuesFromItsCheckpointBitForBit) {
   ASSERT_EQ(stopped.size(), 1u) << readFile(dir / "first.log");
   ASSERT_TRUE(std::filesystem::exists(stopped.front() / "checkpoint.bin"));
   // The stopped run is still to do, not a failure.
-  EXPECT_NE(readFile(dir / "first.log").find("1/2 runs done (0 skipped, 0 failed, 1 interrupted)"), std::string::npos)
+  EXPECT_NE(readFile(dir / "first.log").find("1/3 runs done (0 skipped, 0 failed, 1 interrupted)"), std::string::npos)
       << readFile(dir / "first.log");
+  const auto facts = nlohmann::json::parse(readFile(dir / "out" / "sweep.json"));
+  EXPECT_EQ(facts["ran_on_rank0"], 2) << facts.dump();  // seed 3 never started
+  EXPECT_EQ(facts["interrupted_on_rank0"], 1) << facts.dump();
+  EXPECT_EQ(facts["failed_on_rank0"], 0) << facts.dump();
+  EXPECT_EQ(facts["exit_code"], 130) << facts.dump();
   std::filesystem::remove_all(dir / "cache");  // the checkpoint holds the bed
 
   const auto r = sweepIn(dir, "sweep seeds_sweep.yaml --jobs 1 --out out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output.find("bed 1/"), std::string::npos) << "a bed was prepared:\n" << r.output;
+  // Only the bed of the run that never started is prepared.
+  EXPECT_NE(r.output.find("bed 1/1 ready"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("seed 2, "), std::string::npos) << "the resumed run's bed was prepared:\n" << r.output;
   EXPECT_NE(r.output.find("(1 from their checkpoints)"), std::string::npos) << r.output;
   const auto summary = nlohmann::json::parse(readFile(stopped.front() / "summary.json"));
   EXPECT_EQ(summary.value("resumes", 0), 1) << "the run started again instead of continuing";
