@@ -2,6 +2,7 @@
 // gets, one bed per distinct bed key, and messages that say where the mistake is.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -223,6 +224,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
                 {"bed_width_levelled_glass_sweep.yaml", 2 * 5, 2 * 5, 5},
                 {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
+                {"bed_width_study_widest_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
                 {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
@@ -238,6 +240,25 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
     for (std::uint64_t seed = 1; seed <= f.seeds; ++seed) expected.insert(seed);
     for (const auto& [setup, s] : seeds) EXPECT_EQ(s, expected) << f.file << " " << setup;
   }
+}
+
+// The study box against the widest one reuses the runs of the rows it joins: its 18 D runs of
+// seeds 1-8 are the levelled bed-size row's study box, its 60.75 D runs the wider width row's.
+TEST(SweepPlan, StudyAgainstWidestReusesTheRunsOfItsRows) {
+  const std::string dir = kScenes + "/reproduction/convergence/";
+  const RunPlan joined = buildRunPlan(readSweep(dir + "bed_width_study_widest_levelled_glass_sweep.yaml"));
+  std::vector<SceneDef> sources;
+  for (const char* file : {"bed_size_levelled_glass_sweep.yaml", "bed_width_wider_levelled_glass_sweep.yaml"}) {
+    for (const PlannedRun& run : buildRunPlan(readSweep(dir + file)).runs) sources.push_back(run.scene);
+  }
+  std::size_t reused = 0;
+  for (const PlannedRun& run : joined.runs) {
+    const bool found = std::find(sources.begin(), sources.end(), run.scene) != sources.end();
+    const bool expected = run.labels.front() == "60.75D" || run.scene.bed.seed <= 8;
+    EXPECT_EQ(found, expected) << run.name;
+    reused += found;
+  }
+  EXPECT_EQ(reused, 13u + 8u);
 }
 
 // The density study: glass and steel 6 mm disks meet the same five primary beds (the bed
