@@ -69,19 +69,17 @@ void levelBed(PreparedBed& bed, const BedDef& def, const WorldConfig& config, do
   WorldConfig rest = config;
   rest.background_damping = kRestDamping;
   World world(rest);
-  double top = 0.0;
-  for (const BedGrain& g : kept) {
-    if (!recorder.resumed()) {
-      world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
-                 .density = def.density, .kind = BodyKind::kGrain});
-    }
-    top = std::max(top, g.y + g.radius);
-  }
   if (recorder.resumed()) {
     world.restore(recorder.resumed()->world);
   } else {
+    for (const BedGrain& g : kept) {
+      world.add({.x = g.x, .y = g.y, .vx = g.vx, .vy = g.vy, .omega = g.omega, .radius = g.radius,
+                 .density = def.density, .kind = BodyKind::kGrain});
+    }
     world.start();
   }
+  double top = 0.0;  // of the grains kept, as they were when the rest began
+  for (const BedGrain& g : kept) top = std::max(top, g.y + g.radius);
   recorder.watch(world);
   const double d = meanDiameter(def.size);
   const double m = def.density * std::numbers::pi * 0.25 * d * d * config.thickness;
