@@ -197,12 +197,18 @@ TEST(Program, TunnellingIsStoppedWithExitThree) {
   EXPECT_EQ(summaryOf(dir / "out")["status"], "failed");
 }
 
-// SIGTERM while the bed settles ends the run at once with exit 130, writing nothing.
+// SIGTERM while the bed settles ends the run at once with exit 130, writing nothing. The
+// signal is sent once the process has installed its SIGTERM handler (bit 15 of SigCgt in
+// /proc/PID/status, mask 0x4000), which it does just before the bed is prepared; a fixed
+// sleep instead kills a process still loading on a busy machine, by default action.
 TEST(Program, SigtermDuringBedPreparationExits130) {
   const auto dir = test::freshDirectory("sigterm-bed");
   writeFile(dir / "bed.yaml", "name: b\ndomain: {width: 0.1, height: 0.3}\nbed: {count: 5000, cache: false}\n");
-  const std::string script = "cd " + dir.string() + " && (" + CRATER_BINARY +
-                             " run bed.yaml --quiet --out out & p=$!; sleep 1; kill -TERM $p; wait $p; echo exit=$?)";
+  const std::string wait_for_handler =
+      "n=0; until [ $(( 0x$(awk '/^SigCgt/ {print $2}' /proc/$p/status) & 0x4000 )) -ne 0 ] ||"
+      " [ $n -ge 400 ]; do sleep 0.05; n=$((n + 1)); done; sleep 0.3; ";
+  const std::string script = "cd " + dir.string() + " && (" + CRATER_BINARY + " run bed.yaml --quiet --out out & p=$!; " +
+                             wait_for_handler + "kill -TERM $p; wait $p; echo exit=$?)";
   const auto r = runCrater("--version");  // the binary exists
   ASSERT_EQ(r.exit_code, 0);
   FILE* pipe = popen(script.c_str(), "r");
