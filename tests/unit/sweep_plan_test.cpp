@@ -214,7 +214,8 @@ TEST(SweepPlan, ShippedSpinStudies) {
 TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
   const struct {
     const char* file;
-    std::size_t runs, beds, seeds = 3;
+    std::size_t runs, beds, seeds = 3;  // bed seeds 1..seeds, less `skipped`
+    std::uint64_t skipped = 0;
   } kFiles[] = {{"bed_size_sweep.yaml", 4 * 2 * 3, 4 * 3}, {"time_step_sweep.yaml", 2 * 3, 2 * 3},
                 {"stiffness_sweep.yaml", 2 * 3, 2 * 3}, {"spin_bed_sweep.yaml", 4 * 2 * 3, 4 * 3},
                 {"time_step_steel_sweep.yaml", 2 * 3, 2 * 3}, {"stiffness_steel_sweep.yaml", 2 * 3, 2 * 3},
@@ -223,7 +224,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_size_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
                 {"bed_width_levelled_glass_sweep.yaml", 2 * 5, 2 * 5, 5},
-                {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
+                {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 17, 2 * 17, 18, 14},
                 {"bed_width_study_widest_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
                 {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
@@ -237,7 +238,9 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
     std::map<std::string, std::set<std::uint64_t>> seeds;  // set-up -> its bed seeds
     for (const PlannedRun& run : plan.runs) seeds[run.labels.front()].insert(run.scene.bed.seed);
     std::set<std::uint64_t> expected;
-    for (std::uint64_t seed = 1; seed <= f.seeds; ++seed) expected.insert(seed);
+    for (std::uint64_t seed = 1; seed <= f.seeds; ++seed) {
+      if (seed != f.skipped) expected.insert(seed);
+    }
     for (const auto& [setup, s] : seeds) EXPECT_EQ(s, expected) << f.file << " " << setup;
   }
 }
