@@ -264,6 +264,28 @@ TEST(SweepPlan, StudyAgainstWidestReusesTheRunsOfItsRows) {
   EXPECT_EQ(reused, 13u + 8u);
 }
 
+// The wide penetration study: the 12 mm disk at 13 speeds on five 40.5 D levelled beds. Its
+// 65 m/s runs are the 27 D against 40.5 D width row's 40.5 D runs, scene for scene, and its
+// other runs differ from those only in the speed.
+TEST(SweepPlan, WidePenetrationStudyReusesTheWidthRowsBeds) {
+  const RunPlan wide = buildRunPlan(readSweep(kScenes + "/reproduction/penetration_wide_sweep.yaml"));
+  const RunPlan row = buildRunPlan(readSweep(kScenes + "/reproduction/convergence/bed_width_levelled_glass_sweep.yaml"));
+  ASSERT_EQ(wide.runs.size(), 13u * 5u);
+  EXPECT_EQ(firstRunOfEachBed(wide, allRuns(wide)).size(), 5u);
+  std::size_t reused = 0;
+  for (const PlannedRun& run : wide.runs) {
+    const bool fast = run.scene.projectiles.at(0).velocity[1] == -65.0;
+    for (const PlannedRun& other : row.runs) {
+      if (other.labels.front() != "40.5D" || other.scene.bed.seed != run.scene.bed.seed) continue;
+      SceneDef at_row_speed = run.scene;
+      at_row_speed.projectiles.at(0).velocity = other.scene.projectiles.at(0).velocity;
+      EXPECT_EQ(at_row_speed, other.scene) << run.name;
+      reused += fast && run.scene == other.scene;
+    }
+  }
+  EXPECT_EQ(reused, 5u);
+}
+
 // The density study: glass and steel 6 mm disks meet the same five primary beds (the bed
 // does not depend on the projectile), at the penetration study's set-up.
 TEST(SweepPlan, DensitySweepPairsBothDensitiesOnTheSameBeds) {
