@@ -225,7 +225,7 @@ TEST(SweepPlan, ConvergenceSweepsArePairedBySeed) {
                 {"bed_size_levelled_split_glass_sweep.yaml", 3 * 3, 3 * 3},
                 {"bed_width_levelled_glass_sweep.yaml", 2 * 5, 2 * 5, 5},
                 {"bed_width_wider_levelled_glass_sweep.yaml", 2 * 17, 2 * 17, 18, 14},
-                {"bed_width_study_widest_levelled_glass_sweep.yaml", 2 * 13, 2 * 13, 13},
+                {"bed_width_study_widest_levelled_glass_sweep.yaml", 2 * 17, 2 * 17, 18, 14},
                 {"wall_friction_levelled_glass_sweep.yaml", 2 * 8, 2 * 8, 8},
                 {"perturbation_steel_sweep.yaml", 2 * 3, 3},  // the start moves, the bed does not
                 {"spin_stiffness_sweep.yaml", 2 * 2 * 3, 2 * 3}, {"spin_time_step_sweep.yaml", 2 * 2 * 3, 2 * 3},
@@ -261,7 +261,7 @@ TEST(SweepPlan, StudyAgainstWidestReusesTheRunsOfItsRows) {
     EXPECT_EQ(found, expected) << run.name;
     reused += found;
   }
-  EXPECT_EQ(reused, 13u + 8u);
+  EXPECT_EQ(reused, 17u + 8u);
 }
 
 // The wide penetration study: the 12 mm disk at 13 speeds on five 40.5 D levelled beds. Its
