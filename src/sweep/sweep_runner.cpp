@@ -168,6 +168,18 @@ std::string prepareAndRun(const PlannedRun& run, const std::filesystem::path& fo
   return runOne(run, folder, resume, options);
 }
 
+/// OUT/sweep.csv's text: one row per planned run, in plan order, from `rows` (by run
+/// index) where given, else read from the run's folder ("pending" without a summary).
+std::string sweepTable(const RunPlan& plan, const std::filesystem::path& out_dir,
+                       const std::map<std::size_t, std::string>& rows) {
+  std::string table = tableHeader(plan.columns) + "\n";
+  for (const PlannedRun& run : plan.runs) {
+    const auto row = rows.find(run.index);
+    table += (row != rows.end() ? row->second : tableRow(runFolder(out_dir, run), run)) + "\n";
+  }
+  return table;
+}
+
 }  // namespace
 
 SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepCommunicator& comm) {
@@ -237,6 +249,9 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       total_work = work[i] > 0.0 && total_work >= 0.0 ? total_work + work[i] : -1.0;
     }
     progress.startRuns(total_work > 0.0 ? total_work : 0.0);
+    // Rank 0 rewrites the table from the run folders each time one of its runs ends, so a
+    // sweep killed outright (SIGKILL, a lost machine) leaves a table as current as its folders.
+    std::mutex table_mutex;
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
@@ -244,6 +259,10 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       progress.started();
       const std::string status = prepareAndRun(run, runFolder(options.out_dir, run), resumes[run.index], beds, options);
       progress.finished(run.name, status, since(run_start), work[i]);
+      if (comm.rank() == 0) {
+        const std::lock_guard lock(table_mutex);
+        writeFileAtomically(options.out_dir / "sweep.csv", sweepTable(plan, options.out_dir, {}));
+      }
     });
     result.ran = progress.ran();
     result.failed = progress.failed();
@@ -273,15 +292,9 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       const std::size_t tab = row.find('\t');
       ordered[std::stoul(row.substr(0, tab))] = row.substr(tab + 1);
     }
-    std::string table = tableHeader(plan.columns) + "\n";
-    for (const PlannedRun& run : plan.runs) {
-      // A run no rank reported (it was never started: interrupted) is still pending.
-      table += (ordered.count(run.index) ? ordered[run.index]
-                                          : tableRow(runFolder(options.out_dir, run), run)) +
-               "\n";
-    }
+    // A run no rank reported (it was never started: interrupted) is still pending.
     result.table = options.out_dir / "sweep.csv";
-    writeFileAtomically(result.table, table);
+    writeFileAtomically(result.table, sweepTable(plan, options.out_dir, ordered));
   }
   result.exit_code = comm.maxOverRanks(exit_code);
   result.wall_s = since(start);

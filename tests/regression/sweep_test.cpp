@@ -276,13 +276,26 @@ TEST(Sweep, AKilledSweepResumesWithoutRerunningCompletedRuns) {
     for (const auto& run : runsWithStatus(runs, "done")) done.push_back(run / "summary.json");
     return done;
   };
-  waitFor([&] { return !completed().empty(); });
+  const auto table = dir / "out" / "sweep.csv";
+  auto tableRowsDone = [&] {
+    std::vector<std::string> done;
+    if (!std::filesystem::exists(table)) return done;
+    const auto rows = csvRows(readFile(table));
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i][3] == "done") done.push_back(rows[i][0]);
+    }
+    return done;
+  };
+  waitFor([&] { return !tableRowsDone().empty(); });  // the table follows each finished run
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto before = completed();
   ASSERT_GE(before.size(), 1u);
   ASSERT_LT(before.size(), 4u) << "every run ended before the kill; the test needs longer runs";
-  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "sweep.csv")) << "killed before the table";
+  ASSERT_EQ(csvRows(readFile(table)).size(), 5u) << "the table lists every planned run";
+  for (const std::string& name : tableRowsDone()) {
+    EXPECT_TRUE(std::filesystem::exists(runs / name / "summary.json")) << name << " is done in the table only";
+  }
   std::map<std::filesystem::path, std::filesystem::file_time_type> times;
   for (const auto& p : before) times[p] = mtime(p);
 
