@@ -34,7 +34,8 @@ scene are skipped, and a run stopped part-way continues from its checkpoint.bin 
 at its start, every output.checkpoint.wall_interval, default 300 s, and on Ctrl-C), so a
 stopped or killed sweep resumes where it stopped. Writes DIR (default
 runs/<sweep name>): runs/<run>/ (one run folder each), sweep.csv (every run's swept values
-and summary, rewritten as each run ends), sweep.json (wall time, counts) and plots/ (PNG, from scripts/plot_sweep.py).
+and summary, rewritten as each run ends), sweep.json (wall time, counts) and plots/ (PNG,
+from scripts/plot_sweep.py).
 
 exit codes: 0 done, 2 bad input, 3 a run failed (the others are in the table), 130 interrupted
 )";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bed/bed_preparation.hpp"
 #include "core/errors.hpp"
@@ -168,15 +169,19 @@ std::string prepareAndRun(const PlannedRun& run, const std::filesystem::path& fo
   return runOne(run, folder, resume, options);
 }
 
-/// OUT/sweep.csv's text: one row per planned run, in plan order, from `rows` (by run
-/// index) where given, else read from the run's folder ("pending" without a summary).
-std::string sweepTable(const RunPlan& plan, const std::filesystem::path& out_dir,
-                       const std::map<std::size_t, std::string>& rows) {
+/// Each planned run's table row, in plan order, read from its folder ("pending" without a
+/// summary).
+std::vector<std::string> tableRowsFromFolders(const RunPlan& plan, const std::filesystem::path& out_dir) {
+  std::vector<std::string> rows;
+  rows.reserve(plan.runs.size());
+  for (const PlannedRun& run : plan.runs) rows.push_back(tableRow(runFolder(out_dir, run), run));
+  return rows;
+}
+
+/// OUT/sweep.csv's text: the header, then `rows` (one per planned run, in plan order).
+std::string sweepTable(const RunPlan& plan, const std::vector<std::string>& rows) {
   std::string table = tableHeader(plan.columns) + "\n";
-  for (const PlannedRun& run : plan.runs) {
-    const auto row = rows.find(run.index);
-    table += (row != rows.end() ? row->second : tableRow(runFolder(out_dir, run), run)) + "\n";
-  }
+  for (const std::string& row : rows) table += row + "\n";
   return table;
 }
 
@@ -249,9 +254,12 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       total_work = work[i] > 0.0 && total_work >= 0.0 ? total_work + work[i] : -1.0;
     }
     progress.startRuns(total_work > 0.0 ? total_work : 0.0);
-    // Rank 0 rewrites the table from the run folders each time one of its runs ends, so a
-    // sweep killed outright (SIGKILL, a lost machine) leaves a table as current as its folders.
+    // Rank 0 rewrites the table each time one of its runs ends, with that run's row read
+    // again from its folder, so a sweep killed outright (SIGKILL, a lost machine) leaves a
+    // table as current as its folders (under MPI, the other ranks' rows come at the end).
     std::mutex table_mutex;
+    std::vector<std::string> live_rows;
+    if (comm.rank() == 0) live_rows = tableRowsFromFolders(plan, options.out_dir);
     runWorkPool(mine.size(), options.jobs, [&](std::size_t i) {
       if (options.interrupted && options.interrupted()) return;
       const PlannedRun& run = plan.runs[mine[i]];
@@ -260,8 +268,10 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       const std::string status = prepareAndRun(run, runFolder(options.out_dir, run), resumes[run.index], beds, options);
       progress.finished(run.name, status, since(run_start), work[i]);
       if (comm.rank() == 0) {
+        std::string row = tableRow(runFolder(options.out_dir, run), run);
         const std::lock_guard lock(table_mutex);
-        writeFileAtomically(options.out_dir / "sweep.csv", sweepTable(plan, options.out_dir, {}));
+        live_rows[run.index] = std::move(row);
+        writeFileAtomically(options.out_dir / "sweep.csv", sweepTable(plan, live_rows));
       }
     });
     result.ran = progress.ran();
@@ -292,9 +302,14 @@ SweepResult runSweep(const RunPlan& plan, const SweepOptions& options, SweepComm
       const std::size_t tab = row.find('\t');
       ordered[std::stoul(row.substr(0, tab))] = row.substr(tab + 1);
     }
-    // A run no rank reported (it was never started: interrupted) is still pending.
+    // A run no rank reported (it was never started: interrupted) is read from its folder.
+    std::vector<std::string> final_rows;
+    for (const PlannedRun& run : plan.runs) {
+      const auto row = ordered.find(run.index);
+      final_rows.push_back(row != ordered.end() ? row->second : tableRow(runFolder(options.out_dir, run), run));
+    }
     result.table = options.out_dir / "sweep.csv";
-    writeFileAtomically(result.table, sweepTable(plan, options.out_dir, ordered));
+    writeFileAtomically(result.table, sweepTable(plan, final_rows));
   }
   result.exit_code = comm.maxOverRanks(exit_code);
   result.wall_s = since(start);

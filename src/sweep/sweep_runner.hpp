@@ -6,8 +6,8 @@
 //      them, shared out, before any run starts;
 //   3. run them, `jobs` at a time per process, ranks taking every size-th pending run (a
 //      run whose bed cannot be prepared fails, and the sweep goes on);
-//   4. gather the rows on rank 0, which writes OUT/sweep.csv (rank 0 also rewrites it from
-//      the run folders each time one of its runs ends).
+//   4. gather the rows on rank 0, which writes OUT/sweep.csv (rank 0 also rewrites it
+//      each time one of its runs ends, with that run's row).
 #pragma once
 
 #include <cstddef>
